@@ -1,0 +1,9 @@
+# AutonoVi planning core. Must never see a SUMO header: it links only
+# Eigen, fmt and the SUMO-free dynamics library (profiles A, Phi, S and q).
+add_library(autonovi_controller
+  geometry.cc
+  road_map.cc
+  world_snapshot.cc
+)
+target_include_directories(autonovi_controller PUBLIC ${AUTONOVI_SOURCE_ROOT})
+target_link_libraries(autonovi_controller PUBLIC autonovi_dynamics Eigen3::Eigen fmt::fmt)

@@ -1,0 +1,79 @@
+// The data-driven vehicle dynamics profile as the planner sees it (paper,
+// section "Data-driven Vehicle Dynamics Model"): A(v, u_t), Phi(phi, u_s) and
+// the feasibility function S(u, X), fitted from profiling trials on the
+// physics model (dynamics/profiling.h) and stored one file per vehicle and
+// friction under dynamics/profiles/.
+//
+// This header is the contract between dynamics/ and controller/.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace autonovi::dynamics {
+
+// Piecewise quadratic y(x) = c0 + c1 (x - x_k) + c2 (x - x_k)^2 on [x_k, x_{k+1}).
+// Outside [breaks.front(), breaks.back()] the end pieces are evaluated (extrapolated).
+struct PiecewiseQuadratic {
+  std::vector<double> breaks;                 // size = pieces + 1, increasing
+  std::vector<std::array<double, 3>> coeffs;  // size = pieces
+  double Eval(double x) const;
+};
+
+// Planner-side state X_e (the parts q and S use). Position is the centre of mass.
+struct KinematicState {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+  double steer_rad = 0.0;  // road-wheel angle phi
+};
+
+struct DynamicsProfile {
+  std::string vehicle;          // "hatchback" | "sports" | "suv"
+  double mu = 1.0;              // road friction the profile was fitted for
+  double wheelbase_m = 2.5;     // L_f + L_r
+  double lf_m = 1.1;
+  double lr_m = 1.4;
+  double length_m = 4.0;
+  double width_m = 1.8;
+  double max_steer_rad = 1.0;   // phi_max
+  double max_speed_mps = 50.0;  // v_max reached in the throttle trial
+  PiecewiseQuadratic max_accel;  // m/s^2 at u_t = +1 as a function of speed (>= 0)
+  PiecewiseQuadratic max_brake;  // m/s^2 deceleration magnitude at u_t = -1 vs speed (>= 0)
+  PiecewiseQuadratic steer_rate; // rad/s at |u_s| = 1 as a function of |phi| (>= 0)
+
+  // A(v, u_t): longitudinal acceleration, u_t in [-1, 1].
+  double A(double v_mps, double u_t) const;
+  // Phi(phi, u_s): steering rate, u_s in [-1, 1] (sign gives direction).
+  double Phi(double phi_rad, double u_s) const;
+  // Lateral limit v = sqrt(mu r g) (paper eq. latslip).
+  double MaxSpeedForRadius(double radius_m) const;
+  // Feasible steering for a speed, phi = atan((L_f + L_r) mu g / v^2)
+  // (paper eq. latslip_steering), clamped to phi_max.
+  double MaxSteerForSpeed(double v_mps) const;
+  // S(u, X): false when holding target speed v' and steering phi' from state x
+  // would exceed the lateral limit, or the acceleration needed over `horizon_s`
+  // exceeds A's envelope.
+  bool Feasible(const KinematicState& x, double target_speed_mps, double target_steer_rad,
+                double horizon_s) const;
+};
+
+// Loads a profile file; throws std::runtime_error naming the file and problem.
+DynamicsProfile LoadProfile(const std::string& path);
+void SaveProfile(const DynamicsProfile& p, const std::string& path);
+// Checked-in profile for a vehicle and friction: exact file for mu in
+// {0.3, 0.7, 1.0}, linear interpolation of the neighbouring profiles between.
+DynamicsProfile ProfileFor(const std::string& vehicle, double mu, const std::string& profile_dir);
+
+// q(X, u, t): the paper's kinematic bicycle model (eq. motionequations) driven
+// by A and Phi, integrated over dt with the control held constant.
+KinematicState Evolve(const KinematicState& x, double u_t, double u_s, double dt_s,
+                      const DynamicsProfile& p);
+// The closed-loop version used for candidate rollouts: the speed and steering
+// PIDs track (target_speed, target_steer) as fast as A and Phi allow.
+KinematicState EvolveToward(const KinematicState& x, double target_speed_mps,
+                            double target_steer_rad, double dt_s, const DynamicsProfile& p);
+
+}  // namespace autonovi::dynamics

@@ -1,0 +1,15 @@
+# Scenarios, runner CLI (build/bin/autonovi), metrics, suites, sweeps.
+add_library(autonovi_experiments
+  cli_registry.cc
+)
+target_include_directories(autonovi_experiments PUBLIC ${AUTONOVI_SOURCE_ROOT})
+target_link_libraries(autonovi_experiments
+  PUBLIC autonovi_bridge autonovi_controller autonovi_dynamics fmt::fmt
+         CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Each sub-command lives in its own cmd_*.cc and registers itself with the
+# registry; they are compiled into the executable so registration is kept.
+add_executable(autonovi
+  main.cc
+)
+target_link_libraries(autonovi PRIVATE autonovi_experiments)

@@ -1,0 +1,27 @@
+include(GoogleTest)
+
+# Every test binary runs with SUMO_HOME set (SUMO's XML validation needs it).
+set(AUTONOVI_TEST_ENV "SUMO_HOME=/usr/share/sumo")
+
+function(autonovi_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE AUTONOVI_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name}
+    PROPERTIES ENVIRONMENT "${AUTONOVI_TEST_ENV}" TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# The core must stay SUMO-free: fail if any controller/ or dynamics/ file
+# includes a SUMO header.
+add_test(NAME core_has_no_sumo_headers
+  COMMAND ${CMAKE_COMMAND} -DROOT=${AUTONOVI_SOURCE_ROOT} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_sumo.cmake)
+
+add_subdirectory(controller)
+add_subdirectory(dynamics)
+add_subdirectory(bridge)
+add_subdirectory(experiments)

@@ -1,0 +1,1 @@
+# Tests for bridge/ (one *_test.cc per source file).

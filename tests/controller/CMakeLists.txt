@@ -1,0 +1,1 @@
+# Tests for controller/ (one *_test.cc per source file).

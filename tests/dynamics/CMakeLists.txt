@@ -1,0 +1,1 @@
+# Tests for dynamics/ (one *_test.cc per source file).

@@ -1,0 +1,1 @@
+# Tests for experiments/ (one *_test.cc per source file).
