@@ -13,7 +13,7 @@
 //                           exists again (re-evaluated from the rules below).
 //   any -> kChangeLaneLeft/Right
 //                           the chosen candidate of the optimisation crossed a lane
-//                           boundary (inputs.lane_change != kNone with a target lane),
+//                           boundary (inputs.lane_change != kNoChange with a target lane),
 //                           outside junctions. Held until the ego is on the target lane with
 //                           |lateral| <= lane_centered_tolerance_m and |heading error| <=
 //                           lane_centered_heading_tol_rad, then re-evaluated (usually
@@ -106,7 +106,7 @@ struct BehaviorConfig {
 // Parameter set of a state.
 const BehaviorParams& ParamsFor(const BehaviorConfig& config, BehaviorState s);
 
-enum class LaneChangeDirection { kNone, kLeft, kRight };
+enum class LaneChangeDirection { kNoChange, kLeft, kRight };
 
 // Inputs of one FSM step, gathered by the planner from the route tracker, the
 // traffic rules and the previous step's optimisation result.
@@ -126,7 +126,7 @@ struct BehaviorInputs {
   bool must_stop = false;  // a stop point is active ahead
   bool hold = false;       // rules hold the ego where it is (waiting for clearance)
   // Optimisation (previous step's chosen candidate).
-  LaneChangeDirection lane_change = LaneChangeDirection::kNone;
+  LaneChangeDirection lane_change = LaneChangeDirection::kNoChange;
   LaneId lane_change_target = kNone;
   bool no_feasible_candidate = false;
 };

@@ -63,7 +63,7 @@ struct TrafficRuleConfig {
 
 // Why the cap is what it is.
 enum class RuleReason {
-  kNone,
+  kNoRule,
   kRedLight,
   kYellowStop,
   kYellowGo,      // yellow, cannot stop comfortably: proceed (no cap)
@@ -135,7 +135,7 @@ struct TrafficRuleResult {
   LaneId stop_lane = kNone;          // lane holding the stop point
   double stop_s_m = 0.0;             // its arc length on that lane
   Vec2 stop_point = Vec2::Zero();
-  RuleReason reason = RuleReason::kNone;
+  RuleReason reason = RuleReason::kNoRule;
   bool has_yield = false;
   YieldRequest yield;                // valid when has_yield
   int queue_position = -1;           // all-way: vehicles ahead of the ego in the queue
