@@ -44,6 +44,24 @@ struct DynamicsProfile {
   PiecewiseQuadratic max_brake;  // m/s^2 deceleration magnitude at u_t = -1 vs speed (>= 0)
   PiecewiseQuadratic steer_rate; // rad/s at |u_s| = 1 as a function of |phi| (>= 0)
 
+  // --- Added by the dynamics work (fields appended, existing ones unchanged) ---
+  // Vehicle-specific lateral grip: the lateral limit of eq. latslip uses the
+  // effective friction mu_lat = mu * lateral_grip, where lateral_grip is the
+  // steady lateral acceleration the cornering trials reached on this road
+  // divided by mu g (tire peak, load sensitivity from lateral load transfer and
+  // the SUV's rollover threshold all lower it; see dynamics/profiling.h).
+  // 1.0 reproduces the paper's v = sqrt(mu r g) exactly.
+  double lateral_grip = 1.0;
+  // Physical pedal fraction that u_t = +1 / -1 stands for: the highest constant
+  // throttle / brake effort with which the profiling trials lost no traction
+  // (no wheel spin / no lock-up). The PID clamps its output to these.
+  double throttle_pedal_max = 1.0;
+  double brake_pedal_max = 1.0;
+
+  // mu * lateral_grip * g (m/s^2): the lateral acceleration limit used by
+  // MaxSpeedForRadius, MaxSteerForSpeed and Feasible.
+  double LateralAccelLimit() const;
+
   // A(v, u_t): longitudinal acceleration, u_t in [-1, 1].
   double A(double v_mps, double u_t) const;
   // Phi(phi, u_s): steering rate, u_s in [-1, 1] (sign gives direction).
@@ -59,6 +77,24 @@ struct DynamicsProfile {
   bool Feasible(const KinematicState& x, double target_speed_mps, double target_steer_rad,
                 double horizon_s) const;
 };
+
+// Standard gravity used by the lateral limit (m/s^2).
+inline constexpr double kGravityMps2 = 9.81;
+
+// Steady-state lateral acceleration of the kinematic model, v^2 |tan(phi)| / L (m/s^2).
+double KinematicLateralAccel(double v_mps, double steer_rad, double wheelbase_m);
+
+// Linear blend (1 - w) a + w b of two piecewise quadratics, exact on the union of
+// their breakpoints (both are re-expanded on each refined piece).
+PiecewiseQuadratic BlendPiecewise(const PiecewiseQuadratic& a, const PiecewiseQuadratic& b,
+                                  double w);
+// Blend of two profiles of the same vehicle (scalars and functions), w in [0, 1].
+DynamicsProfile BlendProfiles(const DynamicsProfile& a, const DynamicsProfile& b, double w);
+// "suv_mu0.7.txt": file name of a checked-in profile (mu printed with one
+// decimal when it has one, else two).
+std::string ProfileFileName(const std::string& vehicle, double mu);
+// The friction values shipped under dynamics/profiles/.
+std::vector<double> ProfileMus();
 
 // Loads a profile file; throws std::runtime_error naming the file and problem.
 DynamicsProfile LoadProfile(const std::string& path);

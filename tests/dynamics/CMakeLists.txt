@@ -1,1 +1,2 @@
 # Tests for dynamics/ (one *_test.cc per source file).
+autonovi_add_test(profile_test SOURCES profile_test.cc LIBS autonovi_dynamics LABELS dynamics TIMEOUT 120)
