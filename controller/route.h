@@ -42,8 +42,10 @@ const char* ToString(ManeuverKind k);
 struct RouteGoal {
   enum class Kind { kEdge, kLane, kPoint };
   Kind kind = Kind::kEdge;
-  EdgeId edge = kNone;      // kEdge: reach any lane of this edge (its start)
-  LaneId lane = kNone;      // kLane: reach this lane's edge; the lane is the preferred final lane
+  // kEdge / kLane: the route ends at the END of the edge (SUMO's default
+  // arrivalPos), on any lane (kLane: that lane is preferred on the last transition).
+  EdgeId edge = kNone;
+  LaneId lane = kNone;
   Vec2 point = Vec2::Zero();  // kPoint: snapped to the nearest usable normal lane
 
   static RouteGoal AtEdge(EdgeId e);

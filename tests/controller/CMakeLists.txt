@@ -1,1 +1,4 @@
 # Tests for controller/ (one *_test.cc per source file).
+add_library(autonovi_test_maps STATIC test_maps.cc)
+target_link_libraries(autonovi_test_maps PUBLIC autonovi_controller)
+autonovi_add_test(route_test SOURCES route_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)

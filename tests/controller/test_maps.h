@@ -1,0 +1,72 @@
+// Hand-built road maps for controller tests (no SUMO): a small builder on top
+// of RoadMap::AddEdge/AddLane/AddConnection/AddJunction/Finalize, plus three
+// ready-made maps. Right-hand traffic, lane 0 is the rightmost lane, lane
+// width 3.2 m unless given.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/road_map.h"
+
+namespace autonovi::testing {
+
+class MapBuilder {
+ public:
+  JunctionId AddJunction(const std::string& id, const Vec2& position, JunctionType type);
+  // A normal edge with `num_lanes` lanes. `curb` is the road's right boundary in
+  // the direction of travel; lane i's centre line is offset left of it by
+  // width * (i + 0.5). Lanes get ids "<id>_<i>". Registers the lanes as
+  // incoming lanes of junction `to`.
+  EdgeId AddRoad(const std::string& id, JunctionId from, JunctionId to, const std::vector<Vec2>& curb,
+                 int num_lanes, double speed_limit_mps, double lane_width_m = 3.2);
+  // Connection from the end of lane `from` to the start of lane `to` through
+  // the junction at the end of `from`, with one internal lane on its own
+  // internal edge ":<junction>_<n>" (straight segment for dir s, else a
+  // quadratic Bezier through the intersection of the two lane directions) and
+  // a second connection internal -> to (as SUMO writes them).
+  ConnectionId Connect(LaneId from, LaneId to, TurnDirection dir, const std::string& state = "M",
+                       const std::string& tl_id = "", int link_index = -1);
+  LaneId FindLane(const std::string& edge_id, int index) const;
+  EdgeId FindEdge(const std::string& edge_id) const;
+  // Finalizes and returns the map (the builder is left empty).
+  RoadMap Build();
+
+  RoadMap& map() { return map_; }
+
+ private:
+  RoadMap map_;
+  int internal_count_ = 0;
+};
+
+// Offsets a polyline sideways (left of travel positive), vertex normals averaged.
+std::vector<Vec2> OffsetPolyline(const std::vector<Vec2>& pts, double left_m);
+
+// Straight multi-lane road along +x: edge "in" from x = 0 to x = length, a
+// priority junction "J" (10 m long), edge "out" from x = length + 10 to
+// 2 length + 10 with `out_lanes` lanes (default = lanes; fewer makes a merge:
+// the extra lanes connect to the leftmost out lane). Curb at y = 0, so lane i
+// of "in" is at y = 3.2 (i + 0.5). End junctions "start" and "end".
+RoadMap MakeStraightRoad(int lanes = 3, double length_m = 200.0, double speed_limit_mps = 13.89,
+                         int out_lanes = -1);
+
+// Four-way intersection centred at the origin, junction "C" of `type`, four
+// arms of `arm_length_m` beyond the junction box (half size 10 m). Arms are
+// named by compass: W, E, S, N; each has an incoming edge "<A>_in" (towards the
+// centre) and an outgoing edge "<A>_out", `lanes` lanes each, dead-end
+// junctions "<A>_end". Connections from each incoming edge: straight lane i ->
+// opposite out lane i; right turn lane 0 -> right arm's out lane 0; left turn
+// lane (lanes-1) -> left arm's out lane (lanes-1). Link states:
+//   kTrafficLight: "O", tl "C", link indices in creation order (W, E, S, N;
+//                  straight lanes, right, left);
+//   kAllwayStop:   "w";
+//   kPriorityStop: W/E road major ("M", left turns "m"), S/N minor "s";
+//   kPriority:     W/E major ("M", left "m"), S/N minor "m";
+//   others:        "=".
+// With turnarounds, each dead end gets a U-turn connection "<A>_out" lane
+// (lanes-1) -> "<A>_in" lane (lanes-1) (dir t, state "M"), so every edge is
+// reachable again after a missed turn.
+RoadMap MakeFourWay(JunctionType type, int lanes = 2, double arm_length_m = 100.0,
+                    double speed_limit_mps = 13.89, bool turnarounds = false);
+
+}  // namespace autonovi::testing
