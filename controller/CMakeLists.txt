@@ -4,12 +4,6 @@ add_library(autonovi_controller
   geometry.cc
   road_map.cc
   world_snapshot.cc
-  # planner stages 3, 5-9 (guiding path, prediction, control obstacles, sampling, cost, planner)
-  guiding_path.cc
-  prediction.cc
-  control_obstacle.cc
-  sampling.cc
-  cost.cc
   route.cc
 )
 target_include_directories(autonovi_controller PUBLIC ${AUTONOVI_SOURCE_ROOT})
