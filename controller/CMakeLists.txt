@@ -5,6 +5,7 @@ add_library(autonovi_controller
   road_map.cc
   world_snapshot.cc
   route.cc
+  behavior.cc
 )
 target_include_directories(autonovi_controller PUBLIC ${AUTONOVI_SOURCE_ROOT})
 target_link_libraries(autonovi_controller PUBLIC autonovi_dynamics Eigen3::Eigen fmt::fmt)

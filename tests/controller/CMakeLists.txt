@@ -2,3 +2,4 @@
 add_library(autonovi_test_maps STATIC test_maps.cc)
 target_link_libraries(autonovi_test_maps PUBLIC autonovi_controller)
 autonovi_add_test(route_test SOURCES route_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(behavior_test SOURCES behavior_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
