@@ -4,6 +4,13 @@ add_library(autonovi_controller
   geometry.cc
   road_map.cc
   world_snapshot.cc
+  # planner stages 3, 5-9 (guiding path, prediction, control obstacles, sampling, cost, planner)
+  guiding_path.cc
+  prediction.cc
+  control_obstacle.cc
+  sampling.cc
+  cost.cc
+  planner.cc
   route.cc
   behavior.cc
 )

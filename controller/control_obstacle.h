@@ -1,0 +1,97 @@
+// Control obstacles (paper, section "Collision Avoidance", after Bareiss and
+// van den Berg 2015, without reciprocity).
+//
+// Ego footprint O_e and neighbour footprint O_n are tight oriented rectangles
+// centred on their reference points. The ego at p_e and the neighbour at p_n
+// overlap iff the relative position
+//     p_en = p_e - p_n  lies in  O_en = O_n (+) -O_e,
+// the Minkowski sum of two convex polygons, computed in linear time by merging
+// their edges in order of edge angle (at most 4 + 4 = 8 vertices). Headings
+// change over the horizon, so O_en is built per sample time from the ego
+// heading of the rollout and the neighbour heading of the prediction; for
+// rectangles that is exact (not a bounding-disc approximation). The ego box is
+// inflated by a safety margin on every side.
+//
+// The distance from p_en to O_en equals the Euclidean distance between the two
+// boxes, which the proximity cost uses (controller/cost.h).
+#pragma once
+
+#include <array>
+
+#include "controller/geometry.h"
+#include "controller/prediction.h"
+#include "dynamics/profile.h"
+
+namespace autonovi {
+
+// Convex polygon, vertices counter-clockwise, at most 8 (sum of two quads).
+struct ConvexPolygon {
+  std::array<Vec2, 8> v;
+  int n = 0;
+};
+
+// Minkowski sum of convex CCW polygons a (na <= 4) and b (nb <= 4), O(na + nb).
+// Parallel edges are merged, so two aligned rectangles give a rectangle.
+void MinkowskiSum(const Vec2* a, int na, const Vec2* b, int nb, ConvexPolygon* out);
+// Footprint corners CCW of a rectangle centred at the origin.
+std::array<Vec2, 4> RectangleAtOrigin(double heading_rad, double length_m, double width_m);
+// O_n (+) -O_e for rectangles centred at the origin.
+ConvexPolygon ControlObstacleShape(double neighbor_heading_rad, double neighbor_length_m,
+                                   double neighbor_width_m, double ego_heading_rad,
+                                   double ego_length_m, double ego_width_m);
+// Point in convex CCW polygon (boundary counts as inside).
+bool ContainsPoint(const ConvexPolygon& poly, const Vec2& p);
+// Euclidean distance from p to the polygon (0 inside).
+double DistanceToPolygon(const ConvexPolygon& poly, const Vec2& p);
+
+// Ego geometry the rollouts carry: the KinematicState position is the centre
+// of mass; the footprint centre is box_ahead_of_com_m ahead of it.
+struct EgoShape {
+  double length_m = 4.0;
+  double width_m = 1.8;
+  double box_ahead_of_com_m = 0.0;
+  Vec2 BoxCenter(const dynamics::KinematicState& s) const {
+    return Vec2(s.x_m, s.y_m) + box_ahead_of_com_m * HeadingVector(s.heading_rad);
+  }
+};
+
+struct CollisionConfig {
+  double safety_margin_m = 0.25;  // added to every side of the ego box
+  int first_sample = 1;           // sample 0 is shared by all candidates; not tested
+};
+
+// First collision of a trajectory, if any.
+struct CollisionHit {
+  int neighbor = -1;  // index into the prediction (-1: none)
+  int sample = -1;    // sample index i of the first overlap, t = i * dt
+  bool collides() const { return neighbor >= 0; }
+};
+
+// Tests rollouts against a prediction. Per trajectory: neighbours whose swept
+// bounds cannot meet the ego's swept bounds are culled first (AABB test), then
+// per sample a bounding-circle test, and only then the exact Minkowski test.
+class CollisionChecker {
+ public:
+  void Prepare(const NeighborPrediction* prediction, const EgoShape& ego,
+               const CollisionConfig& config);
+  // traj has num_samples states at the prediction's sample times (num_samples
+  // <= prediction->num_samples()). Reports the earliest overlap over all
+  // neighbours (ties: lowest neighbour index).
+  CollisionHit Check(const dynamics::KinematicState* traj, int num_samples) const;
+  // Exact test of one ego state against neighbour n at sample i.
+  bool Overlaps(const dynamics::KinematicState& s, int n, int i) const;
+  // Swept bounds of a trajectory's footprint (centres grown by the ego radius).
+  Aabb EgoBounds(const dynamics::KinematicState* traj, int num_samples) const;
+
+  const EgoShape& ego() const { return ego_; }
+  double ego_length_m() const { return len_; }
+  double ego_width_m() const { return wid_; }
+
+ private:
+  const NeighborPrediction* pred_ = nullptr;
+  EgoShape ego_;
+  CollisionConfig config_;
+  double len_ = 0.0, wid_ = 0.0, radius_ = 0.0;  // inflated ego box
+};
+
+}  // namespace autonovi

@@ -1,0 +1,169 @@
+#include "controller/cost.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace autonovi {
+
+double CostWeights::TypeConstant(NeighborType t) const {
+  switch (t) {
+    case NeighborType::kVehicle: return prox * prox_vehicle;
+    case NeighborType::kCyclist: return prox * prox_cyclist;
+    case NeighborType::kPedestrian: return prox * prox_pedestrian;
+    case NeighborType::kObstruction: return prox * prox_obstruction;
+  }
+  return prox * prox_vehicle;
+}
+
+CostWeights CostWeights::Scaled(const CostWeightScale& s) const {
+  CostWeights w = *this;
+  w.vel *= s.vel;
+  w.drift *= s.drift;
+  w.prog *= s.prog;
+  w.accel *= s.accel;
+  w.yawr *= s.yawr;
+  w.lane *= s.lane;
+  w.mdist *= s.mdist;
+  w.prox *= s.prox;
+  return w;
+}
+
+int LaneReference::Locate(const Vec2& p, int* hint, double* lateral_m) const {
+  const int n = static_cast<int>(points.size());
+  int j = std::clamp(*hint, 0, std::max(0, n - 2));
+  while (j + 2 < n && (p - points[static_cast<size_t>(j + 1)]).dot(tangents[static_cast<size_t>(j + 1)]) >= 0.0) ++j;
+  while (j > 0 && (p - points[static_cast<size_t>(j)]).dot(tangents[static_cast<size_t>(j)]) < 0.0) --j;
+  *hint = j;
+  const double lat = Cross(tangents[static_cast<size_t>(j)], p - points[static_cast<size_t>(j)]);
+  *lateral_m = lat;
+  if (lat > half_width_m[1] && lanes[2] != kNone) return 1;
+  if (lat < -half_width_m[1] && lanes[0] != kNone) return -1;
+  return 0;
+}
+
+void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, double s0_m,
+                        double behind_m, double ahead_m, double step_m,
+                        const std::string& vclass, LaneReference* out) {
+  if (seq.empty() || !(step_m > 0.0) || !(ahead_m > 0.0)) {
+    throw std::invalid_argument(fmt::format(
+        "controller/cost.cc: bad lane reference (lanes={}, step={} m, ahead={} m)", seq.size(),
+        step_m, ahead_m));
+  }
+  const double start = std::max(0.0, s0_m - behind_m);
+  const int n = std::max(2, static_cast<int>(std::ceil((s0_m + ahead_m - start) / step_m)) + 1);
+  out->points.resize(static_cast<size_t>(n));
+  out->tangents.resize(static_cast<size_t>(n));
+  out->step_m = step_m;
+  for (int k = 0; k < n; ++k) {
+    const RoadMap::PathPoint pp = map.PointAlong(seq, 0.0, start + k * step_m);
+    out->points[static_cast<size_t>(k)] = pp.point;
+    out->tangents[static_cast<size_t>(k)] = HeadingVector(pp.heading_rad);
+  }
+  // Segment tangents from the points where they are not degenerate.
+  for (int k = 0; k + 1 < n; ++k) {
+    const Vec2 d = out->points[static_cast<size_t>(k + 1)] - out->points[static_cast<size_t>(k)];
+    const double len = d.norm();
+    if (len > 1e-9) out->tangents[static_cast<size_t>(k)] = d / len;
+  }
+  out->ego_index = std::clamp(static_cast<int>((s0_m - start) / step_m), 0, n - 2);
+  const LaneId cur = seq.front();
+  const double w0 = map.lane(cur).width_m;
+  const LaneId right = map.RightLane(cur, vclass), left = map.LeftLane(cur, vclass);
+  out->lanes = {right, cur, left};
+  out->half_width_m = {right != kNone ? 0.5 * map.lane(right).width_m : 0.5 * w0, 0.5 * w0,
+                       left != kNone ? 0.5 * map.lane(left).width_m : 0.5 * w0};
+  out->offset_m = {right != kNone ? -(0.5 * w0 + out->half_width_m[0]) : 0.0, 0.0,
+                   left != kNone ? 0.5 * w0 + out->half_width_m[2] : 0.0};
+}
+
+namespace {
+
+double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj, int num_samples,
+                     const Aabb& ego_bounds, double ego_radius) {
+  const NeighborPrediction& pred = *cx.prediction;
+  const double cutoff = cx.weights.prox_cutoff_m;
+  double sum = 0.0;
+  for (int n = 0; n < pred.num_neighbors(); ++n) {
+    const double c_type = (*cx.prox_constant)[static_cast<size_t>(n)];
+    if (c_type <= 0.0 || !ego_bounds.Overlaps(pred.swept_bounds(n))) continue;
+    const double reach = ego_radius + pred.radius_m(n) + cutoff;
+    for (int i = 1; i < num_samples; ++i) {
+      const PredictedPose& q = pred.pose(n, i);
+      const Vec2 rel = cx.ego.BoxCenter(traj[i]) - Vec2(q.x_m, q.y_m);
+      if (rel.squaredNorm() > reach * reach) continue;
+      const ConvexPolygon o = ControlObstacleShape(q.heading_rad, pred.length_m(n), pred.width_m(n),
+                                                   traj[i].heading_rad, cx.ego.length_m,
+                                                   cx.ego.width_m);
+      sum += c_type * std::exp(-DistanceToPolygon(o, rel));
+    }
+  }
+  return sum;
+}
+
+}  // namespace
+
+CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* traj,
+                       int num_samples) {
+  CostTerms t;
+  const LaneReference& lr = *cx.lanes;
+  const CostWeights& w = cx.weights;
+  const double inv_dt = 1.0 / cx.dt_s;
+  int hint = lr.ego_index;
+  Aabb eb{traj[0].x_m, traj[0].y_m, traj[0].x_m, traj[0].y_m};
+  double vel = 0, drift = 0, accel = 0, yawr = 0, lane = 0, mdist = 0;
+  for (int i = 1; i < num_samples; ++i) {
+    const dynamics::KinematicState& s = traj[i];
+    const Vec2 p(s.x_m, s.y_m);
+    const double dv = cx.target_speed_mps - s.speed_mps;
+    vel += dv * dv;
+    double lat = 0.0;
+    const int idx = lr.Locate(p, &hint, &lat);
+    const double off = lat - lr.offset_m[static_cast<size_t>(idx + 1)];
+    drift += off * off;
+    accel += std::abs(s.speed_mps - traj[i - 1].speed_mps) * inv_dt;
+    yawr += std::abs(WrapAngle(s.heading_rad - traj[i - 1].heading_rad)) * inv_dt;
+    if (idx != lr.intended) {
+      lane += 1.0;
+      if (!t.lane_changed) t.first_changed_index = idx;
+      t.lane_changed = true;
+    }
+    if (lr.has_maneuver && lr.wrong_lane[static_cast<size_t>(idx + 1)]) {
+      mdist += 1.0 / std::max((p - lr.maneuver_point).norm(), w.min_maneuver_distance_m);
+    }
+    const Vec2 c = cx.ego.BoxCenter(s);
+    eb.min_x = std::min(eb.min_x, c.x());
+    eb.max_x = std::max(eb.max_x, c.x());
+    eb.min_y = std::min(eb.min_y, c.y());
+    eb.max_y = std::max(eb.max_y, c.y());
+  }
+  // c_prog at the final sample.
+  const Vec2 disp(traj[num_samples - 1].x_m - traj[0].x_m, traj[num_samples - 1].y_m - traj[0].y_m);
+  const double tar_norm = cx.target_displacement.norm();
+  const double denom = std::max(tar_norm, w.min_progress_norm_m);
+  const Vec2 dir = tar_norm > 1e-9 ? Vec2(cx.target_displacement / tar_norm)
+                                   : HeadingVector(traj[0].heading_rad);
+  const Vec2 proj = disp.dot(dir) * dir;  // p_I,tar
+  t.prog = w.prog * (cx.target_displacement - proj).norm() / denom;
+  t.vel = w.vel * vel;
+  t.drift = w.drift * drift;
+  t.accel = w.accel * accel;
+  t.yawr = w.yawr * yawr;
+  t.lane = w.lane * lane;
+  t.mdist = w.mdist * mdist;
+  if (cx.prediction != nullptr && cx.prox_constant != nullptr) {
+    const double r = 0.5 * std::hypot(cx.ego.length_m, cx.ego.width_m);
+    const double grow = r + w.prox_cutoff_m;
+    eb.min_x -= grow;
+    eb.min_y -= grow;
+    eb.max_x += grow;
+    eb.max_y += grow;
+    t.prox = ProximityCost(cx, traj, num_samples, eb, r);
+  }
+  t.total = t.vel + t.drift + t.prog + t.accel + t.yawr + t.lane + t.mdist + t.prox;
+  return t;
+}
+
+}  // namespace autonovi

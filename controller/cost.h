@@ -1,0 +1,118 @@
+// Multi-objective cost of a candidate trajectory (paper, section "New
+// Trajectory Computation"):
+//
+//   C = sum_{i=1..I} c_path(i) + c_cmft(i) + c_mnvr(i) + c_prox(i)
+//
+//   c_path  = w_vel (v' - v_i)^2 + w_drift ||p_i - l_p||^2   (+ w_prog c_prog at i = I)
+//             c_prog = ||p_tar - p_I,tar|| / ||p_tar||, p_tar the displacement that
+//             following the guiding arc at v' for the horizon gives, p_I,tar the
+//             projection of the final displacement p_I - p_0 onto p_tar; ||p_tar|| is
+//             floored at min_progress_norm_m (v' = 0 would divide by zero);
+//             l_p is the closest centre-line point of the lane sample i is in (the
+//             new lane once a lane boundary is crossed);
+//   c_cmft  = w_accel |vdot_i| + w_yawr |thetadot_i|   (finite differences over dt);
+//   c_mnvr  = w_lane LaneChanged_i + w_mdist WrongLane_i / max(||p_i - p_m||, 1 m);
+//             LaneChanged_i: sample i is in another lane than the intended one
+//             (the destination during a lane change, else the current lane);
+//             WrongLane_i: that lane is not a valid source lane of the next maneuver;
+//   c_prox  = sum_n C_type(T_n) exp(-d_n(i)), where d_n(i) is the Euclidean
+//             distance between the ego and neighbour boxes (not between their
+//             centres: for long vehicles the centre distance says little about the
+//             gap), from the Minkowski polygon of controller/control_obstacle.h.
+//             Pairs whose bounding circles are farther than prox_cutoff_m apart are
+//             skipped (exp(-8) = 3e-4).
+//
+// Lanes: the reference is the current lane's centre line, resampled every
+// resample_step_m, plus its left and right neighbours, assumed parallel at the
+// offset (w_cur + w_adj) / 2 (true on SUMO edges away from junctions).
+// Evaluation is linear in the samples and the (culled) neighbours and
+// allocation-free.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "controller/behavior.h"
+#include "controller/control_obstacle.h"
+#include "controller/prediction.h"
+#include "controller/road_map.h"
+
+namespace autonovi {
+
+// Every weight of the cost, defaults tuned on the behavioural tests.
+struct CostWeights {
+  double vel = 1.0;        // per (m/s)^2 per sample
+  double drift = 2.0;      // per m^2 per sample
+  double prog = 20.0;      // per unit of c_prog (final sample)
+  double accel = 0.3;      // per m/s^2 per sample
+  double yawr = 3.0;       // per rad/s per sample
+  double lane = 4.0;       // per sample in a lane other than the intended one
+  double mdist = 40.0;     // per 1/m per sample in a wrong lane
+  double prox = 1.0;       // multiplies every C_type
+  double prox_vehicle = 8.0;       // C_type: vehicle
+  double prox_cyclist = 60.0;      // C_type: cyclist (above vehicles)
+  double prox_pedestrian = 80.0;   // C_type: pedestrian (above vehicles)
+  double prox_obstruction = 8.0;   // C_type: obstruction
+  double prox_cutoff_m = 8.0;
+  double min_progress_norm_m = 1.0;
+  double min_maneuver_distance_m = 1.0;
+
+  double TypeConstant(NeighborType t) const;
+  // Weights multiplied by a behaviour state's scale.
+  CostWeights Scaled(const CostWeightScale& s) const;
+};
+
+// The lanes a sample can be in (see the header comment).
+struct LaneReference {
+  // Dense centre line of the current lane sequence from behind the ego to the
+  // horizon, and its unit tangents.
+  std::vector<Vec2> points;
+  std::vector<Vec2> tangents;
+  double step_m = 1.0;
+  int ego_index = 0;           // index of the point nearest the ego (search start)
+  // Lateral index: -1 right neighbour, 0 current, +1 left neighbour.
+  std::array<LaneId, 3> lanes{{kNone, kNone, kNone}};
+  std::array<double, 3> offset_m{{0.0, 0.0, 0.0}};     // centre offset, left positive
+  std::array<double, 3> half_width_m{{1.6, 1.6, 1.6}};
+  std::array<bool, 3> wrong_lane{{false, false, false}};  // WrongLane per lateral index
+  int intended = 0;            // lateral index where LaneChanged is false
+  bool has_maneuver = false;
+  Vec2 maneuver_point = Vec2::Zero();  // p_m
+
+  // Lateral index and lateral offset (left positive) of p from the current
+  // centre line; `hint` is the segment to start the local search from (updated).
+  int Locate(const Vec2& p, int* hint, double* lateral_m) const;
+};
+
+// Builds the reference over [s0 - behind_m, s0 + ahead_m] along `seq`.
+void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, double s0_m,
+                        double behind_m, double ahead_m, double step_m,
+                        const std::string& vclass, LaneReference* out);
+
+// Per-candidate cost terms (weighted contributions) and the total.
+struct CostTerms {
+  double vel = 0.0, drift = 0.0, prog = 0.0, accel = 0.0, yawr = 0.0, lane = 0.0, mdist = 0.0,
+         prox = 0.0;
+  double total = 0.0;
+  bool lane_changed = false;  // some sample left the intended lane
+  int first_changed_index = 0;  // lateral index of the first sample outside it (0: none)
+};
+
+// Everything the cost needs that is shared by the candidates of one update.
+struct CostContext {
+  const LaneReference* lanes = nullptr;
+  const NeighborPrediction* prediction = nullptr;
+  const std::vector<double>* prox_constant = nullptr;  // C_type per neighbour (already weighted)
+  EgoShape ego;                 // the real (uninflated) ego box
+  CostWeights weights;          // already scaled by the behaviour state
+  double target_speed_mps = 0.0;  // v'
+  Vec2 target_displacement = Vec2::Zero();  // p_tar
+  double dt_s = 0.1;
+};
+
+// Cost of one trajectory of num_samples states (sample 0 is the current state
+// and carries no cost).
+CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* traj,
+                       int num_samples);
+
+}  // namespace autonovi

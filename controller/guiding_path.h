@@ -1,0 +1,111 @@
+// Guiding path (paper, section "Guiding Path", Fig. arcs).
+//
+// Waypoints w_1..w_k lie on the centre line of the current lane (following the
+// route's lane sequence through junctions) at the positions the ego would reach
+// at t_j = j * dt, j = 1..k, k = tau / dt, moving at
+//     v_ref = max(current speed, min_lookahead_speed_mps),
+// so the path has a useful look-ahead from standstill. The guiding arc is the
+// circle through (p, w_{k/2}, w_k). The arc must stay within the first two
+// quadrants of the ego frame (origin p, the ego's heading as the "up" axis), i.e.
+// never run behind the vehicle; when it does (the ego far off the centre line,
+// Fig. arcs (B)), w_{k/2} is reflected about the axis p -> w_k, which mirrors the
+// arc's initial tangent about the chord.
+//
+// During a lane change (Fig. arcs (C)) each waypoint is the blend
+//     w_j = (1 - a_j) w_j^dep + a_j w_j^dst,
+//     a_j = a_0 + (1 - a_0) * min(1, j / (k * ramp_fraction)),
+// a_0 being the ego's current lateral progress from the departure towards the
+// destination centre line (so the blend starts where the ego is).
+//
+// Steering from eq. motion:firstorder with a circle of radius r:
+//     thetadot = v tan(phi) / L = v / r  =>  tan(phi') = L / r,
+// signed: positive (left) when the arc turns counter-clockwise.
+// Speed: v' = min(lane speed limit, sqrt(mu r g) (profile.MaxSpeedForRadius),
+// traffic-rule cap).
+#pragma once
+
+#include <array>
+#include <limits>
+#include <vector>
+
+#include "controller/geometry.h"
+#include "controller/road_map.h"
+#include "dynamics/profile.h"
+
+namespace autonovi {
+
+struct GuidingPathConfig {
+  double horizon_s = 3.0;               // tau
+  double waypoint_dt_s = 0.1;           // spacing in time of w_1..w_k
+  double min_lookahead_speed_mps = 4.0;  // v_ref floor (look-ahead >= 12 m at tau = 3 s)
+  double lane_change_ramp_fraction = 1.0;  // a_j reaches 1 at j = k * this
+  double straight_radius_m = 1e5;       // radius above which the arc is a straight line
+};
+
+// Circle arc from `start` through `mid` to `end` (the guiding arc).
+struct GuidingArc {
+  Vec2 start = Vec2::Zero(), mid = Vec2::Zero(), end = Vec2::Zero();
+  Vec2 center = Vec2::Zero();
+  double radius_m = std::numeric_limits<double>::infinity();  // inf: straight
+  double curvature_1pm = 0.0;  // signed, > 0 turns left (CCW)
+  double sweep_rad = 0.0;      // signed angle swept from start to end about center
+  double length_m = 0.0;       // arc length start -> end
+  bool straight = true;
+  bool reflected = false;      // mid was reflected about start -> end
+  // Unit tangent at the start (direction of travel along the arc).
+  Vec2 StartTangent() const;
+  // Point at arc length s from the start (continues on the circle / line past the end).
+  Vec2 PointAt(double s_m) const;
+};
+
+// Circle through three points traversed start -> mid -> end. Collinear (or
+// nearly: radius > straight_radius_m) points give a straight segment.
+GuidingArc ArcThroughPoints(const Vec2& start, const Vec2& mid, const Vec2& end,
+                            double straight_radius_m = 1e5);
+// True if some point of the arc lies behind the ego (negative coordinate along
+// heading_rad measured from arc.start): the arc leaves the first two quadrants.
+bool ArcLeavesFrontHalf(const GuidingArc& arc, double heading_rad);
+// The guiding arc with the paper's correction: reflect mid about start->end when
+// the plain arc leaves the first two quadrants.
+GuidingArc GuidingArcFor(const Vec2& p, double heading_rad, const Vec2& mid, const Vec2& end,
+                         double straight_radius_m = 1e5);
+// Reflection of q about the line through a and b.
+Vec2 ReflectAboutLine(const Vec2& q, const Vec2& a, const Vec2& b);
+
+// A lane sequence and the ego's arc length on its first lane.
+struct LaneTrack {
+  const std::vector<LaneId>* lanes = nullptr;  // consecutive lanes incl. internal ones
+  double s0_m = 0.0;
+};
+
+struct GuidingPathInput {
+  Vec2 position = Vec2::Zero();  // p (centre of mass)
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+  LaneTrack departure;           // the current lane and its continuation
+  LaneTrack destination;         // lanes != nullptr: lane change towards them
+  double rule_speed_cap_mps = std::numeric_limits<double>::infinity();  // traffic rules
+};
+
+struct GuidingPath {
+  std::vector<Vec2> waypoints;  // w_1..w_k
+  GuidingArc arc;
+  double lane_change_progress = 0.0;  // a_0 (0 when not changing lanes)
+  double speed_limit_mps = 0.0;       // of the current lane
+  double curve_speed_mps = 0.0;       // sqrt(mu r g) from the profile
+  double rule_speed_cap_mps = 0.0;
+  double target_speed_mps = 0.0;      // v'
+  double target_steer_rad = 0.0;      // phi'
+};
+
+// Computes the guiding path into `out` (reusing its buffers). Throws
+// std::invalid_argument when the departure track is missing or empty.
+void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
+                        const dynamics::DynamicsProfile& profile,
+                        const GuidingPathConfig& config, GuidingPath* out);
+
+// Steering of a circle of signed curvature kappa: atan(L kappa), clamped to
+// +-profile.max_steer_rad.
+double SteerForCurvature(double curvature_1pm, const dynamics::DynamicsProfile& profile);
+
+}  // namespace autonovi

@@ -1,0 +1,448 @@
+#include "controller/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace autonovi {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+constexpr const char* kStopLineId = "__stop_line__";
+
+}  // namespace
+
+const char* ToString(CandidateFate f) {
+  switch (f) {
+    case CandidateFate::kInfeasible: return "infeasible";
+    case CandidateFate::kCollides: return "collides";
+    case CandidateFate::kLaneChangeBlocked: return "lane_change_blocked";
+    case CandidateFate::kValid: return "valid";
+    case CandidateFate::kChosen: return "chosen";
+  }
+  return "infeasible";
+}
+
+Planner::Planner(const RoadMap& map, const dynamics::DynamicsProfile& profile,
+                 PlannerConfig config)
+    : map_(map), profile_(profile), config_(std::move(config)), router_(map, config_.route) {
+  const double ratio = config_.horizon_s / config_.sample_dt_s;
+  if (!(config_.horizon_s > 0.0) || !(config_.sample_dt_s > 0.0) ||
+      std::abs(ratio - std::round(ratio)) > 1e-6 || ratio < 2.0) {
+    throw std::invalid_argument(fmt::format(
+        "controller/planner.cc: horizon {} s must be a multiple (>= 2) of the sample step {} s",
+        config_.horizon_s, config_.sample_dt_s));
+  }
+  k_ = static_cast<int>(std::lround(ratio));
+  config_.guide.horizon_s = config_.horizon_s;
+  config_.guide.waypoint_dt_s = config_.sample_dt_s;
+  config_.rules.horizon_s = config_.horizon_s;
+}
+
+bool Planner::SetGoal(const WorldSnapshot& snapshot, const RouteGoal& goal,
+                      PlannerState& state) const {
+  return StartRoute(router_, snapshot.ego, goal, state.route);
+}
+
+LaneId Planner::LocateEgo(const WorldSnapshot& snapshot,
+                          const dynamics::KinematicState& ego) const {
+  const LaneId l = snapshot.ego.lane;
+  if (l >= 0 && static_cast<size_t>(l) < map_.lanes().size() && !map_.lane(l).center.empty())
+    return l;
+  const auto at = map_.LaneAt(Vec2(ego.x_m, ego.y_m), ego.heading_rad, config_.vclass, true, 10.0);
+  return at ? at->lane : kNone;
+}
+
+void Planner::FollowLane(LaneId lane, double s_m, double ahead_m, std::vector<LaneId>* seq) const {
+  // The lane, then straight (else first) successors through their via lanes.
+  seq->clear();
+  seq->push_back(lane);
+  double covered = map_.lane_length(lane) - s_m;
+  for (int guard = 0; covered < ahead_m && guard < 32; ++guard) {
+    const Lane& last = map_.lane(seq->back());
+    if (last.outgoing.empty()) break;
+    ConnectionId pick = last.outgoing.front();
+    for (ConnectionId c : last.outgoing) {
+      if (map_.connection(c).dir == TurnDirection::kStraight) pick = c;
+    }
+    const Connection& c = map_.connection(pick);
+    LaneId cur = c.via_lane;
+    for (int g = 0; cur != kNone && map_.lane(cur).internal && g < 16; ++g) {
+      seq->push_back(cur);
+      covered += map_.lane_length(cur);
+      const Lane& il = map_.lane(cur);
+      if (il.outgoing.empty()) break;
+      const Connection& oc = map_.connection(il.outgoing.front());
+      cur = oc.via_lane != kNone ? oc.via_lane : oc.to_lane;
+    }
+    if (seq->back() != c.to_lane) {
+      seq->push_back(c.to_lane);
+      covered += map_.lane_length(c.to_lane);
+    }
+  }
+}
+
+void Planner::AddStopLine(const TrafficRuleResult& rules) {
+  // A static obstruction across the lane just beyond the stop point.
+  if (!config_.stop_line_obstacle || !rules.must_stop || rules.stop_lane == kNone) return;
+  if (!(rules.stop_distance_m > 0.2)) return;  // front already at / past the point
+  const Lane& ln = map_.lane(rules.stop_lane);
+  Neighbor nb;
+  nb.id = kStopLineId;
+  nb.type = NeighborType::kObstruction;
+  const double depth = config_.stop_line_obstacle_depth_m;
+  const double s = std::min(rules.stop_s_m + 0.5 * depth, map_.lane_length(rules.stop_lane));
+  const double h = map_.HeadingOnLane(rules.stop_lane, s);
+  nb.box.center = map_.PointOnLane(rules.stop_lane, s) + 0.0 * HeadingVector(h);
+  nb.box.heading_rad = h;
+  nb.box.length_m = depth;
+  nb.box.width_m = ln.width_m;
+  nb.lane = kNone;  // static: no lane following
+  neighbors_.push_back(nb);
+}
+
+PlanResult Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
+                         PlannerState& state, bool want_trace) {
+  PlanResult r;
+  Plan(snapshot, ego, state, want_trace, &r);
+  return r;
+}
+
+void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
+                   PlannerState& state, bool want_trace, PlanResult* out) {
+  const auto t0 = Clock::now();
+  if (!(std::isfinite(ego.x_m) && std::isfinite(ego.y_m) && std::isfinite(ego.heading_rad) &&
+        std::isfinite(ego.speed_mps) && std::isfinite(ego.steer_rad))) {
+    throw std::invalid_argument("controller/planner.cc: the ego state is not finite");
+  }
+  out->timing = PlanTiming{};
+  out->has_trace = false;
+  out->emergency = false;
+  ++state.updates;
+  const Vec2 p(ego.x_m, ego.y_m);
+  const double dt = config_.sample_dt_s;
+
+  // --- stage 1: route --------------------------------------------------------
+  const LaneId ego_lane = LocateEgo(snapshot, ego);
+  if (ego_lane == kNone) {  // off every lane: nothing to follow, stop
+    Emergency(ego, out);
+    out->timing.total_ms = Ms(t0, Clock::now());
+    return;
+  }
+  const LanePosition ego_pos = map_.Project(ego_lane, p);
+  RouteStatus route;
+  if (state.route.has_goal) route = UpdateRoute(router_, snapshot.ego, state.route);
+  if (!route.lane_sequence.empty() && route.lane_sequence.front() == ego_lane) {
+    seq_ = route.lane_sequence;
+  } else {
+    FollowLane(ego_lane, ego_pos.s_m, config_.lane_sequence_ahead_m, &seq_);
+  }
+
+  // --- stage 4: traffic rules (path_clear from the previous update) ----------
+  TrafficRuleInputs rin;
+  rin.path_clear = state.path_clear;
+  if (route.maneuver && !route.maneuver->connections.empty()) {
+    rin.connection = route.maneuver->connections.front();
+    for (ConnectionId c : route.maneuver->connections) {
+      if (map_.connection(c).from_lane == ego_lane) rin.connection = c;
+    }
+  }
+  const TrafficRuleResult rules = ApplyTrafficRules(map_, config_.rules, snapshot, rin, state.rules);
+
+  // --- stage 2: behaviour FSM --------------------------------------------------
+  BehaviorInputs bin;
+  bin.time_s = snapshot.time_s;
+  bin.ego_lane = ego_lane;
+  bin.lateral_offset_m = ego_pos.lateral_m;
+  bin.heading_error_rad = WrapAngle(ego.heading_rad - map_.HeadingOnLane(ego_lane, ego_pos.s_m));
+  bin.speed_mps = ego.speed_mps;
+  bin.has_maneuver = route.maneuver.has_value();
+  if (route.maneuver) bin.maneuver = route.maneuver->kind;
+  bin.distance_to_maneuver_m = route.distance_to_maneuver_m;
+  bin.in_junction = route.in_junction || map_.lane(ego_lane).internal;
+  bin.must_stop = rules.must_stop;
+  bin.hold = rules.hold;
+  bin.lane_change = state.lane_change;
+  bin.lane_change_target = state.lane_change_target;
+  bin.no_feasible_candidate = state.no_feasible_candidate;
+  const BehaviorResult beh = StepBehavior(config_.behavior, bin, state.behavior);
+  const BehaviorParams& params = beh.params;
+  out->behavior = beh.state;
+  out->behavior_reason = beh.reason;
+  out->rule = rules.reason;
+  const auto t1 = Clock::now();
+  out->timing.route_rules_fsm_ms = Ms(t0, t1);
+
+  // --- stage 3: guiding path -------------------------------------------------
+  GuidingPathInput gin;
+  gin.position = p;
+  gin.heading_rad = ego.heading_rad;
+  gin.speed_mps = ego.speed_mps;
+  gin.departure = LaneTrack{&seq_, ego_pos.s_m};
+  const bool changing = beh.state == BehaviorState::kChangeLaneLeft ||
+                        beh.state == BehaviorState::kChangeLaneRight;
+  const LaneId target = state.behavior.lane_change_target;
+  if (changing && target != kNone && target != ego_lane) {
+    const double s_t = map_.Project(target, p).s_m;
+    FollowLane(target, s_t, config_.lane_sequence_ahead_m, &dest_seq_);
+    gin.destination = LaneTrack{&dest_seq_, s_t};
+  }
+  gin.rule_speed_cap_mps = std::min(rules.v_rule_mps, params.max_speed_mps);
+  ComputeGuidingPath(map_, gin, profile_, config_.guide, &guide_);
+  out->guide_speed_mps = guide_.target_speed_mps;
+  out->guide_steer_rad = guide_.target_steer_rad;
+  const auto t2 = Clock::now();
+  out->timing.guide_ms = Ms(t1, t2);
+
+  // --- stage 5: prediction ---------------------------------------------------
+  neighbors_ = snapshot.neighbors;
+  AddStopLine(rules);
+  prediction_.Predict(map_, neighbors_, dt, k_, config_.prediction);
+  const CostWeights weights = config_.cost.Scaled(params.weights);
+  prox_constant_.resize(neighbors_.size());
+  for (size_t n = 0; n < neighbors_.size(); ++n) {
+    prox_constant_[n] = neighbors_[n].id == kStopLineId ? 0.0 : weights.TypeConstant(neighbors_[n].type);
+  }
+  EgoShape shape{profile_.length_m, profile_.width_m, config_.box_ahead_of_com_m};
+  checker_.Prepare(&prediction_, shape, config_.collision);
+  const auto t3 = Clock::now();
+  out->timing.prediction_ms = Ms(t2, t3);
+  out->timing.neighbors = prediction_.num_neighbors();
+
+  // --- stage 7: sampling (S, q, guide forward projection) ---------------------
+  SamplingInput sin;
+  sin.ego = ego;
+  sin.guide_speed_mps = guide_.target_speed_mps;
+  sin.guide_steer_rad = guide_.target_steer_rad;
+  sin.has_previous = state.has_previous;
+  sin.previous_speed_mps = state.previous_speed_mps;
+  sin.previous_steer_rad = state.previous_steer_rad;
+  sin.dt_s = dt;
+  sin.num_intervals = k_;
+  SamplingBias bias;
+  bias.steer_span_scale = params.lateral_sample_scale;
+  bias.speed_span_scale = params.longitudinal_sample_scale;
+  bias.max_steer_offset_rad = params.steer_range_rad;
+  bias.previous_fraction = params.prev_solution_fraction;
+  bias.max_speed_mps = std::min(gin.rule_speed_cap_mps, params.max_speed_mps);
+  SampleCandidates(sin, bias, profile_, config_.sampling, checker_, &candidates_);
+  const auto t4 = Clock::now();
+  out->timing.sampling_ms = Ms(t3, t4);
+
+  // --- stage 6: collision check ---------------------------------------------
+  const int nc = candidates_.size();
+  const int ns = k_ + 1;
+  out->timing.candidates = nc;
+  for (int c = 0; c < nc; ++c) {
+    Candidate& cand = candidates_[c];
+    if (!cand.feasible) continue;
+    ++out->timing.feasible;
+    if (cand.source == CandidateSource::kGuide) continue;  // checked by the projection
+    cand.hit = checker_.Check(candidates_.traj(c), ns);
+    ++out->timing.collision_checked;
+  }
+  const auto t5 = Clock::now();
+  out->timing.collision_ms = Ms(t4, t5);
+
+  // Path clear for the rules' next step: the guide candidate at v' is free.
+  state.path_clear = candidates_[0].feasible && !candidates_[0].hit.collides() &&
+                     candidates_[0].speed_mps >= guide_.target_speed_mps - 1e-9;
+  if (rules.has_yield && state.path_clear) {
+    state.path_clear = !FoeArrivesWithin(map_, rules.yield, snapshot.neighbors,
+                                         config_.rules.conflict_time_gap_s);
+  }
+
+  // --- stage 8: cost on the survivors of the longest horizon that has any ----
+  BuildLaneReference(map_, seq_, ego_pos.s_m, config_.lane_reference_behind_m,
+                     profile_.max_speed_mps * config_.horizon_s + 10.0,
+                     config_.lane_reference_step_m, config_.vclass, &lane_ref_);
+  const int intended = target != kNone && changing
+                           ? (target == lane_ref_.lanes[2] ? 1 : (target == lane_ref_.lanes[0] ? -1 : 0))
+                           : 0;
+  lane_ref_.intended = intended;
+  lane_ref_.has_maneuver = route.maneuver.has_value() && !bin.in_junction;
+  if (lane_ref_.has_maneuver) {
+    lane_ref_.maneuver_point = route.maneuver->start_point;
+    for (size_t k = 0; k < 3; ++k) {
+      const LaneId l = lane_ref_.lanes[k];
+      lane_ref_.wrong_lane[k] = l != kNone && map_.lane(l).edge == route.maneuver->from_edge &&
+                                !route.maneuver->IsSourceLane(l);
+    }
+  } else {
+    lane_ref_.wrong_lane = {false, false, false};
+  }
+  cost_cx_.lanes = &lane_ref_;
+  cost_cx_.prediction = &prediction_;
+  cost_cx_.prox_constant = &prox_constant_;
+  cost_cx_.ego = shape;
+  cost_cx_.weights = weights;
+  cost_cx_.target_speed_mps = guide_.target_speed_mps;
+  cost_cx_.dt_s = dt;
+
+  int used = 0;
+  const int chosen = [&] {
+    int best = SelectCandidate(params, ns, out);
+    if (best >= 0) return best;
+    for (double f : config_.shrink_fractions) {
+      const int k = static_cast<int>(std::lround(k_ * f));
+      if (k * dt < config_.min_horizon_s - 1e-9 || k < 1) continue;
+      best = SelectCandidate(params, k + 1, out);
+      if (best >= 0) return best;
+    }
+    return -1;
+  }();
+  used = used_samples_;
+  const auto t6 = Clock::now();
+  out->timing.cost_ms = Ms(t5, t6);
+
+  if (chosen < 0) {
+    Emergency(ego, out);
+    state.no_feasible_candidate = true;
+  } else {
+    const Candidate& c = candidates_[chosen];
+    out->target_speed_mps = c.speed_mps;
+    out->target_steer_rad = c.steer_rad;
+    out->source = c.source;
+    out->cost = costs_[static_cast<size_t>(chosen)];
+    out->horizon_used_s = (used - 1) * dt;
+    out->trajectory.assign(candidates_.traj(chosen), candidates_.traj(chosen) + ns);
+    state.no_feasible_candidate = false;
+  }
+  state.has_previous = true;
+  state.previous_speed_mps = out->target_speed_mps;
+  state.previous_steer_rad = out->target_steer_rad;
+
+  // --- stage 9 feedback: a chosen candidate crossing a lane boundary ---------
+  out->lane_change = LaneChangeDirection::kNoChange;
+  state.lane_change = LaneChangeDirection::kNoChange;
+  state.lane_change_target = kNone;
+  if (chosen >= 0 && !changing && out->cost.lane_changed) {
+    traj_points_.resize(out->trajectory.size());
+    for (size_t i = 0; i < out->trajectory.size(); ++i)
+      traj_points_[i] = Vec2(out->trajectory[i].x_m, out->trajectory[i].y_m);
+    LaneId tgt = kNone;
+    const LaneChangeDirection d = CandidateLaneChange(map_, ego_lane, traj_points_, &tgt, config_.vclass);
+    if (d != LaneChangeDirection::kNoChange && tgt != kNone) {
+      out->lane_change = d;
+      state.lane_change = d;
+      state.lane_change_target = tgt;
+    }
+  }
+  if (want_trace) {
+    out->trace.rules = rules;
+    FillTrace(snapshot, chosen, used, out);
+  }
+  out->timing.total_ms = Ms(t0, Clock::now());
+}
+
+int Planner::SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out) {
+  // Survivors: feasible and first collision (if any) after sample num_samples - 1.
+  const int nc = candidates_.size();
+  costs_.resize(static_cast<size_t>(nc));
+  fates_.resize(static_cast<size_t>(nc));
+  const double horizon = (num_samples - 1) * config_.sample_dt_s;
+  const Vec2 p0(candidates_.traj(0)[0].x_m, candidates_.traj(0)[0].y_m);
+  cost_cx_.target_displacement = guide_.arc.PointAt(guide_.target_speed_mps * horizon) - p0;
+  int best = -1, best_any = -1;
+  double best_cost = std::numeric_limits<double>::infinity(), best_any_cost = best_cost;
+  for (int c = 0; c < nc; ++c) {
+    const Candidate& cand = candidates_[c];
+    costs_[static_cast<size_t>(c)] = CostTerms{};
+    if (!cand.feasible) {
+      fates_[static_cast<size_t>(c)] = CandidateFate::kInfeasible;
+      continue;
+    }
+    if (cand.hit.collides() && cand.hit.sample < num_samples) {
+      fates_[static_cast<size_t>(c)] = CandidateFate::kCollides;
+      continue;
+    }
+    const CostTerms t = EvaluateCost(cost_cx_, candidates_.traj(c), num_samples);
+    costs_[static_cast<size_t>(c)] = t;
+    ++out->timing.costed;
+    const bool blocked = !params.allow_lane_change && t.lane_changed;
+    fates_[static_cast<size_t>(c)] = blocked ? CandidateFate::kLaneChangeBlocked : CandidateFate::kValid;
+    if (t.total < best_any_cost) {
+      best_any_cost = t.total;
+      best_any = c;
+    }
+    if (!blocked && t.total < best_cost) {
+      best_cost = t.total;
+      best = c;
+    }
+  }
+  out->timing.collision_free = 0;
+  for (int c = 0; c < nc; ++c) {
+    const CandidateFate f = fates_[static_cast<size_t>(c)];
+    if (f == CandidateFate::kValid || f == CandidateFate::kLaneChangeBlocked) ++out->timing.collision_free;
+  }
+  // A state that forbids lane changes still never returns nothing.
+  const int chosen = best >= 0 ? best : best_any;
+  if (chosen >= 0) fates_[static_cast<size_t>(chosen)] = CandidateFate::kChosen;
+  used_samples_ = num_samples;
+  return chosen;
+}
+
+void Planner::Emergency(const dynamics::KinematicState& ego, PlanResult* out) {
+  // Lowest target speed S accepts at the current steering: the hardest brake.
+  const double step = std::max(0.01, config_.emergency_speed_step_mps);
+  double v = 0.0;
+  while (v < ego.speed_mps && !profile_.Feasible(ego, v, ego.steer_rad, config_.horizon_s)) v += step;
+  v = std::min(v, ego.speed_mps);
+  out->emergency = true;
+  out->target_speed_mps = v;
+  out->target_steer_rad = ego.steer_rad;
+  out->source = CandidateSource::kEmergency;
+  out->cost = CostTerms{};
+  out->horizon_used_s = 0.0;
+  out->trajectory.resize(static_cast<size_t>(k_ + 1));
+  Rollout(ego, v, ego.steer_rad, config_.sample_dt_s, k_, profile_, out->trajectory.data());
+}
+
+void Planner::FillTrace(const WorldSnapshot& snapshot, int chosen, int used_samples,
+                        PlanResult* out) {
+  (void)snapshot;
+  (void)chosen;
+  PlanTrace& tr = out->trace;
+  out->has_trace = true;
+  tr.guide = guide_;
+  const int nc = candidates_.size();
+  tr.candidates.resize(static_cast<size_t>(nc));
+  for (int c = 0; c < nc; ++c) {
+    const Candidate& cand = candidates_[c];
+    CandidateTrace& ct = tr.candidates[static_cast<size_t>(c)];
+    ct.speed_mps = cand.speed_mps;
+    ct.steer_rad = cand.steer_rad;
+    ct.source = cand.source;
+    ct.fate = used_samples > 0 ? fates_[static_cast<size_t>(c)] : CandidateFate::kCollides;
+    if (!cand.feasible) ct.fate = CandidateFate::kInfeasible;
+    ct.hit_neighbor = cand.hit.collides() ? neighbors_[static_cast<size_t>(cand.hit.neighbor)].id : "";
+    ct.hit_time_s = cand.hit.collides() ? cand.hit.sample * config_.sample_dt_s : -1.0;
+    ct.cost = used_samples > 0 ? costs_[static_cast<size_t>(c)] : CostTerms{};
+    if (cand.feasible) {
+      ct.trajectory.assign(candidates_.traj(c), candidates_.traj(c) + candidates_.num_samples());
+    } else {
+      ct.trajectory.clear();
+    }
+  }
+  tr.predictions.resize(static_cast<size_t>(prediction_.num_neighbors()));
+  for (int n = 0; n < prediction_.num_neighbors(); ++n) {
+    PredictedNeighborTrace& pt = tr.predictions[static_cast<size_t>(n)];
+    pt.id = neighbors_[static_cast<size_t>(n)].id;
+    pt.type = prediction_.type(n);
+    pt.length_m = prediction_.length_m(n);
+    pt.width_m = prediction_.width_m(n);
+    pt.follows_lane = prediction_.follows_lane(n);
+    pt.poses.assign(prediction_.poses_of(n), prediction_.poses_of(n) + prediction_.num_samples());
+  }
+}
+
+}  // namespace autonovi

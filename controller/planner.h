@@ -1,0 +1,203 @@
+// The AutonoVi planning update (paper, section "Navigation Algorithm"), one
+// call per planning step:
+//
+//   route (A* tracker) -> traffic rules -> behaviour FSM -> guiding path (v', phi')
+//   -> neighbour prediction -> candidate controls (S, q) -> control-obstacle
+//   collision check -> cost -> choice -> fed back to the FSM (lane change start).
+//
+// If no candidate is collision-free over tau, tau is shrunk (the candidates'
+// first-collision times are known, so this is a re-selection, not a re-run)
+// down to min_horizon_s; if still none survives the emergency command brakes
+// as hard as S allows with the steering kept. Plan() always returns a command.
+//
+// Traffic rules add, while a stop point is active ahead, a virtual static
+// obstruction across the lane at the stop point (no proximity cost), so the
+// collision check itself keeps the ego behind the line.
+//
+// Allocation: after the first updates (warm-up), Plan() without a trace
+// reuses its buffers (route and rule bookkeeping of the other stages may still
+// allocate on events such as a re-plan).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/behavior.h"
+#include "controller/control_obstacle.h"
+#include "controller/cost.h"
+#include "controller/guiding_path.h"
+#include "controller/prediction.h"
+#include "controller/road_map.h"
+#include "controller/route.h"
+#include "controller/sampling.h"
+#include "controller/traffic_rules.h"
+#include "controller/world_snapshot.h"
+#include "dynamics/profile.h"
+
+namespace autonovi {
+
+struct PlannerConfig {
+  double horizon_s = 3.0;           // tau
+  double sample_dt_s = 0.1;         // sample spacing of rollouts and predictions
+  // tau fractions tried in order when nothing survives the full horizon.
+  std::vector<double> shrink_fractions{0.67, 0.5, 0.33};
+  double min_horizon_s = 0.5;
+  std::string vclass = "passenger";
+  double box_ahead_of_com_m = 0.0;  // ego footprint centre ahead of the centre of mass
+  double lane_sequence_ahead_m = 200.0;  // when no route plan: follow the lane this far
+  double lane_reference_behind_m = 5.0;
+  double lane_reference_step_m = 1.0;
+  bool stop_line_obstacle = true;
+  double stop_line_obstacle_depth_m = 0.5;
+  double emergency_speed_step_mps = 0.25;  // search grid for the hardest feasible brake
+  GuidingPathConfig guide;          // horizon / dt are overwritten from the fields above
+  PredictionConfig prediction;
+  CollisionConfig collision;
+  SamplingConfig sampling;
+  CostWeights cost;
+  BehaviorConfig behavior = BehaviorConfig::Defaults();
+  TrafficRuleConfig rules;          // horizon_s is overwritten from horizon_s
+  RouteConfig route;
+};
+
+// Everything carried from one update to the next (STYLE.md habit 4).
+struct PlannerState {
+  RouteTrackerState route;          // set a goal with Planner::SetGoal (optional)
+  BehaviorMemory behavior;
+  TrafficRuleState rules;
+  bool has_previous = false;        // previous solution (v_{t-1}, phi_{t-1})
+  double previous_speed_mps = 0.0;
+  double previous_steer_rad = 0.0;
+  LaneChangeDirection lane_change = LaneChangeDirection::kNoChange;  // chosen last step
+  LaneId lane_change_target = kNone;
+  bool no_feasible_candidate = false;  // last step ended in the emergency command
+  bool path_clear = false;          // last step's guide check (traffic-rule input)
+  long updates = 0;
+};
+
+enum class CandidateFate : std::uint8_t {
+  kInfeasible,        // S rejected it
+  kCollides,          // overlaps neighbour `hit_neighbor` at `hit_time_s` within tau used
+  kLaneChangeBlocked,  // crosses a lane boundary in a state that forbids it
+  kValid,             // collision-free: costed
+  kChosen,
+};
+const char* ToString(CandidateFate f);
+
+struct CandidateTrace {
+  double speed_mps = 0.0;
+  double steer_rad = 0.0;
+  CandidateSource source = CandidateSource::kGrid;
+  CandidateFate fate = CandidateFate::kInfeasible;
+  std::string hit_neighbor;   // id of the neighbour it collides with ("" if none)
+  double hit_time_s = -1.0;
+  CostTerms cost;             // valid for kValid / kChosen / kLaneChangeBlocked
+  std::vector<dynamics::KinematicState> trajectory;  // empty when infeasible
+};
+
+struct PredictedNeighborTrace {
+  std::string id;
+  NeighborType type = NeighborType::kVehicle;
+  double length_m = 0.0, width_m = 0.0;
+  bool follows_lane = false;
+  std::vector<PredictedPose> poses;  // at t_i = i * dt
+};
+
+// Counts and per-stage wall times (milliseconds) of one update.
+struct PlanTiming {
+  int neighbors = 0;            // predicted (including the virtual stop line)
+  int candidates = 0;
+  int feasible = 0;
+  int collision_checked = 0;    // trajectories checked (guide search trials excluded)
+  int collision_free = 0;
+  int costed = 0;
+  double route_rules_fsm_ms = 0.0;
+  double guide_ms = 0.0;
+  double prediction_ms = 0.0;
+  double sampling_ms = 0.0;     // S, rollouts q and the guide forward projection
+  double collision_ms = 0.0;    // all candidates
+  double cost_ms = 0.0;         // all costed candidates
+  double total_ms = 0.0;
+};
+
+struct PlanTrace {
+  GuidingPath guide;
+  TrafficRuleResult rules;
+  std::vector<CandidateTrace> candidates;
+  std::vector<PredictedNeighborTrace> predictions;
+};
+
+struct PlanResult {
+  double target_speed_mps = 0.0;   // v' of the chosen candidate
+  double target_steer_rad = 0.0;   // phi'
+  BehaviorState behavior = BehaviorState::kLaneFollow;
+  std::string behavior_reason;
+  bool emergency = false;          // nothing collision-free even at min_horizon_s
+  double horizon_used_s = 0.0;     // tau after shrinking
+  double guide_speed_mps = 0.0;    // v' / phi' of the guiding path
+  double guide_steer_rad = 0.0;
+  CandidateSource source = CandidateSource::kGuide;
+  CostTerms cost;                  // of the chosen candidate
+  LaneChangeDirection lane_change = LaneChangeDirection::kNoChange;  // chosen crosses a boundary
+  RuleReason rule = RuleReason::kNoRule;
+  std::vector<dynamics::KinematicState> trajectory;  // chosen rollout, t_i = i * dt
+  PlanTiming timing;
+  bool has_trace = false;
+  PlanTrace trace;                 // filled when want_trace
+};
+
+class Planner {
+ public:
+  // `map` must outlive the planner. Throws std::invalid_argument for a bad
+  // config (non-positive horizon / dt, horizon not a multiple of dt).
+  Planner(const RoadMap& map, const dynamics::DynamicsProfile& profile, PlannerConfig config = {});
+
+  // Plans a route to `goal` from the snapshot's ego (false: unreachable; the
+  // planner then follows the current lane).
+  bool SetGoal(const WorldSnapshot& snapshot, const RouteGoal& goal, PlannerState& state) const;
+
+  // One planning update. `ego` is the planner-side state (centre of mass,
+  // heading, speed, current steering). Throws std::invalid_argument for a
+  // non-finite ego state; otherwise always returns a command.
+  PlanResult Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
+                  PlannerState& state, bool want_trace = false);
+  // Same, writing into `out` (reuses its buffers: the allocation-free form).
+  void Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
+            PlannerState& state, bool want_trace, PlanResult* out);
+
+  const PlannerConfig& config() const { return config_; }
+  const Router& router() const { return router_; }
+  const RoadMap& map() const { return map_; }
+  const dynamics::DynamicsProfile& profile() const { return profile_; }
+  int num_intervals() const { return k_; }
+
+ private:
+  LaneId LocateEgo(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego) const;
+  void FollowLane(LaneId lane, double s_m, double ahead_m, std::vector<LaneId>* seq) const;
+  void AddStopLine(const TrafficRuleResult& rules);
+  int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
+  void Emergency(const dynamics::KinematicState& ego, PlanResult* out);
+  void FillTrace(const WorldSnapshot& snapshot, int chosen, int used_samples, PlanResult* out);
+
+  const RoadMap& map_;
+  dynamics::DynamicsProfile profile_;
+  PlannerConfig config_;
+  Router router_;
+  int k_ = 30;
+  // Per-update buffers, reused.
+  std::vector<LaneId> seq_, dest_seq_;
+  GuidingPath guide_;
+  NeighborPrediction prediction_;
+  std::vector<Neighbor> neighbors_;     // snapshot neighbours + virtual stop line
+  std::vector<double> prox_constant_;
+  CollisionChecker checker_;
+  CandidateSet candidates_;
+  std::vector<CostTerms> costs_;
+  std::vector<CandidateFate> fates_;
+  LaneReference lane_ref_;
+  CostContext cost_cx_;
+  std::vector<Vec2> traj_points_;
+  int used_samples_ = 0;
+};
+
+}  // namespace autonovi

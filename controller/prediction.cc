@@ -1,0 +1,188 @@
+#include "controller/prediction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace autonovi {
+
+double TravelledDistance(double speed_mps, double accel_mps2, double t_s) {
+  const double v = std::max(0.0, speed_mps);
+  if (accel_mps2 < 0.0) {
+    const double t_stop = v / -accel_mps2;
+    if (t_s >= t_stop) return v * t_stop / 2.0;  // v^2 / (2|a|)
+  }
+  return v * t_s + 0.5 * accel_mps2 * t_s * t_s;
+}
+
+namespace {
+
+void CheckNeighbor(const Neighbor& nb) {
+  const bool finite = std::isfinite(nb.box.center.x()) && std::isfinite(nb.box.center.y()) &&
+                      std::isfinite(nb.box.heading_rad) && std::isfinite(nb.velocity.x()) &&
+                      std::isfinite(nb.velocity.y()) && std::isfinite(nb.speed_mps) &&
+                      std::isfinite(nb.accel_mps2) && std::isfinite(nb.yaw_rate_radps);
+  if (!finite) {
+    throw std::invalid_argument(
+        fmt::format("controller/prediction.cc: neighbour '{}' has a non-finite state", nb.id));
+  }
+  if (!(nb.box.length_m >= 0.0) || !(nb.box.width_m >= 0.0)) {
+    throw std::invalid_argument(
+        fmt::format("controller/prediction.cc: neighbour '{}' has a negative size", nb.id));
+  }
+}
+
+Aabb SweptBounds(const PredictedPose* p, int n, double r) {
+  Aabb b{p[0].x_m, p[0].y_m, p[0].x_m, p[0].y_m};
+  for (int i = 1; i < n; ++i) {
+    b.min_x = std::min(b.min_x, p[i].x_m);
+    b.max_x = std::max(b.max_x, p[i].x_m);
+    b.min_y = std::min(b.min_y, p[i].y_m);
+    b.max_y = std::max(b.max_y, p[i].y_m);
+  }
+  b.min_x -= r;
+  b.min_y -= r;
+  b.max_x += r;
+  b.max_y += r;
+  return b;
+}
+
+}  // namespace
+
+void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>& neighbors,
+                                 double dt_s, int num_intervals, const PredictionConfig& config) {
+  if (!(dt_s > 0.0) || num_intervals < 1) {
+    throw std::invalid_argument(fmt::format(
+        "controller/prediction.cc: bad sample grid dt={} s, intervals={}", dt_s, num_intervals));
+  }
+  num_neighbors_ = static_cast<int>(neighbors.size());
+  num_samples_ = num_intervals + 1;
+  dt_s_ = dt_s;
+  poses_.resize(neighbors.size() * static_cast<size_t>(num_samples_));
+  dims_.resize(neighbors.size());
+  for (int n = 0; n < num_neighbors_; ++n) {
+    const Neighbor& nb = neighbors[static_cast<size_t>(n)];
+    CheckNeighbor(nb);
+    Dims& d = dims_[static_cast<size_t>(n)];
+    d.length_m = nb.box.length_m;
+    d.width_m = nb.box.width_m;
+    d.radius_m = 0.5 * std::hypot(nb.box.length_m, nb.box.width_m);
+    d.type = nb.type;
+    PredictedPose* out = poses_.data() + static_cast<size_t>(n * num_samples_);
+    const bool lane_ok = nb.lane >= 0 && static_cast<size_t>(nb.lane) < map.lanes().size() &&
+                         !map.lane(nb.lane).center.empty();
+    d.on_lane = lane_ok && nb.type != NeighborType::kPedestrian;
+    if (d.on_lane) {
+      PredictOnLane(map, nb, config, out);
+    } else {
+      PredictFree(nb, out);
+    }
+    d.swept = SweptBounds(out, num_samples_, d.radius_m);
+  }
+}
+
+bool NeighborPrediction::ExtendSequence(const RoadMap& map) {
+  const Lane& last = map.lane(seq_.back());
+  if (last.outgoing.empty()) return false;
+  // Prefer the straight connection; otherwise the first one listed.
+  ConnectionId pick = last.outgoing.front();
+  for (ConnectionId c : last.outgoing) {
+    if (map.connection(c).dir == TurnDirection::kStraight) {
+      pick = c;
+      break;
+    }
+  }
+  const Connection& c = map.connection(pick);
+  // Internal lanes crossing the junction (SUMO may split them), then the target.
+  LaneId cur = c.via_lane;
+  for (int guard = 0; cur != kNone && map.lane(cur).internal && guard < 16; ++guard) {
+    seq_.push_back(cur);
+    const Lane& il = map.lane(cur);
+    if (il.outgoing.empty()) break;
+    const Connection& oc = map.connection(il.outgoing.front());
+    cur = oc.via_lane != kNone ? oc.via_lane : oc.to_lane;
+  }
+  if (seq_.back() != c.to_lane) seq_.push_back(c.to_lane);
+  return true;
+}
+
+void NeighborPrediction::PredictOnLane(const RoadMap& map, const Neighbor& nb,
+                                       const PredictionConfig& config, PredictedPose* out) {
+  seq_.clear();
+  seq_.push_back(nb.lane);
+  const PolylineProjection pr = map.lane(nb.lane).center.Project(nb.box.center);
+  const double speed = std::max(0.0, nb.speed_mps);
+  // Offset of the box heading from the lane heading, kept over the horizon.
+  size_t j = 0;
+  double s_base = 0.0;  // arc length of seq_[j]'s start along the sequence
+  int extensions = 0;
+  for (int i = 0; i < num_samples_; ++i) {
+    const double t = i * dt_s_;
+    const double s = pr.s_m + TravelledDistance(speed, nb.accel_mps2, t);
+    while (s - s_base > map.lane_length(seq_[j])) {
+      if (j + 1 >= seq_.size()) {
+        if (extensions >= config.max_successor_lanes || !ExtendSequence(map)) break;
+        ++extensions;
+        if (j + 1 >= seq_.size()) break;
+      }
+      s_base += map.lane_length(seq_[j]);
+      ++j;
+    }
+    const Polyline& c = map.lane(seq_[j]).center;
+    const double local = s - s_base;
+    const Vec2 base = c.PointAt(local, /*extrapolate=*/true);
+    const double h = c.HeadingAt(local);
+    const Vec2 left(-std::sin(h), std::cos(h));
+    const Vec2 p = base + pr.lateral_m * left;
+    PredictedPose& o = out[i];
+    o.x_m = p.x();
+    o.y_m = p.y();
+    o.heading_rad = h;
+    o.speed_mps = std::max(0.0, speed + nb.accel_mps2 * t);
+  }
+  // Sample 0 is the observation itself.
+  out[0].x_m = nb.box.center.x();
+  out[0].y_m = nb.box.center.y();
+  out[0].heading_rad = nb.box.heading_rad;
+}
+
+void NeighborPrediction::PredictFree(const Neighbor& nb, PredictedPose* out) const {
+  const double vel_norm = nb.velocity.norm();
+  const double speed = vel_norm > 1e-6 ? vel_norm : std::max(0.0, nb.speed_mps);
+  const double motion_heading =
+      vel_norm > 1e-6 ? std::atan2(nb.velocity.y(), nb.velocity.x()) : nb.box.heading_rad;
+  const bool pedestrian = nb.type == NeighborType::kPedestrian;
+  // Pedestrians: straight line, constant velocity.
+  const double accel = pedestrian ? 0.0 : nb.accel_mps2;
+  const double omega = pedestrian ? 0.0 : nb.yaw_rate_radps;
+  double x = nb.box.center.x(), y = nb.box.center.y();
+  double v = speed, psi = motion_heading;
+  out[0] = PredictedPose{x, y, nb.box.heading_rad, v};
+  constexpr int kSub = 4;  // midpoint substeps per sample interval
+  const double h = dt_s_ / kSub;
+  for (int i = 1; i < num_samples_; ++i) {
+    for (int k = 0; k < kSub; ++k) {
+      const double v_mid = std::max(0.0, v + 0.5 * accel * h);
+      const double psi_mid = psi + 0.5 * omega * h;
+      x += v_mid * h * std::cos(psi_mid);
+      y += v_mid * h * std::sin(psi_mid);
+      v = std::max(0.0, v + accel * h);
+      psi += omega * h;
+    }
+    out[i] = PredictedPose{x, y, nb.box.heading_rad + omega * i * dt_s_, v};
+  }
+}
+
+OrientedBox NeighborPrediction::Box(int n, int i) const {
+  const PredictedPose& p = pose(n, i);
+  OrientedBox b;
+  b.center = Vec2(p.x_m, p.y_m);
+  b.heading_rad = p.heading_rad;
+  b.length_m = length_m(n);
+  b.width_m = width_m(n);
+  return b;
+}
+
+}  // namespace autonovi

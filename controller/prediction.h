@@ -1,0 +1,105 @@
+// Neighbour prediction (paper, section "Trajectory Sampling"): the states of
+// every neighbour at the planner's sample times t_i = i * dt, i = 0..K, over
+// the horizon tau = K * dt.
+//
+//   * a vehicle or cyclist on a lane (Neighbor::lane != kNone) follows that
+//     lane's centre line (through successor lanes, preferring the straight
+//     connection) at its current speed and acceleration:
+//         s(t) = s_0 + v t + a t^2 / 2, speed clamped >= 0 (it stops, it never
+//     reverses); its current lateral offset from the centre line is kept;
+//   * a pedestrian moves in a straight line at constant velocity;
+//   * any other neighbour moves with its current velocity direction, turn rate
+//     thetadot and acceleration vdot (speed clamped >= 0), integrated exactly
+//     per sample interval for constant turn rate.
+//
+// Output is stored contiguously (neighbour-major) so the collision check and
+// the cost walk it linearly; Predict() reuses its buffers (no allocation after
+// warm-up for the same or fewer neighbours).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/geometry.h"
+#include "controller/road_map.h"
+#include "controller/world_snapshot.h"
+
+namespace autonovi {
+
+// One predicted pose: footprint centre and heading (world frame).
+struct PredictedPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_rad = 0.0;
+  double speed_mps = 0.0;
+};
+
+// Axis-aligned bounds (world frame), used for culling.
+struct Aabb {
+  double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
+  bool Overlaps(const Aabb& o) const {
+    return min_x <= o.max_x && o.min_x <= max_x && min_y <= o.max_y && o.min_y <= max_y;
+  }
+};
+
+struct PredictionConfig {
+  // Successor search depth when a lane-following neighbour runs off its lane.
+  int max_successor_lanes = 6;
+};
+
+class NeighborPrediction {
+ public:
+  // Predicts every neighbour at t_i = i * dt_s for i = 0..num_intervals.
+  // Throws std::invalid_argument for dt_s <= 0, num_intervals < 1 or a
+  // non-finite neighbour state (message names the neighbour).
+  void Predict(const RoadMap& map, const std::vector<Neighbor>& neighbors, double dt_s,
+               int num_intervals, const PredictionConfig& config = {});
+
+  int num_neighbors() const { return num_neighbors_; }
+  int num_samples() const { return num_samples_; }  // K + 1
+  double dt_s() const { return dt_s_; }
+  // Pose of neighbour n at sample i.
+  const PredictedPose& pose(int n, int i) const {
+    return poses_[static_cast<size_t>(n * num_samples_ + i)];
+  }
+  const PredictedPose* poses_of(int n) const {
+    return poses_.data() + static_cast<size_t>(n * num_samples_);
+  }
+  double length_m(int n) const { return dims_[static_cast<size_t>(n)].length_m; }
+  double width_m(int n) const { return dims_[static_cast<size_t>(n)].width_m; }
+  NeighborType type(int n) const { return dims_[static_cast<size_t>(n)].type; }
+  // Half diagonal of the footprint (m).
+  double radius_m(int n) const { return dims_[static_cast<size_t>(n)].radius_m; }
+  // Bounds of the footprint centres over the horizon grown by radius_m.
+  const Aabb& swept_bounds(int n) const { return dims_[static_cast<size_t>(n)].swept; }
+  bool follows_lane(int n) const { return dims_[static_cast<size_t>(n)].on_lane; }
+  // Oriented footprint of neighbour n at sample i.
+  OrientedBox Box(int n, int i) const;
+
+ private:
+  struct Dims {
+    double length_m = 0.0, width_m = 0.0, radius_m = 0.0;
+    NeighborType type = NeighborType::kVehicle;
+    bool on_lane = false;
+    Aabb swept;
+  };
+  void PredictOnLane(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config,
+                     PredictedPose* out);
+  void PredictFree(const Neighbor& nb, PredictedPose* out) const;
+  // Extends seq_ with successors of its last lane (straight connection first).
+  bool ExtendSequence(const RoadMap& map);
+
+  int num_neighbors_ = 0;
+  int num_samples_ = 0;
+  double dt_s_ = 0.1;
+  std::vector<PredictedPose> poses_;
+  std::vector<Dims> dims_;
+  std::vector<LaneId> seq_;  // scratch lane sequence for lane following
+};
+
+// Arc length travelled after t seconds from speed v and acceleration a, with
+// the speed clamped at zero (no reversing): v t + a t^2 / 2, or v^2 / (2|a|)
+// once stopped.
+double TravelledDistance(double speed_mps, double accel_mps2, double t_s);
+
+}  // namespace autonovi

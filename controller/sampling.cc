@@ -1,0 +1,178 @@
+#include "controller/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace autonovi {
+
+const char* ToString(CandidateSource s) {
+  switch (s) {
+    case CandidateSource::kGuide: return "guide";
+    case CandidateSource::kGrid: return "grid";
+    case CandidateSource::kPrevious: return "previous";
+    case CandidateSource::kEmergency: return "emergency";
+  }
+  return "grid";
+}
+
+void CandidateSet::Reset(int num_samples, int capacity) {
+  num_samples_ = num_samples;
+  cands_.clear();
+  cands_.reserve(static_cast<size_t>(capacity));
+  const size_t need = static_cast<size_t>(capacity) * static_cast<size_t>(num_samples);
+  if (states_.size() < need) states_.resize(need);
+}
+
+int CandidateSet::Add(const Candidate& c) {
+  cands_.push_back(c);
+  const size_t need = cands_.size() * static_cast<size_t>(num_samples_);
+  if (states_.size() < need) states_.resize(std::max(need, 2 * states_.size()));
+  return static_cast<int>(cands_.size()) - 1;
+}
+
+void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_rad, double dt_s,
+             int num_intervals, const dynamics::DynamicsProfile& profile,
+             dynamics::KinematicState* out) {
+  out[0] = x0;
+  for (int i = 1; i <= num_intervals; ++i) {
+    out[i] = dynamics::EvolveToward(out[i - 1], speed_mps, steer_rad, dt_s, profile);
+  }
+}
+
+double CurvatureSpan(double speed_mps, const SamplingConfig& config) {
+  const double v = std::max(speed_mps, config.min_span_speed_mps);
+  return std::clamp(config.lateral_accel_span_mps2 / (v * v), config.min_curvature_span_1pm,
+                    config.max_curvature_span_1pm);
+}
+
+namespace {
+
+struct Context {
+  const SamplingInput& in;
+  const SamplingBias& bias;
+  const dynamics::DynamicsProfile& profile;
+  const SamplingConfig& config;
+  CandidateSet* out;
+};
+
+double Horizon(const SamplingInput& in) { return in.dt_s * in.num_intervals; }
+
+// Adds a candidate, decides S and rolls it out when feasible.
+int AddCandidate(const Context& cx, double v, double phi, CandidateSource src) {
+  Candidate c;
+  c.speed_mps = std::clamp(v, 0.0, std::min(cx.bias.max_speed_mps, cx.profile.max_speed_mps));
+  c.steer_rad = std::clamp(phi, -cx.profile.max_steer_rad, cx.profile.max_steer_rad);
+  c.source = src;
+  c.feasible = cx.profile.Feasible(cx.in.ego, c.speed_mps, c.steer_rad, Horizon(cx.in));
+  const int idx = cx.out->Add(c);
+  if (c.feasible) {
+    Rollout(cx.in.ego, c.speed_mps, c.steer_rad, cx.in.dt_s, cx.in.num_intervals, cx.profile,
+            cx.out->traj(idx));
+  }
+  return idx;
+}
+
+// Steering for a curvature offset from phi', limited by the behaviour state.
+double SteerAt(const Context& cx, double dkappa) {
+  const double L = cx.profile.wheelbase_m;
+  const double kappa0 = std::tan(cx.in.guide_steer_rad) / L;
+  const double phi = std::atan(L * (kappa0 + cx.bias.steer_bias_1pm + dkappa));
+  const double lim = cx.bias.max_steer_offset_rad;
+  return std::clamp(phi, cx.in.guide_steer_rad - lim, cx.in.guide_steer_rad + lim);
+}
+
+// 1. Largest collision-free speed at phi' by forward projection, v' down to 0.
+void AddGuideCandidate(const Context& cx, const CollisionChecker& checker) {
+  const int steps = std::max(1, cx.config.guide_speed_steps);
+  const double v0 = std::min(cx.in.guide_speed_mps, cx.bias.max_speed_mps);
+  const double phi = cx.in.guide_steer_rad;
+  const int idx = cx.out->Add(Candidate{});
+  Candidate best;
+  best.source = CandidateSource::kGuide;
+  best.speed_mps = std::max(0.0, v0);
+  best.steer_rad = phi;
+  int best_sample = -1;  // latest first collision among feasible trials (if none is free)
+  const int n = cx.in.num_intervals + 1;
+  // Trial rollouts go to the slot after idx, the winner is copied into idx.
+  const int scratch = cx.out->Add(Candidate{});
+  for (int j = 0; j <= steps; ++j) {
+    const double v = std::max(0.0, v0 * (1.0 - static_cast<double>(j) / steps));
+    if (!cx.profile.Feasible(cx.in.ego, v, phi, Horizon(cx.in))) continue;
+    dynamics::KinematicState* tr = cx.out->traj(scratch);
+    Rollout(cx.in.ego, v, phi, cx.in.dt_s, cx.in.num_intervals, cx.profile, tr);
+    const CollisionHit hit = checker.Check(tr, n);
+    const int first = hit.collides() ? hit.sample : n;
+    if (first > best_sample) {
+      best_sample = first;
+      best.speed_mps = v;
+      best.feasible = true;
+      best.hit = hit;
+      std::copy(tr, tr + n, cx.out->traj(idx));
+    }
+    if (!hit.collides()) break;
+  }
+  (*cx.out)[idx] = best;
+  // Drop the scratch slot (it is the last one).
+  cx.out->PopBack();
+}
+
+// 2. Even grid around (v', phi').
+void AddGrid(const Context& cx, int count) {
+  if (count <= 0) return;
+  const int n_s = std::clamp(static_cast<int>(std::lround(std::sqrt(2.0 * count))), 1, count);
+  const int n_v = (count + n_s - 1) / n_s;
+  const double scale = cx.bias.speed_span_scale;
+  const double v_lo = std::max(0.0, cx.in.guide_speed_mps - cx.config.speed_span_below_mps * scale);
+  const double v_hi = cx.in.guide_speed_mps + cx.config.speed_span_above_mps * scale;
+  const double span =
+      CurvatureSpan(std::max(cx.in.ego.speed_mps, cx.in.guide_speed_mps), cx.config) *
+      cx.bias.steer_span_scale;
+  for (int k = 0; k < count; ++k) {
+    const int iv = k % n_v, is = k / n_v;
+    const double v = n_v > 1 ? v_lo + (v_hi - v_lo) * iv / (n_v - 1) : cx.in.guide_speed_mps;
+    const double dk = n_s > 1 ? -span + 2.0 * span * is / (n_s - 1) : 0.0;
+    AddCandidate(cx, v, SteerAt(cx, dk), CandidateSource::kGrid);
+  }
+}
+
+// 3. Small grid around the previous solution (v_{t-1}, phi_{t-1}).
+void AddPrevious(const Context& cx, int count) {
+  if (count <= 0) return;
+  const double L = cx.profile.wheelbase_m;
+  const int n_ps = (count + 2) / 3;
+  const double span =
+      CurvatureSpan(std::max(cx.in.ego.speed_mps, cx.in.guide_speed_mps), cx.config) *
+      cx.bias.steer_span_scale;
+  const double dk = cx.config.previous_curvature_fraction * span;
+  const double kappa_prev = std::tan(cx.in.previous_steer_rad) / L;
+  for (int k = 0; k < count; ++k) {
+    const int iv = k % 3, is = k / 3;
+    const double v = cx.in.previous_speed_mps + (iv - 1) * cx.config.previous_speed_step_mps;
+    const double off = (is - 0.5 * (n_ps - 1)) * dk;
+    double phi = std::atan(L * (kappa_prev + off));
+    const double lim = cx.bias.max_steer_offset_rad;
+    phi = std::clamp(phi, cx.in.guide_steer_rad - lim, cx.in.guide_steer_rad + lim);
+    AddCandidate(cx, v, phi, CandidateSource::kPrevious);
+  }
+}
+
+}  // namespace
+
+void CandidateSet::PopBack() { cands_.pop_back(); }
+
+void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
+                      const dynamics::DynamicsProfile& profile, const SamplingConfig& config,
+                      const CollisionChecker& checker, CandidateSet* out) {
+  const int total = std::max(1, config.candidate_count);
+  out->Reset(in.num_intervals + 1, total + 2);
+  const Context cx{in, bias, profile, config, out};
+  AddGuideCandidate(cx, checker);
+  const double frac = bias.previous_fraction >= 0.0 ? bias.previous_fraction
+                                                    : config.previous_fraction;
+  const int n_prev =
+      in.has_previous ? std::clamp(static_cast<int>(std::lround(total * frac)), 0, total - 1) : 0;
+  AddGrid(cx, total - 1 - n_prev);
+  AddPrevious(cx, n_prev);
+}
+
+}  // namespace autonovi

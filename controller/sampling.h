@@ -1,0 +1,109 @@
+// Trajectory sampling (paper, section "Trajectory Sampling").
+//
+// Candidate controls u_c = (target speed v_c, target steering phi_c), held over
+// the horizon and tracked by the closed-loop rollout q (EvolveToward):
+//   1. the guide candidate: the largest collision-free speed at phi' found by
+//      forward projection, searching down from v' in even steps to 0 (always a
+//      candidate, collision-free or not);
+//   2. an even grid around (v', phi'): speeds over
+//      [v' - speed_span_below, v' + speed_span_above] and steering offsets over
+//      curvature kappa' +- kappa_span, kappa_span = lateral_accel_span / v^2
+//      (clamped), phi = atan(L kappa); the behaviour state scales and biases it;
+//   3. a small grid around the previous step's solution (v_{t-1}, phi_{t-1}).
+// Each candidate is discarded when S (profile.Feasible) rejects it; otherwise it
+// is forward-integrated with q at the sample times t_i = i dt, i = 0..K.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "controller/control_obstacle.h"
+#include "dynamics/profile.h"
+
+namespace autonovi {
+
+struct SamplingConfig {
+  int candidate_count = 150;            // total C, guide and previous-solution samples included
+  double previous_fraction = 0.15;      // share of C around the previous solution
+  double speed_span_below_mps = 8.0;
+  double speed_span_above_mps = 1.0;
+  double lateral_accel_span_mps2 = 2.5;  // steering grid spans kappa' +- a / v^2
+  double min_curvature_span_1pm = 0.004;
+  double max_curvature_span_1pm = 0.25;
+  double min_span_speed_mps = 3.0;      // v floor in a / v^2
+  double previous_speed_step_mps = 0.5;
+  double previous_curvature_fraction = 0.15;  // previous-grid steer spacing / kappa_span
+  int guide_speed_steps = 12;           // forward-projection steps from v' down to 0
+};
+
+// Behaviour-state adjustments (controller/behavior.h supplies them).
+struct SamplingBias {
+  double steer_span_scale = 1.0;     // < 1 keeps the ego tight on the centre line (turns)
+  double steer_bias_1pm = 0.0;       // curvature offset of the steering grid centre
+  double max_steer_offset_rad = 1e9;  // |phi_c - phi'| limit (BehaviorParams::steer_range_rad)
+  double speed_span_scale = 1.0;
+  double previous_fraction = -1.0;   // >= 0 overrides SamplingConfig::previous_fraction
+  double max_speed_mps = std::numeric_limits<double>::infinity();  // hard cap (rules, waiting)
+};
+
+enum class CandidateSource : std::uint8_t { kGuide, kGrid, kPrevious, kEmergency };
+const char* ToString(CandidateSource s);
+
+struct Candidate {
+  double speed_mps = 0.0;   // v_c
+  double steer_rad = 0.0;   // phi_c
+  CandidateSource source = CandidateSource::kGrid;
+  bool feasible = false;    // S(u_c, X)
+  CollisionHit hit;         // first collision within the full horizon
+};
+
+// Candidates and their rollouts, stored contiguously (candidate-major).
+class CandidateSet {
+ public:
+  void Reset(int num_samples, int capacity);
+  int size() const { return static_cast<int>(cands_.size()); }
+  int num_samples() const { return num_samples_; }
+  Candidate& operator[](int c) { return cands_[static_cast<size_t>(c)]; }
+  const Candidate& operator[](int c) const { return cands_[static_cast<size_t>(c)]; }
+  dynamics::KinematicState* traj(int c) {
+    return states_.data() + static_cast<size_t>(c) * static_cast<size_t>(num_samples_);
+  }
+  const dynamics::KinematicState* traj(int c) const {
+    return states_.data() + static_cast<size_t>(c) * static_cast<size_t>(num_samples_);
+  }
+  int Add(const Candidate& c);  // returns the index; grows storage if needed
+  void PopBack();               // removes the last candidate
+
+ private:
+  int num_samples_ = 0;
+  std::vector<Candidate> cands_;
+  std::vector<dynamics::KinematicState> states_;
+};
+
+struct SamplingInput {
+  dynamics::KinematicState ego;
+  double guide_speed_mps = 0.0;   // v'
+  double guide_steer_rad = 0.0;   // phi'
+  bool has_previous = false;
+  double previous_speed_mps = 0.0;
+  double previous_steer_rad = 0.0;
+  double dt_s = 0.1;
+  int num_intervals = 30;         // K
+};
+
+// Forward-integrates q from x0: out[0] = x0, out[i] = q(out[i-1], u, dt).
+void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_rad, double dt_s,
+             int num_intervals, const dynamics::DynamicsProfile& profile,
+             dynamics::KinematicState* out);
+
+// Fills `out` with the candidates (feasibility decided, feasible ones rolled
+// out; only the guide candidate is collision-checked here, with `checker`).
+void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
+                      const dynamics::DynamicsProfile& profile, const SamplingConfig& config,
+                      const CollisionChecker& checker, CandidateSet* out);
+
+// Half-width of the steering grid in curvature (1/m) at speed v.
+double CurvatureSpan(double speed_mps, const SamplingConfig& config);
+
+}  // namespace autonovi
