@@ -102,6 +102,14 @@ GuidingArc GuidingArcFor(const Vec2& p, double heading_rad, const Vec2& mid, con
   return MinForwardCoordinate(refl, heading_rad) > back ? refl : arc;
 }
 
+double TangentCircleCurvature(const Vec2& p, double heading_rad, const Vec2& q) {
+  const Vec2 d = q - p;
+  const double d2 = d.squaredNorm();
+  if (d2 <= 1e-12) return 0.0;
+  const double y = Cross(HeadingVector(heading_rad), d);  // left of the heading
+  return 2.0 * y / d2;
+}
+
 double SteerForCurvature(double curvature_1pm, const dynamics::DynamicsProfile& profile) {
   const double phi = std::atan(profile.wheelbase_m * curvature_1pm);
   return std::clamp(phi, -profile.max_steer_rad, profile.max_steer_rad);
@@ -160,13 +168,15 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
   out->arc = GuidingArcFor(in.position, in.heading_rad, out->waypoints[static_cast<size_t>(k / 2 - 1)],
                            out->waypoints.back(), config.straight_radius_m);
   out->speed_limit_mps = map.lane(in.departure.lanes->front()).speed_limit_mps;
-  out->curve_speed_mps = out->arc.straight ? profile.max_speed_mps
-                                           : profile.MaxSpeedForRadius(out->arc.radius_m);
+  out->steer_curvature_1pm = TangentCircleCurvature(in.position, in.heading_rad, out->arc.mid);
+  const double kappa = std::max(std::abs(out->arc.curvature_1pm), std::abs(out->steer_curvature_1pm));
+  out->curve_speed_mps =
+      kappa > 1e-12 ? profile.MaxSpeedForRadius(1.0 / kappa) : profile.max_speed_mps;
   out->rule_speed_cap_mps = in.rule_speed_cap_mps;
   out->target_speed_mps =
       std::max(0.0, std::min({out->speed_limit_mps, out->curve_speed_mps, in.rule_speed_cap_mps,
                               profile.max_speed_mps}));
-  out->target_steer_rad = SteerForCurvature(out->arc.curvature_1pm, profile);
+  out->target_steer_rad = SteerForCurvature(out->steer_curvature_1pm, profile);
 }
 
 }  // namespace autonovi

@@ -19,9 +19,17 @@
 //
 // Steering from eq. motion:firstorder with a circle of radius r:
 //     thetadot = v tan(phi) / L = v / r  =>  tan(phi') = L / r,
-// signed: positive (left) when the arc turns counter-clockwise.
-// Speed: v' = min(lane speed limit, sqrt(mu r g) (profile.MaxSpeedForRadius),
-// traffic-rule cap).
+// signed: positive (left) when the circle turns counter-clockwise.
+// Which circle: the three-point arc's curvature has the right sign only when
+// the ego's heading matches the arc's initial tangent. Off the centre line it
+// does not (p = (0, 2), w = (15, 0), (30, 0) is a LEFT arc although the ego
+// must steer right), so phi' uses the circle through p tangent to the ego's
+// heading and through the arc's point w_{k/2}:
+//     kappa_steer = 2 y / (x^2 + y^2),  (x, y) = w_{k/2} in the ego frame,
+// which is the guiding arc itself whenever the ego is aligned with it (on the
+// centre line, on a curve of constant radius) and steers back onto it otherwise.
+// Speed: v' = min(lane speed limit, sqrt(mu r g) with r the smaller of the
+// guiding-arc and steering radii (profile.MaxSpeedForRadius), traffic-rule cap).
 #pragma once
 
 #include <array>
@@ -92,6 +100,7 @@ struct GuidingPath {
   GuidingArc arc;
   double lane_change_progress = 0.0;  // a_0 (0 when not changing lanes)
   double speed_limit_mps = 0.0;       // of the current lane
+  double steer_curvature_1pm = 0.0;   // kappa_steer (see above)
   double curve_speed_mps = 0.0;       // sqrt(mu r g) from the profile
   double rule_speed_cap_mps = 0.0;
   double target_speed_mps = 0.0;      // v'
@@ -104,6 +113,9 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
                         const dynamics::DynamicsProfile& profile,
                         const GuidingPathConfig& config, GuidingPath* out);
 
+// Curvature of the circle through p tangent to heading_rad and through q
+// (2 y / (x^2 + y^2) in the frame of p; 0 when q == p).
+double TangentCircleCurvature(const Vec2& p, double heading_rad, const Vec2& q);
 // Steering of a circle of signed curvature kappa: atan(L kappa), clamped to
 // +-profile.max_steer_rad.
 double SteerForCurvature(double curvature_1pm, const dynamics::DynamicsProfile& profile);

@@ -1,0 +1,95 @@
+#include "controller/control_obstacle.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+namespace autonovi {
+namespace {
+
+TEST(MinkowskiSum, AlignedRectanglesAddTheirSides) {
+  const ConvexPolygon o = ControlObstacleShape(0.0, 4.0, 2.0, 0.0, 5.0, 1.0);
+  ASSERT_EQ(o.n, 4);  // parallel edges merged
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (int k = 0; k < o.n; ++k) {
+    min_x = std::min(min_x, o.v[k].x());
+    max_x = std::max(max_x, o.v[k].x());
+    min_y = std::min(min_y, o.v[k].y());
+    max_y = std::max(max_y, o.v[k].y());
+  }
+  EXPECT_NEAR(min_x, -4.5, 1e-12);
+  EXPECT_NEAR(max_x, 4.5, 1e-12);
+  EXPECT_NEAR(min_y, -1.5, 1e-12);
+  EXPECT_NEAR(max_y, 1.5, 1e-12);
+  EXPECT_TRUE(ContainsPoint(o, Vec2(4.49, 1.49)));
+  EXPECT_FALSE(ContainsPoint(o, Vec2(4.51, 0.0)));
+  EXPECT_NEAR(DistanceToPolygon(o, Vec2(6.5, 0.0)), 2.0, 1e-12);
+}
+
+TEST(MinkowskiSum, RotatedRectangleGivesOctagonWithSummedArea) {
+  // Area of A (+) B for convex A, B: |A| + |B| + 2 * mixed area; for two
+  // rectangles a x b and c x d at relative angle t the sum is an octagon of
+  // area ab + cd + (a c + b d) |sin t| + (a d + b c) |cos t|.
+  const double a = 4.0, b = 2.0, c = 3.0, d = 1.0, t = 0.5;
+  const ConvexPolygon o = ControlObstacleShape(0.0, a, b, t, c, d);
+  ASSERT_EQ(o.n, 8);
+  double area = 0.0;
+  for (int k = 0; k < o.n; ++k) area += Cross(o.v[k], o.v[(k + 1) % o.n]);
+  area *= 0.5;
+  EXPECT_GT(area, 0.0);  // counter-clockwise
+  EXPECT_NEAR(area, a * b + c * d + (a * c + b * d) * std::sin(t) + (a * d + b * c) * std::cos(t),
+              1e-9);
+}
+
+TEST(ControlObstacle, MatchesSeparatingAxisTestOverRandomPoses) {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> pos(-7.0, 7.0), ang(-kPi, kPi), len(0.5, 6.0),
+      wid(0.4, 2.5);
+  int overlaps = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    OrientedBox e{Vec2(pos(rng), pos(rng)), ang(rng), len(rng), wid(rng)};
+    OrientedBox n{Vec2(pos(rng), pos(rng)), ang(rng), len(rng), wid(rng)};
+    const ConvexPolygon o =
+        ControlObstacleShape(n.heading_rad, n.length_m, n.width_m, e.heading_rad, e.length_m, e.width_m);
+    const Vec2 rel = e.center - n.center;
+    const bool sat = BoxesOverlap(e, n);
+    overlaps += sat;
+    // Skip poses within 1e-9 of touching (either answer is right there).
+    const double dist = DistanceToPolygon(o, rel);
+    if (dist > 0.0 && dist < 1e-9) continue;
+    ASSERT_EQ(ContainsPoint(o, rel), sat) << "trial " << trial;
+    ASSERT_NEAR(dist, BoxDistance(e, n), 1e-9) << "trial " << trial;
+  }
+  EXPECT_GT(overlaps, 1000);  // both outcomes exercised
+  EXPECT_LT(overlaps, 19000);
+}
+
+TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
+  const RoadMap map;  // off-lane neighbours only
+  std::vector<Neighbor> nbs(2);
+  nbs[0].id = "ahead";
+  nbs[0].box = OrientedBox{Vec2(30.0, 0.0), 0.0, 4.0, 2.0};  // static
+  nbs[1].id = "far";
+  nbs[1].box = OrientedBox{Vec2(30.0, 80.0), 0.0, 4.0, 2.0};
+  NeighborPrediction pred;
+  pred.Predict(map, nbs, 0.1, 30);
+  CollisionChecker ck;
+  ck.Prepare(&pred, EgoShape{4.0, 2.0, 0.0}, CollisionConfig{0.0, 1});
+  // Ego moving at 10 m/s along +x from x = 0: the boxes touch when x_e = 26.
+  std::vector<dynamics::KinematicState> tr(31);
+  for (int i = 0; i <= 30; ++i) tr[i].x_m = 10.0 * 0.1 * i;
+  const CollisionHit hit = ck.Check(tr.data(), 31);
+  ASSERT_TRUE(hit.collides());
+  EXPECT_EQ(hit.neighbor, 0);
+  EXPECT_EQ(hit.sample, 26);
+  // Stopping short of it: no hit.
+  for (int i = 0; i <= 30; ++i) tr[i].x_m = std::min(tr[i].x_m, 25.9);
+  EXPECT_FALSE(ck.Check(tr.data(), 31).collides());
+  // The safety margin inflates the ego box on every side.
+  ck.Prepare(&pred, EgoShape{4.0, 2.0, 0.0}, CollisionConfig{0.5, 1});
+  EXPECT_TRUE(ck.Check(tr.data(), 31).collides());
+}
+
+}  // namespace
+}  // namespace autonovi
