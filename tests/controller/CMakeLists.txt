@@ -7,3 +7,4 @@ autonovi_add_test(behavior_test SOURCES behavior_test.cc LIBS autonovi_controlle
 autonovi_add_test(guiding_path_test SOURCES guiding_path_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
 autonovi_add_test(control_obstacle_test SOURCES control_obstacle_test.cc LIBS autonovi_controller TIMEOUT 60)
 autonovi_add_test(prediction_test SOURCES prediction_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(traffic_rules_test SOURCES traffic_rules_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)

@@ -1,0 +1,443 @@
+#include "controller/traffic_rules.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace autonovi {
+
+const char* ToString(RuleReason r) {
+  switch (r) {
+    case RuleReason::kNoRule: return "none";
+    case RuleReason::kRedLight: return "red_light";
+    case RuleReason::kYellowStop: return "yellow_stop";
+    case RuleReason::kYellowGo: return "yellow_go";
+    case RuleReason::kGreen: return "green";
+    case RuleReason::kStopSign: return "stop_sign";
+    case RuleReason::kAllWayStop: return "all_way_stop";
+    case RuleReason::kYield: return "yield";
+  }
+  return "none";
+}
+
+double SpeedToReachStop(double distance_m, double horizon_s) {
+  if (!(horizon_s > 0.0) || !std::isfinite(distance_m)) {
+    throw std::invalid_argument("traffic_rules: SpeedToReachStop needs finite distance and tau > 0");
+  }
+  return std::max(distance_m, 0.0) / horizon_s;
+}
+
+double RequiredDecel(double speed_mps, double distance_m) {
+  if (speed_mps <= 0.0) return 0.0;
+  if (distance_m <= 0.0) return kNoSpeedCap;
+  return speed_mps * speed_mps / (2.0 * distance_m);
+}
+
+// ------------------------------------------------------------ foe paths ---
+
+namespace {
+
+// The polyline a connection drives through the junction: its via lanes, or
+// the straight segment from the stop line to the destination lane's start.
+std::vector<Vec2> ConnectionPath(const RoadMap& map, ConnectionId c, std::vector<LaneId>* via) {
+  const Connection& con = map.connection(c);
+  *via = map.ViaChain(c);
+  std::vector<Vec2> pts;
+  for (LaneId l : *via) {
+    for (const Vec2& p : map.lane(l).center.points()) {
+      if (pts.empty() || (pts.back() - p).norm() > 1e-9) pts.push_back(p);
+    }
+  }
+  if (pts.size() < 2) {
+    pts = {map.PointOnLane(con.from_lane, map.lane_length(con.from_lane)), map.PointOnLane(con.to_lane, 0.0)};
+  }
+  return pts;
+}
+
+// First crossing of two polylines (in a's order): arc lengths on both and the point.
+bool FirstCrossing(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double* sa, double* sb, Vec2* pt) {
+  double acc_a = 0.0;
+  for (size_t i = 0; i + 1 < a.size(); ++i) {
+    const Vec2 p = a[i], r = a[i + 1] - a[i];
+    double best_t = 2.0, best_sb = 0.0;
+    double acc_b = 0.0;
+    for (size_t j = 0; j + 1 < b.size(); ++j) {
+      const Vec2 q = b[j], s = b[j + 1] - b[j];
+      const double den = Cross(r, s);
+      if (std::abs(den) > 1e-12) {
+        const double t = Cross(q - p, s) / den;
+        const double u = Cross(q - p, r) / den;
+        if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0 && t < best_t) {
+          best_t = t;
+          best_sb = acc_b + u * s.norm();
+        }
+      }
+      acc_b += s.norm();
+    }
+    if (best_t <= 1.0) {
+      *sa = acc_a + best_t * r.norm();
+      *sb = best_sb;
+      *pt = p + best_t * r;
+      return true;
+    }
+    acc_a += r.norm();
+  }
+  return false;
+}
+
+double PathLength(const std::vector<Vec2>& pts) {
+  double len = 0.0;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) len += (pts[i + 1] - pts[i]).norm();
+  return len;
+}
+
+std::vector<LaneId> IncomingLanes(const RoadMap& map, JunctionId j) {
+  std::vector<LaneId> lanes = map.junction(j).incoming_lanes;
+  if (lanes.empty()) {
+    for (size_t i = 0; i < map.lanes().size(); ++i) {
+      const Lane& l = map.lanes()[i];
+      if (!l.internal && map.edge(l.edge).to == j) lanes.push_back(static_cast<LaneId>(i));
+    }
+  }
+  return lanes;
+}
+
+}  // namespace
+
+std::vector<FoePath> FindFoePaths(const RoadMap& map, ConnectionId ego_connection) {
+  std::vector<FoePath> foes;
+  const Connection& ec = map.connection(ego_connection);
+  const EdgeId ego_from = map.lane(ec.from_lane).edge;
+  const JunctionId j = map.edge(ego_from).to;
+  if (j == kNone) return foes;
+  std::vector<LaneId> ego_via;
+  const std::vector<Vec2> ego_path = ConnectionPath(map, ego_connection, &ego_via);
+  for (LaneId l : IncomingLanes(map, j)) {
+    if (map.lane(l).edge == ego_from) continue;
+    for (ConnectionId c : map.lane(l).outgoing) {
+      FoePath f;
+      f.connection = c;
+      f.approach_lane = l;
+      const std::vector<Vec2> path = ConnectionPath(map, c, &f.via);
+      f.merge = map.connection(c).to_lane == ec.to_lane;
+      if (f.merge) {
+        f.conflict_point = path.back();
+        f.conflict_s_m = PathLength(path);
+        f.ego_conflict_s_m = PathLength(ego_path);
+      } else if (!FirstCrossing(ego_path, path, &f.ego_conflict_s_m, &f.conflict_s_m, &f.conflict_point)) {
+        continue;
+      }
+      foes.push_back(std::move(f));
+    }
+  }
+  return foes;
+}
+
+bool FoeArrivesWithin(const RoadMap& map, const YieldRequest& yield, const std::vector<Neighbor>& neighbors,
+                      double time_gap_s) {
+  constexpr double kInsideZoneM = 3.0;
+  for (const FoePath& f : yield.foes) {
+    for (const Neighbor& n : neighbors) {
+      if (n.lane == kNone) continue;
+      const double front = n.lane_s_m + 0.5 * n.box.length_m;
+      double dist = 0.0;
+      if (n.lane == f.approach_lane) {
+        dist = map.lane_length(n.lane) - front + f.conflict_s_m;
+      } else {
+        auto it = std::find(f.via.begin(), f.via.end(), n.lane);
+        if (it == f.via.end()) continue;
+        double before = 0.0;
+        for (auto k = f.via.begin(); k != it; ++k) before += map.lane_length(*k);
+        dist = f.conflict_s_m - (before + front);
+        if (dist <= 0.0) {
+          if (dist >= -(kInsideZoneM + n.box.length_m)) return true;  // in the conflict area now
+          continue;                                                   // already past it
+        }
+      }
+      if (dist / std::max(n.speed_mps, 0.1) <= time_gap_s) return true;
+    }
+  }
+  return false;
+}
+
+// ---------------------------------------------------------------- rules ---
+
+namespace {
+
+// What the ego approaches this step: junction, approach lane, distance from
+// its front bumper to the stop line, and the connection it takes.
+struct Approach {
+  JunctionId junction = kNone;
+  LaneId lane = kNone;
+  double distance_m = kNoSpeedCap;
+  ConnectionId connection = kNone;
+  JunctionType type = JunctionType::kOther;
+  bool ego_has_priority = true;
+};
+
+ConnectionId DefaultConnection(const RoadMap& map, LaneId lane) {
+  if (lane == kNone) return kNone;
+  ConnectionId first = kNone;
+  for (ConnectionId c : map.lane(lane).outgoing) {
+    if (first == kNone) first = c;
+    if (map.connection(c).dir == TurnDirection::kStraight) return c;
+  }
+  return first;
+}
+
+Approach FindApproach(const RoadMap& map, const WorldSnapshot& snap, const TrafficRuleInputs& in) {
+  Approach a;
+  if (snap.junction) {
+    a.junction = snap.junction->junction;
+    a.lane = snap.junction->approach_lane;
+    a.distance_m = snap.junction->distance_m;
+    a.connection = snap.junction->connection;
+    a.type = snap.junction->type;
+    a.ego_has_priority = snap.junction->ego_has_priority;
+  } else if (snap.signal && snap.signal->lane != kNone) {
+    a.lane = snap.signal->lane;
+    a.junction = map.JunctionAtEnd(a.lane);
+    a.distance_m = snap.signal->distance_m;
+    a.type = JunctionType::kTrafficLight;
+  }
+  if (in.connection != kNone) a.connection = in.connection;
+  if (a.connection == kNone) a.connection = DefaultConnection(map, a.lane);
+  if (a.junction == kNone && a.connection != kNone) {
+    a.junction = map.edge(map.lane(map.connection(a.connection).from_lane).edge).to;
+  }
+  return a;
+}
+
+struct Ctx {
+  const RoadMap& map;
+  const TrafficRuleConfig& cfg;
+  const WorldSnapshot& snap;
+  const TrafficRuleInputs& in;
+  TrafficRuleState& state;
+  TrafficRuleResult& out;
+};
+
+// Caps v_rule by the stop at a line `line_distance_m` ahead on `lane`.
+void CapToStop(Ctx& c, LaneId lane, double line_distance_m, RuleReason reason) {
+  const double d = line_distance_m - c.cfg.stop_margin_m;
+  const double v = SpeedToReachStop(d, c.cfg.horizon_s);
+  if (v >= c.out.v_rule_mps && c.out.must_stop) return;
+  c.out.v_rule_mps = std::min(c.out.v_rule_mps, v);
+  c.out.must_stop = true;
+  c.out.stop_distance_m = d;
+  c.out.reason = reason;
+  c.out.stop_lane = lane;
+  if (lane != kNone) {
+    c.out.stop_s_m = std::max(0.0, c.map.StopLineS(lane) - c.cfg.stop_margin_m);
+    c.out.stop_point = c.map.PointOnLane(lane, c.out.stop_s_m);
+  }
+}
+
+void SignalRule(Ctx& c) {
+  const SignalAhead& s = *c.snap.signal;
+  if (s.distance_m > c.cfg.lookahead_m) return;
+  const bool same_light = c.state.yellow_tls == s.tls_id && c.state.yellow_link == s.link_index;
+  if (s.state != SignalState::kYellow) {
+    c.state.yellow_tls.clear();
+    c.state.yellow_link = -1;
+  }
+  switch (s.state) {
+    case SignalState::kRed:
+    case SignalState::kRedYellow: CapToStop(c, s.lane, s.distance_m, RuleReason::kRedLight); return;
+    case SignalState::kYellow: {
+      if (!same_light) {
+        const double a_req = RequiredDecel(c.snap.ego.speed_mps, s.distance_m - c.cfg.stop_margin_m);
+        c.state.yellow_tls = s.tls_id;
+        c.state.yellow_link = s.link_index;
+        c.state.yellow_stop = a_req <= c.cfg.comfortable_decel_mps2;
+      }
+      if (c.state.yellow_stop) {
+        CapToStop(c, s.lane, s.distance_m, RuleReason::kYellowStop);
+      } else if (!c.out.must_stop) {
+        c.out.reason = RuleReason::kYellowGo;
+      }
+      return;
+    }
+    case SignalState::kGreenPriority:
+      if (c.out.reason == RuleReason::kNoRule) c.out.reason = RuleReason::kGreen;
+      return;
+    default: return;  // green-minor is a yield (junction rule), off: junction rule applies
+  }
+}
+
+// Full stop at the line: true once done (then the caller decides to go or hold).
+bool FullStop(Ctx& c, const Approach& a, RuleReason reason) {
+  const double d = a.distance_m - c.cfg.stop_margin_m;
+  if (!c.state.full_stop_done && std::abs(c.snap.ego.speed_mps) < c.cfg.stopped_speed_mps &&
+      d <= c.cfg.stop_zone_m) {
+    c.state.full_stop_done = true;
+    c.state.ego_arrival_time_s = c.snap.time_s;
+  }
+  if (!c.state.full_stop_done) CapToStop(c, a.lane, a.distance_m, reason);
+  return c.state.full_stop_done;
+}
+
+void Hold(Ctx& c, const Approach& a, RuleReason reason) {
+  CapToStop(c, a.lane, a.distance_m, reason);
+  c.out.v_rule_mps = 0.0;
+  c.out.hold = true;
+}
+
+void StopSignRule(Ctx& c, const Approach& a) {
+  if (c.state.go) {
+    c.out.reason = RuleReason::kStopSign;
+    return;
+  }
+  if (!FullStop(c, a, RuleReason::kStopSign)) return;
+  if (c.in.path_clear) {
+    c.state.go = true;
+    c.out.reason = RuleReason::kStopSign;
+  } else {
+    Hold(c, a, RuleReason::kStopSign);
+  }
+}
+
+bool InsideJunction(const RoadMap& map, JunctionId j, LaneId lane) {
+  if (lane == kNone || !map.lane(lane).internal) return false;
+  const Junction& jn = map.junction(j);
+  if (std::find(jn.internal_lanes.begin(), jn.internal_lanes.end(), lane) != jn.internal_lanes.end()) return true;
+  return map.edge(map.lane(lane).edge).from == j;
+}
+
+// Updates the arrival queue from the neighbours; returns whether someone moves inside the junction.
+bool UpdateQueue(Ctx& c, JunctionId j) {
+  const std::vector<LaneId> incoming = IncomingLanes(c.map, j);
+  std::vector<AllWayArrival> kept;
+  bool moving_inside = false;
+  for (const Neighbor& n : c.snap.neighbors) {
+    if (n.type == NeighborType::kPedestrian || n.type == NeighborType::kObstruction) continue;
+    if (InsideJunction(c.map, j, n.lane) && n.speed_mps > c.cfg.inside_junction_speed_mps) moving_inside = true;
+    if (std::find(incoming.begin(), incoming.end(), n.lane) == incoming.end()) continue;
+    const double to_line = c.map.StopLineS(n.lane) - (n.lane_s_m + 0.5 * n.box.length_m);
+    if (to_line > c.cfg.allway_arrival_zone_m) continue;
+    auto it = std::find_if(c.state.arrivals.begin(), c.state.arrivals.end(),
+                           [&](const AllWayArrival& q) { return q.id == n.id; });
+    if (it != c.state.arrivals.end()) {
+      kept.push_back(*it);
+    } else if (n.speed_mps < c.cfg.allway_arrival_speed_mps) {
+      kept.push_back(AllWayArrival{n.id, c.snap.time_s, n.lane});
+    }
+  }
+  std::sort(kept.begin(), kept.end(),
+            [](const AllWayArrival& x, const AllWayArrival& y) { return x.arrival_time_s < y.arrival_time_s; });
+  c.state.arrivals = std::move(kept);
+  return moving_inside;
+}
+
+void AllWayRule(Ctx& c, const Approach& a) {
+  const bool moving_inside = UpdateQueue(c, a.junction);
+  if (c.state.go) {
+    c.out.reason = RuleReason::kAllWayStop;
+    c.out.queue_position = 0;
+    return;
+  }
+  if (!FullStop(c, a, RuleReason::kAllWayStop)) return;
+  int ahead = 0;
+  for (const AllWayArrival& q : c.state.arrivals) {
+    if (q.arrival_time_s <= c.state.ego_arrival_time_s + c.cfg.arrival_tie_s) ++ahead;
+  }
+  c.out.queue_position = ahead;
+  if (ahead == 0 && !moving_inside) {
+    c.state.go = true;
+    c.out.reason = RuleReason::kAllWayStop;
+  } else {
+    Hold(c, a, RuleReason::kAllWayStop);  // not our turn, or someone goes out of turn
+  }
+}
+
+bool IsPermissive(const RoadMap& map, const Approach& a, const WorldSnapshot& snap, const std::vector<FoePath>& foes) {
+  if (snap.signal && snap.signal->state == SignalState::kGreenMinor) return true;
+  if (a.type == JunctionType::kTrafficLight && snap.signal) return false;  // the light decides
+  const Connection& con = map.connection(a.connection);
+  if (con.state == "m" || con.state == "=" || con.state == "Z") return true;
+  if (con.dir == TurnDirection::kLeft) {  // left across oncoming straight traffic
+    for (const FoePath& f : foes) {
+      if (!f.merge && map.connection(f.connection).dir == TurnDirection::kStraight) return true;
+    }
+  }
+  return false;
+}
+
+void YieldRule(Ctx& c, const Approach& a) {
+  const std::vector<FoePath> foes = FindFoePaths(c.map, a.connection);
+  if (foes.empty() || !IsPermissive(c.map, a, c.snap, foes)) return;
+  c.out.has_yield = true;
+  YieldRequest& y = c.out.yield;
+  y.junction = a.junction;
+  y.ego_connection = a.connection;
+  y.foes = foes;
+  auto add = [&](LaneId l) {
+    if (std::find(y.foe_lanes.begin(), y.foe_lanes.end(), l) == y.foe_lanes.end()) y.foe_lanes.push_back(l);
+  };
+  for (const FoePath& f : foes) {
+    add(f.approach_lane);
+    for (LaneId l : f.via) add(l);
+  }
+  const double d = a.distance_m - c.cfg.stop_margin_m;
+  const bool cannot_stop = RequiredDecel(c.snap.ego.speed_mps, d) > c.cfg.comfortable_decel_mps2 || d <= 0.5;
+  if (c.in.path_clear && cannot_stop) c.state.go = true;
+  y.committed = c.state.go;
+  if (c.state.go || c.in.path_clear) {
+    if (!c.out.must_stop) c.out.reason = RuleReason::kYield;
+    return;
+  }
+  if (std::abs(c.snap.ego.speed_mps) < c.cfg.stopped_speed_mps && d <= c.cfg.stop_zone_m) {
+    Hold(c, a, RuleReason::kYield);
+  } else {
+    CapToStop(c, a.lane, a.distance_m, RuleReason::kYield);
+  }
+  y.max_speed_mps = c.out.v_rule_mps;
+}
+
+void JunctionRule(Ctx& c, const Approach& a) {
+  if (a.junction != c.state.junction) {  // a new junction: forget the old one
+    const std::string tls = c.state.yellow_tls;
+    const int link = c.state.yellow_link;
+    const bool ystop = c.state.yellow_stop;
+    c.state = TrafficRuleState{};
+    c.state.junction = a.junction;
+    c.state.yellow_tls = tls;
+    c.state.yellow_link = link;
+    c.state.yellow_stop = ystop;
+  }
+  if (a.junction == kNone || a.connection == kNone || a.distance_m > c.cfg.lookahead_m) return;
+  const std::string& link = c.map.connection(a.connection).state;
+  const JunctionType type = a.type == JunctionType::kOther ? c.map.junction(a.junction).type : a.type;
+  if (type == JunctionType::kAllwayStop || link == "w") {
+    AllWayRule(c, a);
+  } else if ((type == JunctionType::kPriorityStop && !a.ego_has_priority) || link == "s") {
+    StopSignRule(c, a);
+  } else {
+    YieldRule(c, a);
+  }
+}
+
+void CheckInputs(const TrafficRuleConfig& cfg, const WorldSnapshot& snap) {
+  if (!(cfg.horizon_s > 0.0)) throw std::invalid_argument("traffic_rules: horizon_s must be > 0");
+  if (!std::isfinite(snap.ego.speed_mps) || !std::isfinite(snap.time_s))
+    throw std::invalid_argument("traffic_rules: non-finite ego speed or time");
+  if (snap.signal && std::isnan(snap.signal->distance_m))
+    throw std::invalid_argument("traffic_rules: NaN signal distance");
+  if (snap.junction && std::isnan(snap.junction->distance_m))
+    throw std::invalid_argument("traffic_rules: NaN junction distance");
+}
+
+}  // namespace
+
+TrafficRuleResult ApplyTrafficRules(const RoadMap& map, const TrafficRuleConfig& config, const WorldSnapshot& snapshot,
+                                    const TrafficRuleInputs& inputs, TrafficRuleState& state) {
+  CheckInputs(config, snapshot);
+  TrafficRuleResult out;
+  Ctx c{map, config, snapshot, inputs, state, out};
+  if (snapshot.signal) SignalRule(c);
+  const Approach a = FindApproach(map, snapshot, inputs);
+  JunctionRule(c, a);
+  return out;
+}
+
+}  // namespace autonovi

@@ -1,0 +1,356 @@
+// Traffic rules on hand-built four-way junctions: red / yellow / green,
+// stop sign, all-way stop queue, yield on permissive turns.
+#include "controller/traffic_rules.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/controller/test_maps.h"
+
+namespace autonovi {
+namespace {
+
+constexpr double kEgoLength = 4.0;
+
+class Rules : public ::testing::Test {
+ protected:
+  void UseMap(JunctionType type) { map_ = testing::MakeFourWay(type); }
+
+  // Ego on `lane` with its centre at arc length s, heading along the lane.
+  WorldSnapshot Snap(const std::string& lane, double s_m, double speed_mps, double t_s) const {
+    WorldSnapshot w;
+    w.time_s = t_s;
+    w.ego.lane = map_.FindLane(lane);
+    w.ego.lane_s_m = s_m;
+    w.ego.speed_mps = speed_mps;
+    w.ego.box = OrientedBox{map_.PointOnLane(w.ego.lane, s_m), map_.HeadingOnLane(w.ego.lane, s_m), kEgoLength, 1.8};
+    return w;
+  }
+  double FrontToLine(const WorldSnapshot& w) const {
+    return map_.lane_length(w.ego.lane) - (w.ego.lane_s_m + 0.5 * kEgoLength);
+  }
+  void AddSignal(WorldSnapshot& w, SignalState s) const {
+    w.signal = SignalAhead{"C", 0, s, 5.0, FrontToLine(w), w.ego.lane};
+  }
+  void AddJunction(WorldSnapshot& w, const std::string& to_lane, bool priority) const {
+    JunctionAhead j;
+    j.junction = map_.FindJunction("C");
+    j.sumo_id = "C";
+    j.type = map_.junction(j.junction).type;
+    j.distance_m = FrontToLine(w);
+    j.approach_lane = w.ego.lane;
+    j.connection = map_.FindConnection(w.ego.lane, map_.FindLane(to_lane));
+    j.ego_has_priority = priority;
+    w.junction = j;
+  }
+  Neighbor Car(const std::string& id, const std::string& lane, double s_m, double speed_mps) const {
+    Neighbor n;
+    n.id = id;
+    n.lane = map_.FindLane(lane);
+    n.sumo_lane = lane;
+    n.lane_s_m = s_m;
+    n.speed_mps = speed_mps;
+    n.box = OrientedBox{map_.PointOnLane(n.lane, s_m), map_.HeadingOnLane(n.lane, s_m), 4.5, 1.8};
+    n.velocity = HeadingVector(n.box.heading_rad) * speed_mps;
+    return n;
+  }
+  // The internal lane of the connection from `from` to `to`.
+  std::string Via(const std::string& from, const std::string& to) const {
+    const ConnectionId c = map_.FindConnection(map_.FindLane(from), map_.FindLane(to));
+    return map_.lane(map_.connection(c).via_lane).id;
+  }
+  TrafficRuleResult Apply(const WorldSnapshot& w, bool path_clear = false) {
+    TrafficRuleInputs in;
+    in.path_clear = path_clear;
+    return ApplyTrafficRules(map_, cfg_, w, in, state_);
+  }
+
+  RoadMap map_;
+  TrafficRuleConfig cfg_;
+  TrafficRuleState state_;
+};
+
+TEST_F(Rules, ClosedFormHelpers) {
+  EXPECT_DOUBLE_EQ(SpeedToReachStop(30.0, 3.0), 10.0);
+  EXPECT_DOUBLE_EQ(SpeedToReachStop(-2.0, 3.0), 0.0);
+  EXPECT_THROW(SpeedToReachStop(1.0, 0.0), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(RequiredDecel(10.0, 25.0), 2.0);
+  EXPECT_TRUE(std::isinf(RequiredDecel(1.0, 0.0)));
+}
+
+TEST_F(Rules, RedStopsBeforeTheLineWithSpeedReachingItAtTau) {
+  UseMap(JunctionType::kTrafficLight);
+  WorldSnapshot w = Snap("W_in_0", 50.0, 10.0, 0.0);
+  AddSignal(w, SignalState::kRed);
+  TrafficRuleResult r = Apply(w);
+  ASSERT_TRUE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kRedLight);
+  const double d = 100.0 - 52.0 - cfg_.stop_margin_m;  // front bumper to the stop point
+  EXPECT_NEAR(r.stop_distance_m, d, 1e-9);
+  EXPECT_NEAR(r.v_rule_mps * cfg_.horizon_s, d, 1e-9);  // reaches the stop point at tau
+  EXPECT_NEAR(r.stop_point.x(), -10.0 - cfg_.stop_margin_m, 1e-9);
+  // Closed loop with perfect speed tracking: the front never passes the stop
+  // point and the ego ends up stopped just before it.
+  double s = 50.0, v = 10.0;
+  for (int k = 0; k < 1200; ++k) {
+    w = Snap("W_in_0", s, v, 0.05 * k);
+    AddSignal(w, SignalState::kRed);
+    r = Apply(w);
+    v = std::min(13.89, r.v_rule_mps);
+    s += v * 0.05;
+    ASSERT_LE(s + 0.5 * kEgoLength, 100.0 - cfg_.stop_margin_m + 1e-9);
+  }
+  EXPECT_LT(v, cfg_.stopped_speed_mps);
+  EXPECT_NEAR(s + 0.5 * kEgoLength, 100.0 - cfg_.stop_margin_m, 0.3);
+  // Green: the cap is gone.
+  w = Snap("W_in_0", s, v, 60.0);
+  AddSignal(w, SignalState::kGreenPriority);
+  r = Apply(w);
+  EXPECT_FALSE(r.must_stop);
+  EXPECT_TRUE(std::isinf(r.v_rule_mps));
+  EXPECT_EQ(r.reason, RuleReason::kGreen);
+}
+
+TEST_F(Rules, YellowStopsWhenComfortableElseProceeds) {
+  UseMap(JunctionType::kTrafficLight);
+  // 10 m/s, 47 m to the stop point: needs 1.06 m/s^2 <= 3: stop.
+  WorldSnapshot w = Snap("W_in_0", 50.0, 10.0, 0.0);
+  AddSignal(w, SignalState::kYellow);
+  TrafficRuleResult r = Apply(w);
+  EXPECT_TRUE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kYellowStop);
+  EXPECT_NEAR(r.v_rule_mps, 47.0 / 3.0, 1e-9);
+  // Light changes to red and back to yellow at another approach later: fresh decision.
+  w = Snap("W_in_0", 50.0, 10.0, 0.1);
+  AddSignal(w, SignalState::kRed);
+  Apply(w);
+  // 15 m/s, 19 m to the stop point: needs 5.9 m/s^2 > 3: proceed, no cap.
+  w = Snap("W_in_0", 77.0, 15.0, 0.2);
+  AddSignal(w, SignalState::kYellow);
+  r = Apply(w);
+  EXPECT_FALSE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kYellowGo);
+  EXPECT_TRUE(std::isinf(r.v_rule_mps));
+  // Latched: slower and closer the next step, still proceeding.
+  w = Snap("W_in_0", 80.0, 12.0, 0.3);
+  AddSignal(w, SignalState::kYellow);
+  EXPECT_FALSE(Apply(w).must_stop);
+}
+
+TEST_F(Rules, StopSignFullStopThenGoWhenClear) {
+  UseMap(JunctionType::kPriorityStop);
+  auto at = [&](double s, double v, double t) {
+    WorldSnapshot w = Snap("S_in_0", s, v, t);
+    AddJunction(w, "N_out_0", /*priority=*/false);
+    return w;
+  };
+  TrafficRuleResult r = Apply(at(60.0, 8.0, 0.0), true);
+  EXPECT_TRUE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kStopSign);
+  EXPECT_NEAR(r.v_rule_mps, (100.0 - 62.0 - 1.0) / 3.0, 1e-9);
+  // Rolling slowly over the stop point is not a full stop, even with a clear path.
+  r = Apply(at(96.8, 0.5, 5.0), true);
+  EXPECT_TRUE(r.must_stop);
+  EXPECT_FALSE(state_.full_stop_done);
+  // Stopped in a queue 10 m before the line: not the full stop at the line either.
+  r = Apply(at(85.0, 0.0, 6.0), true);
+  EXPECT_FALSE(state_.full_stop_done);
+  // Full stop at the line; path not clear: hold.
+  r = Apply(at(96.8, 0.05, 10.0), false);
+  EXPECT_TRUE(state_.full_stop_done);
+  EXPECT_TRUE(r.hold);
+  EXPECT_DOUBLE_EQ(r.v_rule_mps, 0.0);
+  // The collision check says clear: go, and stay going.
+  r = Apply(at(96.8, 0.0, 11.0), true);
+  EXPECT_FALSE(r.must_stop);
+  EXPECT_TRUE(std::isinf(r.v_rule_mps));
+  r = Apply(at(97.5, 2.0, 11.5), false);
+  EXPECT_FALSE(r.must_stop);
+  // The major road does not stop.
+  TrafficRuleState fresh;
+  state_ = fresh;
+  WorldSnapshot major = Snap("W_in_0", 60.0, 10.0, 0.0);
+  AddJunction(major, "E_out_0", true);
+  r = Apply(major);
+  EXPECT_FALSE(r.must_stop);
+  EXPECT_FALSE(r.has_yield);
+}
+
+TEST_F(Rules, AllWayStopQueueByArrivalOrder) {
+  UseMap(JunctionType::kAllwayStop);
+  auto ego_at = [&](double s, double v, double t) {
+    WorldSnapshot w = Snap("W_in_0", s, v, t);
+    AddJunction(w, "E_out_0", false);
+    return w;
+  };
+  // n1 waits at the south line first (t = 0); the ego is still approaching.
+  WorldSnapshot w = ego_at(70.0, 6.0, 0.0);
+  w.neighbors = {Car("n1", "S_in_0", 97.0, 0.0)};
+  TrafficRuleResult r = Apply(w);
+  EXPECT_TRUE(r.must_stop);
+  ASSERT_EQ(state_.arrivals.size(), 1u);
+  // The ego stops at its line at t = 1, n2 arrives at the north line later.
+  w = ego_at(96.8, 0.0, 1.0);
+  w.neighbors = {Car("n1", "S_in_0", 97.0, 0.0)};
+  r = Apply(w);
+  EXPECT_TRUE(r.hold);
+  EXPECT_EQ(r.queue_position, 1);
+  w = ego_at(96.8, 0.0, 1.5);
+  w.neighbors = {Car("n1", "S_in_0", 97.0, 0.0), Car("n2", "N_in_0", 97.0, 0.0)};
+  r = Apply(w);
+  EXPECT_TRUE(r.hold);
+  EXPECT_EQ(r.queue_position, 1);  // n2 came after the ego
+  // n1 goes (its turn) and drives through the junction: the ego still waits.
+  w = ego_at(96.8, 0.0, 2.0);
+  w.neighbors = {Car("n1", Via("S_in_0", "N_out_0"), 5.0, 3.0), Car("n2", "N_in_0", 97.0, 0.0)};
+  r = Apply(w);
+  EXPECT_TRUE(r.hold);
+  EXPECT_EQ(r.queue_position, 0);
+  // n1 has left: the ego is first and goes before n2.
+  w = ego_at(96.8, 0.0, 4.0);
+  w.neighbors = {Car("n1", "N_out_0", 10.0, 6.0), Car("n2", "N_in_0", 97.0, 0.0)};
+  r = Apply(w);
+  EXPECT_FALSE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kAllWayStop);
+  EXPECT_TRUE(state_.go);
+}
+
+TEST_F(Rules, AllWayStopDefersToADriverGoingOutOfTurn) {
+  UseMap(JunctionType::kAllwayStop);
+  auto ego_at = [&](double t) {
+    WorldSnapshot w = Snap("W_in_0", 96.8, 0.0, t);
+    AddJunction(w, "E_out_0", false);
+    return w;
+  };
+  // The ego stops first (t = 0) while n0 still crosses the junction: wait.
+  WorldSnapshot w = ego_at(0.0);
+  w.neighbors = {Car("n0", Via("S_in_0", "N_out_0"), 8.0, 5.0)};
+  TrafficRuleResult r = Apply(w);
+  EXPECT_TRUE(r.hold);
+  EXPECT_EQ(r.queue_position, 0);
+  // n3 stops at the east line after the ego.
+  w = ego_at(0.5);
+  w.neighbors = {Car("n0", Via("S_in_0", "N_out_0"), 14.0, 5.0), Car("n3", "E_in_0", 97.0, 0.0)};
+  r = Apply(w);
+  EXPECT_TRUE(r.hold);
+  EXPECT_EQ(r.queue_position, 0);
+  ASSERT_EQ(state_.arrivals.size(), 1u);
+  EXPECT_EQ(state_.arrivals[0].id, "n3");
+  // n0 has left, but n3 goes out of turn: the ego, first in the queue, defers.
+  w = ego_at(1.0);
+  w.neighbors = {Car("n0", "N_out_0", 10.0, 6.0), Car("n3", Via("E_in_0", "W_out_0"), 2.0, 3.0)};
+  r = Apply(w);
+  EXPECT_EQ(r.queue_position, 0);
+  EXPECT_TRUE(r.hold);
+  EXPECT_FALSE(state_.go);
+  // n3 has cleared the junction: the ego goes.
+  w = ego_at(3.0);
+  w.neighbors = {Car("n3", "W_out_0", 8.0, 6.0)};
+  r = Apply(w);
+  EXPECT_FALSE(r.must_stop);
+  EXPECT_TRUE(state_.go);
+}
+
+TEST_F(Rules, FoePathsOfALeftTurn) {
+  UseMap(JunctionType::kPriority);
+  const ConnectionId left = map_.FindConnection(map_.FindLane("W_in_1"), map_.FindLane("N_out_1"));
+  const std::vector<FoePath> foes = FindFoePaths(map_, left);
+  bool oncoming_straight = false;
+  for (const FoePath& f : foes) {
+    EXPECT_NE(map_.lane(f.approach_lane).edge, map_.FindEdge("W_in"));
+    if (f.approach_lane == map_.FindLane("E_in_1") &&
+        map_.connection(f.connection).to_lane == map_.FindLane("W_out_1")) {
+      oncoming_straight = true;
+      EXPECT_NEAR(f.conflict_point.y(), 1.6, 1e-6);  // on the oncoming lane's centre line
+      EXPECT_GT(f.conflict_s_m, 0.0);
+      EXPECT_LT(f.conflict_s_m, 20.0);
+    }
+  }
+  EXPECT_TRUE(oncoming_straight);
+  // The right turn W_in_0 -> S_out_0 (a small arc in the south-west corner)
+  // crosses nobody; it merges with the north arm's straight N_in_0 -> S_out_0.
+  const ConnectionId right = map_.FindConnection(map_.FindLane("W_in_0"), map_.FindLane("S_out_0"));
+  const std::vector<FoePath> rf = FindFoePaths(map_, right);
+  ASSERT_EQ(rf.size(), 1u);
+  EXPECT_TRUE(rf[0].merge);
+  EXPECT_EQ(rf[0].approach_lane, map_.FindLane("N_in_0"));
+}
+
+TEST_F(Rules, YieldHoldsWhileOncomingTrafficIsNearAndReleasesAfter) {
+  UseMap(JunctionType::kPriority);  // W/E left turns are 'm'
+  auto at = [&](double s, double v, double t) {
+    WorldSnapshot w = Snap("W_in_1", s, v, t);
+    AddJunction(w, "N_out_1", true);
+    return w;
+  };
+  const Neighbor oncoming = Car("onc", "E_in_1", 80.0, 12.0);  // ~16 m to its line at 12 m/s
+  WorldSnapshot w = at(70.0, 8.0, 0.0);
+  w.neighbors = {oncoming};
+  TrafficRuleResult r = Apply(w);
+  ASSERT_TRUE(r.has_yield);
+  EXPECT_FALSE(r.yield.foes.empty());
+  auto has = [&](const std::string& l) {
+    return std::find(r.yield.foe_lanes.begin(), r.yield.foe_lanes.end(), map_.FindLane(l)) != r.yield.foe_lanes.end();
+  };
+  EXPECT_TRUE(has("E_in_1"));
+  EXPECT_TRUE(has("E_in_0"));
+  EXPECT_FALSE(has("W_in_0"));
+  // The planner's check: the oncoming car reaches the conflict within the gap.
+  bool clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, cfg_.conflict_time_gap_s);
+  EXPECT_FALSE(clear);
+  r = Apply(w, clear);
+  EXPECT_TRUE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kYield);
+  EXPECT_NEAR(r.yield.max_speed_mps, r.v_rule_mps, 1e-12);
+  EXPECT_NEAR(r.v_rule_mps, (100.0 - 72.0 - 1.0) / 3.0, 1e-9);
+  // Stopped at the line, oncoming car inside the junction: hold.
+  w = at(96.8, 0.0, 3.0);
+  w.neighbors = {Car("onc", Via("E_in_1", "W_out_1"), 6.0, 12.0)};
+  clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, cfg_.conflict_time_gap_s);
+  EXPECT_FALSE(clear);
+  r = Apply(w, clear);
+  EXPECT_TRUE(r.hold);
+  EXPECT_DOUBLE_EQ(r.v_rule_mps, 0.0);
+  // It has passed (now on W_out) and another car is far away: clear, go.
+  w = at(96.8, 0.0, 5.0);
+  w.neighbors = {Car("onc", "W_out_1", 20.0, 12.0), Car("far", "E_in_1", 5.0, 10.0)};
+  clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, cfg_.conflict_time_gap_s);
+  EXPECT_TRUE(clear);
+  r = Apply(w, clear);
+  EXPECT_FALSE(r.must_stop);
+  EXPECT_TRUE(std::isinf(r.v_rule_mps));
+  EXPECT_TRUE(r.yield.committed);  // at the line: cannot stop any more, go
+  // A car stopped at the oncoming line does not hold the ego.
+  EXPECT_FALSE(FoeArrivesWithin(map_, r.yield, {Car("stopped", "E_in_1", 97.0, 0.0)}, 4.0));
+}
+
+TEST_F(Rules, GreenMinorSignalIsAYield) {
+  UseMap(JunctionType::kTrafficLight);
+  WorldSnapshot w = Snap("W_in_1", 70.0, 8.0, 0.0);
+  AddSignal(w, SignalState::kGreenMinor);
+  AddJunction(w, "N_out_1", false);
+  TrafficRuleResult r = Apply(w, false);
+  EXPECT_TRUE(r.has_yield);
+  EXPECT_TRUE(r.must_stop);
+  r = Apply(w, true);
+  EXPECT_FALSE(r.must_stop);
+  // Protected green: no yield.
+  AddSignal(w, SignalState::kGreenPriority);
+  r = Apply(w, false);
+  EXPECT_FALSE(r.has_yield);
+  EXPECT_FALSE(r.must_stop);
+}
+
+TEST_F(Rules, RejectsBadInput) {
+  UseMap(JunctionType::kTrafficLight);
+  WorldSnapshot w = Snap("W_in_0", 50.0, 10.0, 0.0);
+  cfg_.horizon_s = 0.0;
+  EXPECT_THROW(Apply(w), std::invalid_argument);
+  cfg_.horizon_s = 3.0;
+  w.ego.speed_mps = std::nan("");
+  EXPECT_THROW(Apply(w), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace autonovi
