@@ -1,11 +1,16 @@
 # Scenarios, runner CLI (build/bin/autonovi), metrics, suites, sweeps.
 add_library(autonovi_experiments
   cli_registry.cc
+  scenario.cc
+  events.cc
+  metrics.cc
 )
 target_include_directories(autonovi_experiments PUBLIC ${AUTONOVI_SOURCE_ROOT})
 target_link_libraries(autonovi_experiments
   PUBLIC autonovi_bridge autonovi_controller autonovi_dynamics fmt::fmt
          CLI11::CLI11 nlohmann_json::nlohmann_json)
+# metrics.cc parses SUMO's device.ssm output (SUMO-free, tinyxml2).
+target_link_libraries(autonovi_experiments PRIVATE tinyxml2::tinyxml2)
 
 # Each sub-command lives in its own cmd_*.cc and registers itself with the
 # registry; they are compiled into the executable so registration is kept.

@@ -1,0 +1,346 @@
+#include "experiments/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+#include <tinyxml2.h>
+
+namespace autonovi::experiments {
+namespace {
+
+constexpr double kEps = 1e-12;
+
+bool Finite(double v) { return std::isfinite(v); }
+
+void KeepMin(std::optional<double>& slot, double v) {
+  if (!slot || v < *slot) slot = v;
+}
+
+// [min, max] of the box corners projected on axis n.
+std::pair<double, double> Project(const OrientedBox& b, const Vec2& n) {
+  double lo = 1e300, hi = -1e300;
+  for (const Vec2& c : b.Corners()) {
+    const double p = c.dot(n);
+    lo = std::min(lo, p);
+    hi = std::max(hi, p);
+  }
+  return {lo, hi};
+}
+
+// Edge of a SUMO lane id ("edge_3" -> "edge"); "" for internal lanes.
+std::string LaneEdge(const std::string& lane_id) {
+  if (lane_id.empty() || lane_id[0] == ':') return "";
+  const size_t us = lane_id.rfind('_');
+  return us == std::string::npos ? lane_id : lane_id.substr(0, us);
+}
+
+bool IsRed(SignalState s) { return s == SignalState::kRed || s == SignalState::kRedYellow; }
+
+bool NeedsStop(const JunctionSample& j) {
+  return j.type == JunctionType::kAllwayStop ||
+         (j.type == JunctionType::kPriorityStop && !j.ego_has_priority);
+}
+
+// Nearest-rank percentile of sorted values, q in (0, 1].
+double NearestRank(const std::vector<double>& sorted, double q) {
+  const size_t n = sorted.size();
+  size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(n)));
+  rank = std::clamp<size_t>(rank, 1, n);
+  return sorted[rank - 1];
+}
+
+nlohmann::json OrNull(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+std::optional<double> TimeToCollision(const OrientedBox& a, const Vec2& va, const OrientedBox& b,
+                                      const Vec2& vb, double horizon_s) {
+  const Vec2 vr = vb - va;  // b relative to a
+  double t_lo = 0.0, t_hi = horizon_s;
+  const Vec2 axes[4] = {HeadingVector(a.heading_rad), HeadingVector(a.heading_rad + kPi / 2),
+                        HeadingVector(b.heading_rad), HeadingVector(b.heading_rad + kPi / 2)};
+  for (const Vec2& n : axes) {
+    const auto [amin, amax] = Project(a, n);
+    const auto [bmin, bmax] = Project(b, n);
+    const double r = vr.dot(n);
+    // Overlap on this axis at t: bmin + r t <= amax and bmax + r t >= amin.
+    if (std::abs(r) < kEps) {
+      if (bmin > amax || bmax < amin) return std::nullopt;
+      continue;
+    }
+    double t1 = (amax - bmin) / r;
+    double t2 = (amin - bmax) / r;
+    if (t1 > t2) std::swap(t1, t2);
+    t_lo = std::max(t_lo, t1);
+    t_hi = std::min(t_hi, t2);
+    if (t_lo > t_hi) return std::nullopt;
+  }
+  return t_lo;
+}
+
+MetricsAccumulator::MetricsAccumulator(RunInfo info, MetricsConfig config)
+    : info_(std::move(info)), config_(config) {
+  m_.info = info_;
+}
+
+void MetricsAccumulator::Add(const StepSample& s) {
+  if (!Finite(s.time_s) || !Finite(s.speed_mps) || !Finite(s.ego_box.center.x()) ||
+      !Finite(s.ego_box.center.y()) || !Finite(s.ego_box.heading_rad)) {
+    throw std::invalid_argument("metrics: non-finite ego sample at step " +
+                                std::to_string(m_.steps));
+  }
+  if (prev_ && s.time_s <= prev_->time_s) {
+    throw std::invalid_argument("metrics: sample times must increase (got " +
+                                std::to_string(s.time_s) + " after " +
+                                std::to_string(prev_->time_s) + ")");
+  }
+  if (!prev_) first_time_s_ = s.time_s;
+  TraceRow row{};
+  row.time_s = s.time_s;
+  row.x_m = s.ego_box.center.x();
+  row.y_m = s.ego_box.center.y();
+  row.heading_rad = s.ego_box.heading_rad;
+  row.speed_mps = s.speed_mps;
+  row.lane_id = s.lane_id;
+  row.planner_ms = s.planner_ms;
+  UpdateDynamics(s, row);
+  UpdateNeighbors(s, row);
+  UpdateRules(s);
+  UpdateLane(s.lane_id);
+  if (s.planner_ms && Finite(*s.planner_ms)) planner_samples_.push_back(*s.planner_ms);
+  for (const auto& id : s.sumo_collision_ids) {
+    if (sumo_colliding_.count(id) == 0) ++m_.sumo_collisions;
+  }
+  sumo_colliding_ = {s.sumo_collision_ids.begin(), s.sumo_collision_ids.end()};
+  m_.max_speed_mps = std::max(m_.max_speed_mps, s.speed_mps);
+  ++m_.steps;
+  trace_.push_back(row);
+  prev_ = s;
+}
+
+void MetricsAccumulator::UpdateDynamics(const StepSample& s, TraceRow& row) {
+  double accel = Finite(s.accel_mps2) ? s.accel_mps2 : 0.0;
+  double yaw_rate = Finite(s.yaw_rate_radps) ? s.yaw_rate_radps : 0.0;
+  double jerk = 0.0;
+  if (prev_) {
+    const double dt = s.time_s - prev_->time_s;
+    m_.distance_m += (s.ego_box.center - prev_->ego_box.center).norm();
+    if (!Finite(s.accel_mps2)) accel = (s.speed_mps - prev_->speed_mps) / dt;
+    if (!Finite(s.yaw_rate_radps)) {
+      yaw_rate = WrapAngle(s.ego_box.heading_rad - prev_->ego_box.heading_rad) / dt;
+    }
+    const double alpha = dt / (config_.jerk_filter_tau_s + dt);
+    const double accel_f = accel_filtered_ + alpha * (accel - accel_filtered_);
+    jerk = (accel_f - accel_filtered_) / dt;
+    accel_filtered_ = accel_f;
+    lat_filtered_ += alpha * (s.speed_mps * yaw_rate - lat_filtered_);
+  } else {
+    accel_filtered_ = accel;
+    lat_filtered_ = s.speed_mps * yaw_rate;
+  }
+  // The first sample's acceleration is only known when reported.
+  if (prev_ || Finite(s.accel_mps2)) {
+    m_.max_abs_accel_mps2 = std::max(m_.max_abs_accel_mps2, std::abs(accel));
+  }
+  m_.max_abs_jerk_mps3 = std::max(m_.max_abs_jerk_mps3, std::abs(jerk));
+  m_.max_abs_lat_accel_mps2 = std::max(m_.max_abs_lat_accel_mps2, std::abs(lat_filtered_));
+  row.accel_mps2 = accel;
+  row.lat_accel_mps2 = lat_filtered_;
+  row.jerk_mps3 = jerk;
+}
+
+void MetricsAccumulator::UpdateNeighbors(const StepSample& s, TraceRow& row) {
+  const Vec2 ego_v = s.speed_mps * HeadingVector(s.ego_box.heading_rad);
+  std::unordered_set<std::string> overlapping;
+  for (const NeighborSample& n : s.neighbors) {
+    const double gap = BoxDistance(s.ego_box, n.box);
+    switch (n.type) {
+      case NeighborType::kVehicle:
+        KeepMin(m_.min_gap_vehicle_m, gap);
+        KeepMin(row.gap_vehicle_m, gap);
+        break;
+      case NeighborType::kPedestrian:
+        KeepMin(m_.min_gap_pedestrian_m, gap);
+        KeepMin(row.gap_pedestrian_m, gap);
+        break;
+      case NeighborType::kCyclist:
+        KeepMin(m_.min_gap_cyclist_m, gap);
+        KeepMin(row.gap_cyclist_m, gap);
+        break;
+      case NeighborType::kObstruction: KeepMin(m_.min_gap_obstruction_m, gap); break;
+    }
+    if (BoxesOverlap(s.ego_box, n.box)) {
+      overlapping.insert(n.id);
+      if (overlapping_.count(n.id) == 0) {
+        ++m_.collisions;
+        m_.collided_with.push_back(n.id);
+      }
+      continue;
+    }
+    const auto ttc = TimeToCollision(s.ego_box, ego_v, n.box, n.velocity, config_.ttc_horizon_s);
+    if (ttc) {
+      KeepMin(m_.min_ttc_s, *ttc);
+      KeepMin(row.ttc_s, *ttc);
+    }
+  }
+  overlapping_ = std::move(overlapping);
+}
+
+void MetricsAccumulator::UpdateRules(const StepSample& s) {
+  const double dt = prev_ ? s.time_s - prev_->time_s : 0.0;
+  // Did the ego cross the line of the item seen ahead at the previous step?
+  auto crossed = [&](double prev_d, bool still_same, double now_d) {
+    if (prev_d <= 0.0) return false;
+    if (still_same && now_d > 0.0) return false;
+    return prev_d <= prev_->speed_mps * dt + config_.crossing_slack_m;
+  };
+  if (prev_ && prev_->signal) {
+    const SignalSample& p = *prev_->signal;
+    const bool same = s.signal && s.signal->tls_id == p.tls_id && s.signal->link_index == p.link_index;
+    if (crossed(p.distance_m, same, same ? s.signal->distance_m : 0.0) && IsRed(p.state)) {
+      ++m_.red_light_violations;
+    }
+  }
+  const bool same_junction = prev_ && prev_->junction && s.junction && s.junction->id == prev_->junction->id;
+  if (prev_ && prev_->junction) {
+    const JunctionSample& p = *prev_->junction;
+    if (crossed(p.distance_m, same_junction, same_junction ? s.junction->distance_m : 0.0) &&
+        NeedsStop(p) && !stopped_near_line_) {
+      ++m_.stop_sign_violations;
+    }
+  }
+  if (!same_junction) stopped_near_line_ = false;
+  if (s.junction && s.junction->distance_m <= config_.stop_window_m &&
+      s.junction->distance_m >= -config_.crossing_slack_m && s.speed_mps < config_.stop_speed_mps) {
+    stopped_near_line_ = true;
+  }
+}
+
+void MetricsAccumulator::UpdateLane(const std::string& lane_id) {
+  const std::string edge = LaneEdge(lane_id);
+  if (edge.empty()) return;  // internal or off-lane: keep the last normal lane
+  if (!last_normal_lane_.empty() && lane_id != last_normal_lane_ &&
+      LaneEdge(last_normal_lane_) == edge) {
+    ++m_.lane_changes;
+  }
+  last_normal_lane_ = lane_id;
+}
+
+void MetricsAccumulator::MarkCompleted(double time_s) {
+  if (!completed_time_s_) completed_time_s_ = time_s;
+}
+
+RunMetrics MetricsAccumulator::Result() const {
+  RunMetrics r = m_;
+  r.completed = completed_time_s_.has_value();
+  const double last = prev_ ? prev_->time_s : first_time_s_;
+  r.travel_time_s = (completed_time_s_ ? *completed_time_s_ : last) - first_time_s_;
+  r.ssm_min_ttc_s = ssm_min_ttc_s_;
+  if (!planner_samples_.empty()) {
+    std::vector<double> v = planner_samples_;
+    std::sort(v.begin(), v.end());
+    r.planner_ms = Percentiles{NearestRank(v, 0.50), NearestRank(v, 0.99), v.back()};
+  }
+  return r;
+}
+
+nlohmann::json MetricsToJson(const RunMetrics& m) {
+  nlohmann::json j;
+  j["scenario"] = m.info.scenario;
+  j["vehicle"] = m.info.vehicle;
+  j["driver"] = m.info.driver;
+  j["seed"] = m.info.seed;
+  j["completed"] = m.completed;
+  j["travel_time_s"] = m.travel_time_s;
+  j["distance_m"] = m.distance_m;
+  j["collisions"] = m.collisions;
+  j["collided_with"] = m.collided_with;
+  j["sumo_collisions"] = m.sumo_collisions;
+  j["min_gap_m"] = {{"vehicle", OrNull(m.min_gap_vehicle_m)},
+                    {"pedestrian", OrNull(m.min_gap_pedestrian_m)},
+                    {"cyclist", OrNull(m.min_gap_cyclist_m)},
+                    {"obstruction", OrNull(m.min_gap_obstruction_m)}};
+  j["min_ttc_s"] = OrNull(m.min_ttc_s);
+  j["ssm_min_ttc_s"] = OrNull(m.ssm_min_ttc_s);
+  j["red_light_violations"] = m.red_light_violations;
+  j["stop_sign_violations"] = m.stop_sign_violations;
+  j["lane_changes"] = m.lane_changes;
+  j["max_abs_accel_mps2"] = m.max_abs_accel_mps2;
+  j["max_abs_lat_accel_mps2"] = m.max_abs_lat_accel_mps2;
+  j["max_abs_jerk_mps3"] = m.max_abs_jerk_mps3;
+  j["max_speed_mps"] = m.max_speed_mps;
+  if (m.planner_ms) {
+    j["planner_ms"] = {{"p50", m.planner_ms->p50}, {"p99", m.planner_ms->p99},
+                       {"max", m.planner_ms->max}};
+  } else {
+    j["planner_ms"] = {{"p50", nullptr}, {"p99", nullptr}, {"max", nullptr}};
+  }
+  j["steps"] = m.steps;
+  return j;
+}
+
+void WriteMetricsJson(const std::string& path, const RunMetrics& m) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write metrics");
+  out << MetricsToJson(m).dump(2) << "\n";
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+void WriteTraceCsv(const std::string& path, const std::vector<MetricsAccumulator::TraceRow>& rows) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write trace");
+  out << "time_s,x_m,y_m,heading_rad,speed_mps,accel_mps2,lat_accel_mps2,jerk_mps3,lane_id,"
+         "gap_vehicle_m,gap_pedestrian_m,gap_cyclist_m,ttc_s,planner_ms\n";
+  auto opt = [&out](const std::optional<double>& v) {
+    out << ',';
+    if (v) out << *v;
+  };
+  out.precision(10);
+  for (const auto& r : rows) {
+    out << r.time_s << ',' << r.x_m << ',' << r.y_m << ',' << r.heading_rad << ',' << r.speed_mps
+        << ',' << r.accel_mps2 << ',' << r.lat_accel_mps2 << ',' << r.jerk_mps3 << ','
+        << r.lane_id;
+    opt(r.gap_vehicle_m);
+    opt(r.gap_pedestrian_m);
+    opt(r.gap_cyclist_m);
+    opt(r.ttc_s);
+    opt(r.planner_ms);
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+std::optional<SsmMinTtc> ParseSsmMinTtc(const std::string& path, const std::string& vehicle_id) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw std::runtime_error(path + ": cannot read SSM output (" + std::string(doc.ErrorStr()) + ")");
+  }
+  const tinyxml2::XMLElement* root = doc.FirstChildElement("SSMLog");
+  if (root == nullptr) throw std::runtime_error(path + ": not a SUMO device.ssm file (no <SSMLog>)");
+  std::optional<SsmMinTtc> best;
+  for (auto* c = root->FirstChildElement("conflict"); c; c = c->NextSiblingElement("conflict")) {
+    const char* ego = c->Attribute("ego");
+    const char* foe = c->Attribute("foe");
+    const bool is_ego = ego && vehicle_id == ego;
+    if (!is_ego && !(foe && vehicle_id == foe)) continue;
+    const tinyxml2::XMLElement* mt = c->FirstChildElement("minTTC");
+    double value = 0.0;
+    if (mt == nullptr || mt->QueryDoubleAttribute("value", &value) != tinyxml2::XML_SUCCESS) {
+      continue;  // "NA": no defined TTC in this conflict
+    }
+    if (best && value >= best->ttc_s) continue;
+    SsmMinTtc r;
+    r.ttc_s = value;
+    mt->QueryDoubleAttribute("time", &r.time_s);
+    r.foe = is_ego ? (foe ? foe : "") : (ego ? ego : "");
+    r.type = mt->Attribute("type") ? mt->Attribute("type") : "";
+    best = r;
+  }
+  return best;
+}
+
+}  // namespace autonovi::experiments
