@@ -72,13 +72,74 @@ bool ContainsPoint(const ConvexPolygon& poly, const Vec2& p) {
 }
 
 double DistanceToPolygon(const ConvexPolygon& poly, const Vec2& p) {
-  if (ContainsPoint(poly, p)) return 0.0;
+  // The closest boundary point of a convex polygon to an outside point lies on
+  // an edge that faces the point, so only those edges need a segment distance.
+  bool inside = true;
   double d = std::numeric_limits<double>::infinity();
   for (int k = 0; k < poly.n; ++k) {
-    d = std::min(d, PointSegmentDistance(p, poly.v[static_cast<size_t>(k)],
-                                         poly.v[static_cast<size_t>((k + 1) % poly.n)]));
+    const Vec2& a = poly.v[static_cast<size_t>(k)];
+    const Vec2& b = poly.v[static_cast<size_t>(k + 1 < poly.n ? k + 1 : 0)];
+    if (Cross(b - a, p - a) < 0.0) {
+      inside = false;
+      d = std::min(d, PointSegmentDistance(p, a, b));
+    }
   }
-  return d;
+  return inside ? 0.0 : d;
+}
+
+ConvexPolygon ControlObstacleShapeCS(double nc, double ns, double nl, double nw, double ec,
+                                     double es, double el, double ew) {
+  // Two rectangles centred at the origin are zonotopes sum_i [-g_i, g_i] with
+  // generators their half-axes; so is their sum (and -O_e = O_e). Its CCW edges
+  // are 2 g_1..2 g_4, -2 g_1..-2 g_4 with the generators turned into the upper
+  // half-plane and sorted by angle: the linear edge-angle merge of the generic
+  // MinkowskiSum, specialised to two rectangles (no modulo, no copies).
+  std::array<Vec2, 4> g{Vec2(0.5 * nl * nc, 0.5 * nl * ns), Vec2(-0.5 * nw * ns, 0.5 * nw * nc),
+                        Vec2(0.5 * el * ec, 0.5 * el * es), Vec2(-0.5 * ew * es, 0.5 * ew * ec)};
+  for (Vec2& v : g) {
+    if (v.y() < 0.0 || (v.y() == 0.0 && v.x() < 0.0)) v = -v;
+  }
+  // Insertion sort by angle in [0, pi): a before b iff a x b > 0.
+  for (size_t i = 1; i < 4; ++i) {
+    for (size_t j = i; j > 0 && Cross(g[j], g[j - 1]) > 0.0; --j) std::swap(g[j], g[j - 1]);
+  }
+  ConvexPolygon out;
+  out.n = 8;
+  Vec2 v = -(g[0] + g[1] + g[2] + g[3]);
+  for (size_t k = 0; k < 4; ++k) {
+    out.v[k] = v;
+    v += 2.0 * g[k];
+  }
+  for (size_t k = 0; k < 4; ++k) {
+    out.v[4 + k] = v;
+    v -= 2.0 * g[k];
+  }
+  return out;
+}
+
+void EgoSweep::Compute(const EgoShape& shape, const dynamics::KinematicState* traj,
+                       int num_samples, int first) {
+  if (static_cast<int>(x.size()) < num_samples) {
+    x.resize(static_cast<size_t>(num_samples));
+    y.resize(static_cast<size_t>(num_samples));
+    c.resize(static_cast<size_t>(num_samples));
+    s.resize(static_cast<size_t>(num_samples));
+  }
+  n = num_samples;
+  bounds = Aabb{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (int i = 0; i < num_samples; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    c[k] = std::cos(traj[i].heading_rad);
+    s[k] = std::sin(traj[i].heading_rad);
+    x[k] = traj[i].x_m + shape.box_ahead_of_com_m * c[k];
+    y[k] = traj[i].y_m + shape.box_ahead_of_com_m * s[k];
+    if (i < first) continue;
+    bounds.min_x = std::min(bounds.min_x, x[k]);
+    bounds.max_x = std::max(bounds.max_x, x[k]);
+    bounds.min_y = std::min(bounds.min_y, y[k]);
+    bounds.max_y = std::max(bounds.max_y, y[k]);
+  }
 }
 
 void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoShape& ego,
@@ -108,26 +169,33 @@ Aabb CollisionChecker::EgoBounds(const dynamics::KinematicState* traj, int num_s
   return b;
 }
 
-bool CollisionChecker::Overlaps(const dynamics::KinematicState& s, int n, int i) const {
-  const PredictedPose& q = pred_->pose(n, i);
-  const Vec2 rel = ego_.BoxCenter(s) - Vec2(q.x_m, q.y_m);
-  const double r = radius_ + pred_->radius_m(n);
-  if (rel.squaredNorm() > r * r) return false;  // bounding circles apart
-  const ConvexPolygon o = ControlObstacleShape(q.heading_rad, pred_->length_m(n),
-                                               pred_->width_m(n), s.heading_rad, len_, wid_);
-  return ContainsPoint(o, rel);
-}
-
 CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int num_samples) const {
   CollisionHit hit;
   if (pred_ == nullptr || pred_->num_neighbors() == 0) return hit;
   num_samples = std::min(num_samples, pred_->num_samples());
-  const Aabb eb = EgoBounds(traj + config_.first_sample, num_samples - config_.first_sample);
+  const int first = config_.first_sample;
+  if (num_samples <= first) return hit;
+  sweep_.Compute(ego_, traj, num_samples, first);
+  Aabb eb = sweep_.bounds;
+  eb.min_x -= radius_;
+  eb.min_y -= radius_;
+  eb.max_x += radius_;
+  eb.max_y += radius_;
+  const double* ex = sweep_.x.data();
+  const double* ey = sweep_.y.data();
   int limit = num_samples;  // only overlaps earlier than the best so far matter
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     if (!eb.Overlaps(pred_->swept_bounds(n))) continue;
-    for (int i = config_.first_sample; i < limit; ++i) {
-      if (Overlaps(traj[i], n, i)) {
+    const PredictedPose* q = pred_->poses_of(n);
+    const double r = radius_ + pred_->radius_m(n), r2 = r * r;
+    for (int i = first; i < limit; ++i) {
+      const double dx = ex[i] - q[i].x_m, dy = ey[i] - q[i].y_m;
+      if (dx * dx + dy * dy > r2) continue;  // bounding circles apart
+      const ConvexPolygon o =
+          ControlObstacleShapeCS(q[i].cos_h, q[i].sin_h, pred_->length_m(n), pred_->width_m(n),
+                                 sweep_.c[static_cast<size_t>(i)], sweep_.s[static_cast<size_t>(i)],
+                                 len_, wid_);
+      if (ContainsPoint(o, Vec2(dx, dy))) {
         hit.neighbor = n;
         hit.sample = i;
         limit = i;
@@ -136,6 +204,17 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
     }
   }
   return hit;
+}
+
+bool CollisionChecker::Overlaps(const dynamics::KinematicState& st, int n, int i) const {
+  const PredictedPose& q = pred_->pose(n, i);
+  const Vec2 rel = ego_.BoxCenter(st) - Vec2(q.x_m, q.y_m);
+  const double r = radius_ + pred_->radius_m(n);
+  if (rel.squaredNorm() > r * r) return false;  // bounding circles apart
+  const ConvexPolygon o = ControlObstacleShapeCS(q.cos_h, q.sin_h, pred_->length_m(n),
+                                                 pred_->width_m(n), std::cos(st.heading_rad),
+                                                 std::sin(st.heading_rad), len_, wid_);
+  return ContainsPoint(o, rel);
 }
 
 }  // namespace autonovi

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "controller/geometry.h"
 #include "controller/prediction.h"
@@ -39,6 +40,11 @@ std::array<Vec2, 4> RectangleAtOrigin(double heading_rad, double length_m, doubl
 ConvexPolygon ControlObstacleShape(double neighbor_heading_rad, double neighbor_length_m,
                                    double neighbor_width_m, double ego_heading_rad,
                                    double ego_length_m, double ego_width_m);
+// Same from the headings' cosines and sines (the hot path: no trigonometry).
+ConvexPolygon ControlObstacleShapeCS(double neighbor_cos, double neighbor_sin,
+                                     double neighbor_length_m, double neighbor_width_m,
+                                     double ego_cos, double ego_sin, double ego_length_m,
+                                     double ego_width_m);
 // Point in convex CCW polygon (boundary counts as inside).
 bool ContainsPoint(const ConvexPolygon& poly, const Vec2& p);
 // Euclidean distance from p to the polygon (0 inside).
@@ -53,6 +59,16 @@ struct EgoShape {
   Vec2 BoxCenter(const dynamics::KinematicState& s) const {
     return Vec2(s.x_m, s.y_m) + box_ahead_of_com_m * HeadingVector(s.heading_rad);
   }
+};
+
+// Footprint centres and heading cosines / sines of one rollout, computed once
+// per trajectory so the per-neighbour loops do no trigonometry.
+struct EgoSweep {
+  std::vector<double> x, y, c, s;
+  int n = 0;
+  Aabb bounds;  // of the centres from sample `first` on, not grown
+  void Compute(const EgoShape& shape, const dynamics::KinematicState* traj, int num_samples,
+               int first);
 };
 
 struct CollisionConfig {
@@ -70,6 +86,7 @@ struct CollisionHit {
 // Tests rollouts against a prediction. Per trajectory: neighbours whose swept
 // bounds cannot meet the ego's swept bounds are culled first (AABB test), then
 // per sample a bounding-circle test, and only then the exact Minkowski test.
+// Check() uses internal scratch: one checker per thread.
 class CollisionChecker {
  public:
   void Prepare(const NeighborPrediction* prediction, const EgoShape& ego,
@@ -92,6 +109,7 @@ class CollisionChecker {
   EgoShape ego_;
   CollisionConfig config_;
   double len_ = 0.0, wid_ = 0.0, radius_ = 0.0;  // inflated ego box
+  mutable EgoSweep sweep_;  // scratch (a checker is not shared between threads)
 };
 
 }  // namespace autonovi

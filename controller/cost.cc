@@ -81,23 +81,24 @@ void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, doub
 
 namespace {
 
-double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj, int num_samples,
-                     const Aabb& ego_bounds, double ego_radius) {
+double ProximityCost(const CostContext& cx, const EgoSweep& sw, const Aabb& ego_bounds,
+                     double ego_radius) {
   const NeighborPrediction& pred = *cx.prediction;
   const double cutoff = cx.weights.prox_cutoff_m;
   double sum = 0.0;
   for (int n = 0; n < pred.num_neighbors(); ++n) {
     const double c_type = (*cx.prox_constant)[static_cast<size_t>(n)];
     if (c_type <= 0.0 || !ego_bounds.Overlaps(pred.swept_bounds(n))) continue;
-    const double reach = ego_radius + pred.radius_m(n) + cutoff;
-    for (int i = 1; i < num_samples; ++i) {
-      const PredictedPose& q = pred.pose(n, i);
-      const Vec2 rel = cx.ego.BoxCenter(traj[i]) - Vec2(q.x_m, q.y_m);
-      if (rel.squaredNorm() > reach * reach) continue;
-      const ConvexPolygon o = ControlObstacleShape(q.heading_rad, pred.length_m(n), pred.width_m(n),
-                                                   traj[i].heading_rad, cx.ego.length_m,
-                                                   cx.ego.width_m);
-      sum += c_type * std::exp(-DistanceToPolygon(o, rel));
+    const double reach = ego_radius + pred.radius_m(n) + cutoff, reach2 = reach * reach;
+    const PredictedPose* q = pred.poses_of(n);
+    for (int i = 1; i < sw.n; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      const double dx = sw.x[k] - q[i].x_m, dy = sw.y[k] - q[i].y_m;
+      if (dx * dx + dy * dy > reach2) continue;
+      const ConvexPolygon o =
+          ControlObstacleShapeCS(q[i].cos_h, q[i].sin_h, pred.length_m(n), pred.width_m(n), sw.c[k],
+                                 sw.s[k], cx.ego.length_m, cx.ego.width_m);
+      sum += c_type * std::exp(-DistanceToPolygon(o, Vec2(dx, dy)));
     }
   }
   return sum;
@@ -112,7 +113,6 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
   const CostWeights& w = cx.weights;
   const double inv_dt = 1.0 / cx.dt_s;
   int hint = lr.ego_index;
-  Aabb eb{traj[0].x_m, traj[0].y_m, traj[0].x_m, traj[0].y_m};
   double vel = 0, drift = 0, accel = 0, yawr = 0, lane = 0, mdist = 0;
   for (int i = 1; i < num_samples; ++i) {
     const dynamics::KinematicState& s = traj[i];
@@ -133,11 +133,6 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
     if (lr.has_maneuver && lr.wrong_lane[static_cast<size_t>(idx + 1)]) {
       mdist += 1.0 / std::max((p - lr.maneuver_point).norm(), w.min_maneuver_distance_m);
     }
-    const Vec2 c = cx.ego.BoxCenter(s);
-    eb.min_x = std::min(eb.min_x, c.x());
-    eb.max_x = std::max(eb.max_x, c.x());
-    eb.min_y = std::min(eb.min_y, c.y());
-    eb.max_y = std::max(eb.max_y, c.y());
   }
   // c_prog at the final sample.
   const Vec2 disp(traj[num_samples - 1].x_m - traj[0].x_m, traj[num_samples - 1].y_m - traj[0].y_m);
@@ -153,14 +148,17 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
   t.yawr = w.yawr * yawr;
   t.lane = w.lane * lane;
   t.mdist = w.mdist * mdist;
-  if (cx.prediction != nullptr && cx.prox_constant != nullptr) {
+  if (cx.prediction != nullptr && cx.prox_constant != nullptr && cx.prediction->num_neighbors() > 0) {
+    thread_local EgoSweep sweep;  // scratch, reused: no allocation after warm-up
+    sweep.Compute(cx.ego, traj, num_samples, 1);
+    Aabb eb = sweep.bounds;
     const double r = 0.5 * std::hypot(cx.ego.length_m, cx.ego.width_m);
     const double grow = r + w.prox_cutoff_m;
     eb.min_x -= grow;
     eb.min_y -= grow;
     eb.max_x += grow;
     eb.max_y += grow;
-    t.prox = ProximityCost(cx, traj, num_samples, eb, r);
+    t.prox = ProximityCost(cx, sweep, eb, r);
   }
   t.total = t.vel + t.drift + t.prog + t.accel + t.yawr + t.lane + t.mdist + t.prox;
   return t;

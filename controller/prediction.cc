@@ -79,6 +79,10 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
     } else {
       PredictFree(nb, out);
     }
+    for (int i = 0; i < num_samples_; ++i) {
+      out[i].cos_h = std::cos(out[i].heading_rad);
+      out[i].sin_h = std::sin(out[i].heading_rad);
+    }
     d.swept = SweptBounds(out, num_samples_, d.radius_m);
   }
 }
@@ -159,7 +163,7 @@ void NeighborPrediction::PredictFree(const Neighbor& nb, PredictedPose* out) con
   const double omega = pedestrian ? 0.0 : nb.yaw_rate_radps;
   double x = nb.box.center.x(), y = nb.box.center.y();
   double v = speed, psi = motion_heading;
-  out[0] = PredictedPose{x, y, nb.box.heading_rad, v};
+  out[0] = PredictedPose{x, y, nb.box.heading_rad, v, 1.0, 0.0};
   constexpr int kSub = 4;  // midpoint substeps per sample interval
   const double h = dt_s_ / kSub;
   for (int i = 1; i < num_samples_; ++i) {
@@ -171,7 +175,7 @@ void NeighborPrediction::PredictFree(const Neighbor& nb, PredictedPose* out) con
       v = std::max(0.0, v + accel * h);
       psi += omega * h;
     }
-    out[i] = PredictedPose{x, y, nb.box.heading_rad + omega * i * dt_s_, v};
+    out[i] = PredictedPose{x, y, nb.box.heading_rad + omega * i * dt_s_, v, 1.0, 0.0};
   }
 }
 

@@ -32,6 +32,7 @@ struct PredictedPose {
   double y_m = 0.0;
   double heading_rad = 0.0;
   double speed_mps = 0.0;
+  double cos_h = 1.0, sin_h = 0.0;  // of heading_rad (cached for the collision check)
 };
 
 // Axis-aligned bounds (world frame), used for culling.

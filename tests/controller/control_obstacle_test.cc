@@ -93,3 +93,24 @@ TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
 
 }  // namespace
 }  // namespace autonovi
+
+namespace autonovi {
+namespace {
+
+TEST(ControlObstacle, RectangleFastPathEqualsGenericMerge) {
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> ang(-kPi, kPi), len(0.3, 6.0), pt(-8.0, 8.0);
+  for (int trial = 0; trial < 5000; ++trial) {
+    const double hn = ang(rng), he = ang(rng), ln = len(rng), wn = len(rng), le = len(rng), we = len(rng);
+    const ConvexPolygon fast = ControlObstacleShapeCS(std::cos(hn), std::sin(hn), ln, wn, std::cos(he),
+                                                      std::sin(he), le, we);
+    const ConvexPolygon ref = ControlObstacleShape(hn, ln, wn, he, le, we);
+    for (int k = 0; k < 20; ++k) {
+      const Vec2 p(pt(rng), pt(rng));
+      ASSERT_NEAR(DistanceToPolygon(fast, p), DistanceToPolygon(ref, p), 1e-9);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace autonovi

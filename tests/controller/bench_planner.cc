@@ -1,0 +1,175 @@
+// Planning-update benchmark (issue 4, "Speed"): one Planner::Plan on a
+// synthetic 4-lane road with N neighbours and C candidate controls, horizon
+// 3 s sampled every 0.1 s, plus the two timing figures of the paper: the
+// collision check of one trajectory versus N, and the cost evaluation versus C.
+//
+//   build/bin/bench_planner --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "controller/cost.h"
+#include "controller/planner.h"
+#include "tests/controller/planner_fixtures.h"
+
+namespace autonovi {
+namespace {
+
+struct Scene {
+  RoadMap map = testing::MakeStraightRoad(4, 2000.0, 16.0);
+  dynamics::DynamicsProfile profile = testing::TestProfile();
+  WorldSnapshot snapshot;
+  dynamics::KinematicState ego;
+};
+
+// Ego on lane in_1 at x = 800 m, 14 m/s. Neighbours: 80 % vehicles on random
+// lanes, 10 % cyclists on the right lane, 10 % pedestrians walking on the
+// curb side; longitudinal spacing grows with N so that they do not overlap,
+// and none starts within 12 m of the ego's lane position.
+Scene MakeScene(int n) {
+  Scene s;
+  std::mt19937 rng(4242 + n);
+  const double x0 = 800.0;
+  s.ego = testing::MakeEgo(x0, 4.8, 0.0, 14.0);
+  s.snapshot.ego.box = OrientedBox{Vec2(x0, 4.8), 0.0, s.profile.length_m, s.profile.width_m};
+  s.snapshot.ego.speed_mps = 14.0;
+  s.snapshot.ego.lane = s.map.FindLane("in_1");
+  s.snapshot.ego.lane_s_m = x0;
+  const double span = std::max(60.0, 2.5 * n);
+  std::uniform_real_distribution<double> xs(-span, span), speed(8.0, 16.0);
+  std::uniform_int_distribution<int> lane(0, 3);
+  std::vector<double> used[4];
+  for (int k = 0; k < n; ++k) {
+    const double u = (k % 10) / 10.0;
+    for (int tries = 0; tries < 200; ++tries) {
+      const double dx = xs(rng);
+      const int l = u < 0.8 ? lane(rng) : 0;
+      if (l == 1 && std::abs(dx) < 12.0) continue;
+      bool clash = false;
+      for (double o : used[l]) clash |= std::abs(o - dx) < 6.0;
+      if (clash && tries < 199) continue;
+      used[l].push_back(dx);
+      NeighborType type = u < 0.8 ? NeighborType::kVehicle
+                                  : (u < 0.9 ? NeighborType::kCyclist : NeighborType::kPedestrian);
+      const double y = type == NeighborType::kPedestrian ? -1.0 : 1.6 + 3.2 * l;
+      const LaneId lid = type == NeighborType::kPedestrian ? kNone : s.map.FindLane("in_" + std::to_string(l));
+      const double v = type == NeighborType::kVehicle ? speed(rng) : (type == NeighborType::kCyclist ? 5.0 : 1.4);
+      const double len = type == NeighborType::kVehicle ? 4.5 : (type == NeighborType::kCyclist ? 1.8 : 0.5);
+      const double wid = type == NeighborType::kVehicle ? 1.8 : (type == NeighborType::kCyclist ? 0.7 : 0.5);
+      s.snapshot.neighbors.push_back(testing::MakeNeighbor("n" + std::to_string(k), type,
+                                                           Vec2(x0 + dx, y), 0.0, v, len, wid, lid));
+      break;
+    }
+  }
+  return s;
+}
+
+PlannerConfig BenchConfig(int c) {
+  PlannerConfig cfg;
+  cfg.sampling.candidate_count = c;
+  return cfg;
+}
+
+void BM_PlanningUpdate(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0)), c = static_cast<int>(st.range(1));
+  Scene s = MakeScene(n);
+  Planner planner(s.map, s.profile, BenchConfig(c));
+  PlannerState ps;
+  PlanResult r;
+  for (int w = 0; w < 5; ++w) planner.Plan(s.snapshot, s.ego, ps, false, &r);  // warm-up
+  double coll = 0.0, cost = 0.0;
+  for (auto _ : st) {
+    planner.Plan(s.snapshot, s.ego, ps, false, &r);
+    benchmark::DoNotOptimize(r.target_speed_mps);
+    coll += r.timing.collision_ms;
+    cost += r.timing.cost_ms;
+  }
+  st.counters["candidates"] = r.timing.candidates;
+  st.counters["collision_free"] = r.timing.collision_free;
+  st.counters["collision_ms"] = benchmark::Counter(coll, benchmark::Counter::kAvgIterations);
+  st.counters["cost_ms"] = benchmark::Counter(cost, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_PlanningUpdate)
+    ->ArgsProduct({{0, 5, 10, 20, 30, 50, 100, 200}, {25, 50, 100, 150, 200, 400, 800}})
+    ->Unit(benchmark::kMicrosecond);
+
+// Rollouts of a 150-candidate set for the scene (shared by the next two).
+struct Rollouts {
+  Scene scene;
+  NeighborPrediction pred;
+  CandidateSet cands;
+  CollisionChecker checker;
+  EgoShape shape;
+};
+
+void MakeRollouts(int n, int c, Rollouts* out) {
+  out->scene = MakeScene(n);
+  out->pred.Predict(out->scene.map, out->scene.snapshot.neighbors, 0.1, 30);
+  out->shape = EgoShape{out->scene.profile.length_m, out->scene.profile.width_m, 0.0};
+  out->checker.Prepare(&out->pred, out->shape, CollisionConfig{});
+  SamplingConfig sc;
+  sc.candidate_count = c;
+  SamplingInput in;
+  in.ego = out->scene.ego;
+  in.guide_speed_mps = 16.0;
+  SampleCandidates(in, SamplingBias{}, out->scene.profile, sc, out->checker, &out->cands);
+}
+
+// Collision check of one trajectory versus N (paper Fig. timing::CA).
+void BM_CollisionCheckPerTrajectory(benchmark::State& st) {
+  Rollouts ro;
+  MakeRollouts(static_cast<int>(st.range(0)), 150, &ro);
+  std::vector<int> feasible;
+  for (int k = 0; k < ro.cands.size(); ++k)
+    if (ro.cands[k].feasible) feasible.push_back(k);
+  size_t k = 0;
+  for (auto _ : st) {
+    const CollisionHit h = ro.checker.Check(ro.cands.traj(feasible[k]), 31);
+    benchmark::DoNotOptimize(h);
+    k = (k + 1) % feasible.size();
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_CollisionCheckPerTrajectory)
+    ->Arg(0)->Arg(5)->Arg(10)->Arg(20)->Arg(30)->Arg(50)->Arg(100)->Arg(200)
+    ->Unit(benchmark::kNanosecond);
+
+// Cost evaluation of all C candidates (N = 30) (paper Fig. timing::CostEval).
+void BM_CostEvaluation(benchmark::State& st) {
+  const int c = static_cast<int>(st.range(0));
+  Rollouts ro;
+  MakeRollouts(30, c, &ro);
+  LaneReference lr;
+  std::vector<LaneId> seq{ro.scene.map.FindLane("in_1")};
+  BuildLaneReference(ro.scene.map, seq, 800.0, 5.0, 150.0, 1.0, "passenger", &lr);
+  std::vector<double> prox(ro.scene.snapshot.neighbors.size());
+  CostWeights w;
+  for (size_t n = 0; n < prox.size(); ++n) prox[n] = w.TypeConstant(ro.scene.snapshot.neighbors[n].type);
+  CostContext cx;
+  cx.lanes = &lr;
+  cx.prediction = &ro.pred;
+  cx.prox_constant = &prox;
+  cx.ego = ro.shape;
+  cx.weights = w;
+  cx.target_speed_mps = 16.0;
+  cx.target_displacement = Vec2(48.0, 0.0);
+  for (auto _ : st) {
+    double sum = 0.0;
+    for (int k = 0; k < ro.cands.size(); ++k) {
+      if (!ro.cands[k].feasible) continue;
+      sum += EvaluateCost(cx, ro.cands.traj(k), 31).total;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  st.SetItemsProcessed(st.iterations() * ro.cands.size());
+}
+BENCHMARK(BM_CostEvaluation)
+    ->Arg(25)->Arg(50)->Arg(100)->Arg(150)->Arg(200)->Arg(400)->Arg(800)
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace autonovi
+
+BENCHMARK_MAIN();
