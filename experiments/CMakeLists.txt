@@ -16,5 +16,6 @@ target_link_libraries(autonovi_experiments PRIVATE tinyxml2::tinyxml2)
 # registry; they are compiled into the executable so registration is kept.
 add_executable(autonovi
   main.cc
+  cmd_demo.cc
 )
 target_link_libraries(autonovi PRIVATE autonovi_experiments)

@@ -1,0 +1,68 @@
+#include "bridge/run_output.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace autonovi::bridge {
+
+std::string CsvField(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string CsvNumber(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
+
+void CsvWriter::Open(const std::string& path, const std::vector<std::string>& header) {
+  Close();
+  f_ = std::fopen(path.c_str(), "w");
+  if (!f_) throw std::runtime_error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  path_ = path;
+  columns_ = header.size();
+  Row(header);
+}
+
+void CsvWriter::Row(const std::vector<std::string>& fields) {
+  if (!f_) throw std::logic_error("CsvWriter::Row on a closed writer");
+  if (fields.size() != columns_) {
+    throw std::invalid_argument(
+        fmt::format("{}: row has {} fields, header has {}", path_, fields.size(), columns_));
+  }
+  std::string line;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) line += ',';
+    line += CsvField(fields[i]);
+  }
+  line += '\n';
+  if (std::fwrite(line.data(), 1, line.size(), f_) != line.size() || std::fflush(f_) != 0) {
+    throw std::runtime_error(fmt::format("{}: write failed: {}", path_, std::strerror(errno)));
+  }
+}
+
+void CsvWriter::Close() {
+  if (f_) std::fclose(f_);
+  f_ = nullptr;
+}
+
+void WriteJsonFile(const std::string& path, const nlohmann::json& j) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp));
+    out << j.dump(2) << '\n';
+    if (!out.flush()) throw std::runtime_error(fmt::format("{}: write failed", tmp));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    throw std::runtime_error(fmt::format("{}: cannot rename to {}: {}", tmp, path, std::strerror(errno)));
+  }
+}
+
+}  // namespace autonovi::bridge
