@@ -123,28 +123,41 @@ void MetricsAccumulator::Add(const StepSample& s) {
 }
 
 void MetricsAccumulator::UpdateDynamics(const StepSample& s, TraceRow& row) {
-  double accel = Finite(s.accel_mps2) ? s.accel_mps2 : 0.0;
-  double yaw_rate = Finite(s.yaw_rate_radps) ? s.yaw_rate_radps : 0.0;
+  const bool accel_known = Finite(s.accel_mps2);
+  const bool yaw_known = Finite(s.yaw_rate_radps);
+  double accel = accel_known ? s.accel_mps2 : 0.0;
+  double yaw_rate = yaw_known ? s.yaw_rate_radps : 0.0;
   double jerk = 0.0;
+  double dt = 0.0;
   if (prev_) {
-    const double dt = s.time_s - prev_->time_s;
+    dt = s.time_s - prev_->time_s;
     m_.distance_m += (s.ego_box.center - prev_->ego_box.center).norm();
-    if (!Finite(s.accel_mps2)) accel = (s.speed_mps - prev_->speed_mps) / dt;
-    if (!Finite(s.yaw_rate_radps)) {
-      yaw_rate = WrapAngle(s.ego_box.heading_rad - prev_->ego_box.heading_rad) / dt;
+    if (!accel_known) accel = (s.speed_mps - prev_->speed_mps) / dt;
+    if (!yaw_known) yaw_rate = WrapAngle(s.ego_box.heading_rad - prev_->ego_box.heading_rad) / dt;
+  }
+  const double lat = s.speed_mps * yaw_rate;
+  // The filters start at the first known value (the first sample's when
+  // reported, else the first finite difference), with zero jerk there.
+  if (!accel_filter_started_) {
+    if (accel_known || prev_) {
+      accel_filtered_ = accel;
+      accel_filter_started_ = true;
+      m_.max_abs_accel_mps2 = std::max(m_.max_abs_accel_mps2, std::abs(accel));
     }
+  } else {
     const double alpha = dt / (config_.jerk_filter_tau_s + dt);
     const double accel_f = accel_filtered_ + alpha * (accel - accel_filtered_);
     jerk = (accel_f - accel_filtered_) / dt;
     accel_filtered_ = accel_f;
-    lat_filtered_ += alpha * (s.speed_mps * yaw_rate - lat_filtered_);
-  } else {
-    accel_filtered_ = accel;
-    lat_filtered_ = s.speed_mps * yaw_rate;
-  }
-  // The first sample's acceleration is only known when reported.
-  if (prev_ || Finite(s.accel_mps2)) {
     m_.max_abs_accel_mps2 = std::max(m_.max_abs_accel_mps2, std::abs(accel));
+  }
+  if (!lat_filter_started_) {
+    if (yaw_known || prev_) {
+      lat_filtered_ = lat;
+      lat_filter_started_ = true;
+    }
+  } else {
+    lat_filtered_ += dt / (config_.jerk_filter_tau_s + dt) * (lat - lat_filtered_);
   }
   m_.max_abs_jerk_mps3 = std::max(m_.max_abs_jerk_mps3, std::abs(jerk));
   m_.max_abs_lat_accel_mps2 = std::max(m_.max_abs_lat_accel_mps2, std::abs(lat_filtered_));

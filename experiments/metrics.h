@@ -11,7 +11,8 @@
 //   * jerk (filtered finite difference): a is first smoothed by a first-order
 //     low-pass (exponential moving average) with time constant
 //     jerk_filter_tau_s, af_k = af_{k-1} + (dt_k / (tau + dt_k)) (a_k - af_{k-1}),
-//     af_0 = a_0; then j_k = (af_k - af_{k-1}) / dt_k. A constant
+//     starting at the first known a (reported, else the first finite
+//     difference) with j = 0 there; then j_k = (af_k - af_{k-1}) / dt_k. A constant
 //     acceleration gives j = 0; a ramp a = a0 + J t gives j -> J (after a lag
 //     of ~tau). max_abs_jerk_mps3 = max_k |j_k|.
 //   * lateral acceleration a_lat,k = v_k * omega_k, omega_k = the sample's
@@ -180,6 +181,8 @@ class MetricsAccumulator {
   std::optional<double> completed_time_s_;
   double accel_filtered_ = 0.0;
   double lat_filtered_ = 0.0;
+  bool accel_filter_started_ = false;
+  bool lat_filter_started_ = false;
   std::unordered_set<std::string> overlapping_, sumo_colliding_;
   bool stopped_near_line_ = false;  // for the junction currently ahead
   std::string last_normal_lane_;

@@ -1,1 +1,7 @@
 # Tests for experiments/ (one *_test.cc per source file).
+autonovi_add_test(scenario_test SOURCES scenario_test.cc
+  LIBS autonovi_experiments tinyxml2::tinyxml2 LABELS experiments TIMEOUT 120)
+autonovi_add_test(events_test SOURCES events_test.cc
+  LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
+autonovi_add_test(metrics_test SOURCES metrics_test.cc
+  LIBS autonovi_experiments LABELS experiments TIMEOUT 120)
