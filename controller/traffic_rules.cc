@@ -113,8 +113,11 @@ std::vector<FoePath> FindFoePaths(const RoadMap& map, ConnectionId ego_connectio
   std::vector<LaneId> ego_via;
   const std::vector<Vec2> ego_path = ConnectionPath(map, ego_connection, &ego_via);
   for (LaneId l : IncomingLanes(map, j)) {
-    if (map.lane(l).edge == ego_from) continue;
-    for (ConnectionId c : map.lane(l).outgoing) {
+    const Lane& ln = map.lane(l);
+    // Foes are vehicles and cyclists; sidewalks (pedestrian-only) are not approaches.
+    if (ln.edge == ego_from || ln.internal || !(ln.Allows("passenger") || ln.Allows("bicycle"))) continue;
+    for (ConnectionId c : ln.outgoing) {
+      if (map.edge(map.lane(map.connection(c).to_lane).edge).function != EdgeFunction::kNormal) continue;
       FoePath f;
       f.connection = c;
       f.approach_lane = l;

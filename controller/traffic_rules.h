@@ -152,8 +152,9 @@ TrafficRuleResult ApplyTrafficRules(const RoadMap& map, const TrafficRuleConfig&
                                     TrafficRuleState& state);
 
 // Foe connections of `ego_connection` at its junction: connections from other
-// approach edges whose via lanes cross the ego's via lanes, or that end on the
-// ego's destination edge (merge). Works on the via centre lines (or on the
+// approach edges (lanes open to passenger cars or bicycles, not sidewalks) onto
+// normal edges, whose via lanes cross the ego's via lanes, or that end on the
+// ego's destination lane (merge). Works on the via centre lines (or on the
 // straight segment stop line -> destination start when a connection has none).
 std::vector<FoePath> FindFoePaths(const RoadMap& map, ConnectionId ego_connection);
 
