@@ -113,7 +113,11 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
   const CostWeights& w = cx.weights;
   const double inv_dt = 1.0 / cx.dt_s;
   int hint = lr.ego_index;
-  double vel = 0, drift = 0, accel = 0, yawr = 0, lane = 0, mdist = 0;
+  double vel = 0, drift = 0, accel = 0, yawr = 0, lane = 0, mdist = 0, offroad = 0;
+  // Road edges (left positive) the ego's centre must stay within.
+  const double margin = 0.5 * cx.ego.width_m - w.road_edge_tolerance_m;
+  const double left_edge = lr.offset_m[2] + lr.half_width_m[2] - margin;
+  const double right_edge = lr.offset_m[0] - lr.half_width_m[0] + margin;
   for (int i = 1; i < num_samples; ++i) {
     const dynamics::KinematicState& s = traj[i];
     const Vec2 p(s.x_m, s.y_m);
@@ -123,6 +127,7 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
     const int idx = lr.Locate(p, &hint, &lat);
     const double off = lat - lr.offset_m[static_cast<size_t>(idx + 1)];
     drift += off * off;
+    if (lat > left_edge || lat < right_edge) offroad += 1.0;
     accel += std::abs(s.speed_mps - traj[i - 1].speed_mps) * inv_dt;
     yawr += std::abs(WrapAngle(s.heading_rad - traj[i - 1].heading_rad)) * inv_dt;
     if (idx != lr.intended) {
@@ -148,6 +153,7 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
   t.yawr = w.yawr * yawr;
   t.lane = w.lane * lane;
   t.mdist = w.mdist * mdist;
+  t.offroad = w.offroad * offroad;
   if (cx.prediction != nullptr && cx.prox_constant != nullptr && cx.prediction->num_neighbors() > 0) {
     thread_local EgoSweep sweep;  // scratch, reused: no allocation after warm-up
     sweep.Compute(cx.ego, traj, num_samples, 1);
@@ -160,7 +166,7 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
     eb.max_y += grow;
     t.prox = ProximityCost(cx, sweep, eb, r);
   }
-  t.total = t.vel + t.drift + t.prog + t.accel + t.yawr + t.lane + t.mdist + t.prox;
+  t.total = t.vel + t.drift + t.prog + t.accel + t.yawr + t.lane + t.mdist + t.prox + t.offroad;
   return t;
 }
 

@@ -21,6 +21,10 @@
 //             gap), from the Minkowski polygon of controller/control_obstacle.h.
 //             Pairs whose bounding circles are farther than prox_cutoff_m apart are
 //             skipped (exp(-8) = 3e-4).
+//   c_road  = w_offroad per sample whose footprint leaves the road (the outer edge
+//             of the outermost lane next to the current one, less road_edge_tolerance_m)
+//             -- not in the paper, whose lanes always had neighbours or curbs: without
+//             it the ego squeezes past obstacles on the shoulder.
 //
 // Lanes: the reference is the current lane's centre line, resampled every
 // resample_step_m, plus its left and right neighbours, assumed parallel at the
@@ -49,11 +53,13 @@ struct CostWeights {
   double lane = 4.0;       // per sample in a lane other than the intended one
   double mdist = 40.0;     // per 1/m per sample in a wrong lane
   double prox = 1.0;       // multiplies every C_type
-  double prox_vehicle = 8.0;       // C_type: vehicle
-  double prox_cyclist = 60.0;      // C_type: cyclist (above vehicles)
-  double prox_pedestrian = 80.0;   // C_type: pedestrian (above vehicles)
-  double prox_obstruction = 8.0;   // C_type: obstruction
+  double prox_vehicle = 20.0;      // C_type: vehicle
+  double prox_cyclist = 300.0;     // C_type: cyclist (above vehicles)
+  double prox_pedestrian = 1000.0; // C_type: pedestrian (above vehicles)
+  double prox_obstruction = 20.0;  // C_type: obstruction
   double prox_cutoff_m = 8.0;
+  double offroad = 500.0;  // per sample with the footprint off the road
+  double road_edge_tolerance_m = 0.2;
   double min_progress_norm_m = 1.0;
   double min_maneuver_distance_m = 1.0;
 
@@ -92,7 +98,7 @@ void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, doub
 // Per-candidate cost terms (weighted contributions) and the total.
 struct CostTerms {
   double vel = 0.0, drift = 0.0, prog = 0.0, accel = 0.0, yawr = 0.0, lane = 0.0, mdist = 0.0,
-         prox = 0.0;
+         prox = 0.0, offroad = 0.0;
   double total = 0.0;
   bool lane_changed = false;  // some sample left the intended lane
   int first_changed_index = 0;  // lateral index of the first sample outside it (0: none)
@@ -103,7 +109,7 @@ struct CostContext {
   const LaneReference* lanes = nullptr;
   const NeighborPrediction* prediction = nullptr;
   const std::vector<double>* prox_constant = nullptr;  // C_type per neighbour (already weighted)
-  EgoShape ego;                 // the real (uninflated) ego box
+  EgoShape ego;                 // the real (uninflated) ego box (width also used for c_road)
   CostWeights weights;          // already scaled by the behaviour state
   double target_speed_mps = 0.0;  // v'
   Vec2 target_displacement = Vec2::Zero();  // p_tar

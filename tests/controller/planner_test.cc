@@ -1,0 +1,223 @@
+// Behavioural tests of the planning update on hand-built snapshots, closed
+// loop: each step the planner's command drives the ego through q
+// (EvolveToward) and the neighbours move by their own simple models.
+#include "controller/planner.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tests/controller/planner_fixtures.h"
+
+namespace autonovi {
+namespace {
+
+using testing::MakeEgo;
+using testing::MakeNeighbor;
+using testing::MakeStraightRoad;
+using testing::TestProfile;
+
+struct Sim {
+  RoadMap map;
+  dynamics::DynamicsProfile profile = TestProfile();
+  std::unique_ptr<Planner> planner;
+  PlannerState state;
+  WorldSnapshot snap;
+  dynamics::KinematicState ego;
+  PlanResult last;
+  double min_gap_m = 1e9;  // smallest ego-neighbour box distance seen
+
+  explicit Sim(RoadMap m, PlannerConfig cfg = {}) : map(std::move(m)) {
+    planner = std::make_unique<Planner>(map, profile, cfg);
+  }
+  OrientedBox EgoBox() const {
+    return OrientedBox{Vec2(ego.x_m, ego.y_m), ego.heading_rad, profile.length_m, profile.width_m};
+  }
+  void SyncEgo() {
+    snap.ego.box = EgoBox();
+    snap.ego.speed_mps = ego.speed_mps;
+    const auto lp = map.LaneAt(Vec2(ego.x_m, ego.y_m), ego.heading_rad);
+    snap.ego.lane = lp ? lp->lane : kNone;
+    snap.ego.lane_s_m = lp ? lp->s_m : 0.0;
+  }
+  // One 0.1 s step: plan, move the ego, move the neighbours (constant velocity).
+  void Step() {
+    SyncEgo();
+    last = planner->Plan(snap, ego, state, false);
+    for (int k = 0; k < 2; ++k)
+      ego = dynamics::EvolveToward(ego, last.target_speed_mps, last.target_steer_rad, 0.05, profile);
+    snap.time_s += 0.1;
+    for (Neighbor& n : snap.neighbors) {
+      n.box.center += 0.1 * n.velocity;
+      if (n.lane != kNone) n.lane_s_m = map.Project(n.lane, n.box.center).s_m;
+    }
+    for (const Neighbor& n : snap.neighbors) min_gap_m = std::min(min_gap_m, BoxDistance(EgoBox(), n.box));
+  }
+};
+
+Neighbor StoppedCar(const RoadMap& map, const std::string& id, const std::string& lane, double x) {
+  const LaneId l = map.FindLane(lane);
+  return MakeNeighbor(id, NeighborType::kVehicle, Vec2(x, map.PointOnLane(l, x).y()), 0.0, 0.0, 4.5,
+                      1.8, l);
+}
+
+TEST(Planner, StoppedCarAheadFreeNextLaneChangesLane) {
+  Sim sim(MakeStraightRoad(2, 400.0, 13.89));
+  sim.ego = MakeEgo(20.0, 1.6, 0.0, 10.0);
+  sim.snap.neighbors.push_back(StoppedCar(sim.map, "stopped", "in_0", 80.0));
+  bool changed = false;
+  for (int i = 0; i < 150; ++i) {
+    sim.Step();
+    changed |= sim.ego.y_m > 3.2;
+  }
+  EXPECT_GT(sim.min_gap_m, 0.0);  // never touched it
+  EXPECT_TRUE(changed);          // went around in the free lane ...
+  EXPECT_GT(sim.ego.x_m, 90.0);  // ... and past the stopped car
+}
+
+TEST(Planner, StoppedCarAheadBlockedNextLaneBrakesInLane) {
+  Sim sim(MakeStraightRoad(2, 400.0, 13.89));
+  sim.ego = MakeEgo(20.0, 1.6, 0.0, 10.0);
+  sim.snap.neighbors.push_back(StoppedCar(sim.map, "stopped", "in_0", 80.0));
+  for (int k = 0; k < 14; ++k)  // a queue in the left lane from x = 20 to 124
+    sim.snap.neighbors.push_back(StoppedCar(sim.map, "q" + std::to_string(k), "in_1", 20.0 + 8.0 * k));
+  double max_y = 0.0;
+  for (int i = 0; i < 150; ++i) {
+    sim.Step();
+    max_y = std::max(max_y, sim.ego.y_m);
+  }
+  EXPECT_GT(sim.min_gap_m, 0.0);
+  EXPECT_LT(max_y, 3.2);                    // stayed in its lane
+  EXPECT_LT(sim.ego.speed_mps, 0.3);        // stopped ...
+  EXPECT_LT(sim.ego.x_m + 0.5 * sim.profile.length_m, 80.0 - 2.25);  // ... behind the car
+}
+
+TEST(Planner, PedestrianSteppingIntoTheLaneStopsShort) {
+  Sim sim(MakeStraightRoad(1, 400.0, 13.89));
+  sim.ego = MakeEgo(20.0, 1.6, 0.0, 10.0);
+  // Walks across the road at 1.2 m/s from the curb side, reaching the lane
+  // when the ego is about 25 m away.
+  sim.snap.neighbors.push_back(
+      MakeNeighbor("ped", NeighborType::kPedestrian, Vec2(60.0, -1.5), kPi / 2, 1.2, 0.5, 0.5));
+  double min_speed = 1e9;
+  for (int i = 0; i < 60; ++i) {
+    sim.Step();
+    min_speed = std::min(min_speed, sim.ego.speed_mps);
+    const Vec2 pc = sim.snap.neighbors[0].box.center;
+    if (pc.y() > 0.0 && pc.y() < 3.2) {  // while the pedestrian is in the lane
+      EXPECT_LT(sim.ego.x_m + 0.5 * sim.profile.length_m, 60.0 - 0.25) << "step " << i;
+    }
+  }
+  EXPECT_GT(sim.min_gap_m, 0.5);
+  EXPECT_LT(min_speed, 1.0);  // it (nearly) stopped for them
+}
+
+TEST(Planner, RedLightStopsBeforeTheLineGreenMovesOff) {
+  Sim sim(MakeStraightRoad(1, 200.0, 13.89));
+  sim.ego = MakeEgo(100.0, 1.6, 0.0, 12.0);
+  const LaneId lane = sim.map.FindLane("in_0");
+  auto set_signal = [&](SignalState st) {
+    SignalAhead s;
+    s.tls_id = "J";
+    s.link_index = 0;
+    s.state = st;
+    s.lane = lane;
+    s.distance_m = 200.0 - (sim.ego.x_m + 0.5 * sim.profile.length_m);
+    sim.snap.signal = s;
+  };
+  for (int i = 0; i < 200; ++i) {
+    set_signal(SignalState::kRed);
+    sim.Step();
+    ASSERT_LT(sim.ego.x_m + 0.5 * sim.profile.length_m, 200.0) << "crossed the line at step " << i;
+  }
+  EXPECT_LT(sim.ego.speed_mps, 0.2);
+  EXPECT_GT(sim.ego.x_m + 0.5 * sim.profile.length_m, 190.0);  // stopped close to the line
+  for (int i = 0; i < 50; ++i) {
+    set_signal(SignalState::kGreenPriority);
+    sim.Step();
+  }
+  EXPECT_GT(sim.ego.speed_mps, 2.0);
+}
+
+// Passes a slow neighbour of `type` (same 1.8 x 0.8 m box) and returns the
+// smallest lateral clearance while alongside.
+double PassingClearance(NeighborType type) {
+  Sim sim(MakeStraightRoad(2, 600.0, 13.89));
+  sim.ego = MakeEgo(20.0, 1.6, 0.0, 12.0);
+  const LaneId l0 = sim.map.FindLane("in_0");
+  sim.snap.neighbors.push_back(MakeNeighbor("slow", type, Vec2(60.0, 1.0), 0.0, 3.0, 1.8, 0.8, l0));
+  double clearance = 1e9;
+  for (int i = 0; i < 250; ++i) {
+    sim.Step();
+    const OrientedBox& nb = sim.snap.neighbors[0].box;
+    if (std::abs(sim.ego.x_m - nb.center.x()) < 3.0) clearance = std::min(clearance, BoxDistance(sim.EgoBox(), nb));
+  }
+  EXPECT_GT(sim.ego.x_m, sim.snap.neighbors[0].box.center.x() + 10.0) << ToString(type);  // passed
+  return clearance;
+}
+
+TEST(Planner, CyclistIsPassedWithMoreRoomThanACar) {
+  const double car = PassingClearance(NeighborType::kVehicle);
+  const double cyclist = PassingClearance(NeighborType::kCyclist);
+  EXPECT_GT(cyclist, car + 0.1) << "car " << car << " cyclist " << cyclist;
+}
+
+TEST(Planner, ChosenCandidateNeverCollidesWithPredictedNeighbours) {
+  const RoadMap map = MakeStraightRoad(3, 400.0, 13.89);
+  const auto profile = TestProfile();
+  Planner planner(map, profile);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> dx(-30.0, 60.0), v(0.0, 14.0), dy(-0.6, 0.6), h(-0.1, 0.1);
+  std::uniform_int_distribution<int> lane(0, 2), count(1, 20);
+  int emergencies = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    WorldSnapshot snap;
+    const dynamics::KinematicState ego = MakeEgo(100.0, 4.8 + dy(rng), h(rng), v(rng));
+    snap.ego.box = OrientedBox{Vec2(ego.x_m, ego.y_m), ego.heading_rad, profile.length_m, profile.width_m};
+    snap.ego.speed_mps = ego.speed_mps;
+    snap.ego.lane = map.FindLane("in_1");
+    const int n = count(rng);
+    for (int k = 0; k < n; ++k) {
+      const int l = lane(rng);
+      const Vec2 c(100.0 + dx(rng), 1.6 + 3.2 * l + dy(rng));
+      Neighbor nb = MakeNeighbor("n" + std::to_string(k), NeighborType::kVehicle, c, h(rng), v(rng), 4.5,
+                                 1.8, map.FindLane("in_" + std::to_string(l)));
+      if (BoxDistance(nb.box, snap.ego.box) < 1.0) continue;  // not already touching
+      snap.neighbors.push_back(nb);
+    }
+    PlannerState st;
+    const PlanResult r = planner.Plan(snap, ego, st, true);
+    if (r.emergency) {
+      ++emergencies;
+      continue;
+    }
+    NeighborPrediction pred;
+    pred.Predict(map, snap.neighbors, 0.1, 30);
+    for (size_t i = 1; i < r.trajectory.size() && (i - 1) * 0.1 < r.horizon_used_s; ++i) {
+      const OrientedBox eb{Vec2(r.trajectory[i].x_m, r.trajectory[i].y_m), r.trajectory[i].heading_rad,
+                           profile.length_m, profile.width_m};
+      for (int k = 0; k < pred.num_neighbors(); ++k) {
+        ASSERT_FALSE(BoxesOverlap(eb, pred.Box(k, static_cast<int>(i))))
+            << "trial " << trial << " sample " << i << " neighbour " << k;
+      }
+    }
+    // The trace accounts for every candidate.
+    ASSERT_EQ(static_cast<int>(r.trace.candidates.size()), r.timing.candidates);
+  }
+  EXPECT_LT(emergencies, 40);
+}
+
+TEST(Planner, RejectsNonFiniteEgo) {
+  const RoadMap map = MakeStraightRoad(1);
+  Planner planner(map, TestProfile());
+  PlannerState st;
+  WorldSnapshot snap;
+  EXPECT_THROW(planner.Plan(snap, MakeEgo(NAN, 0, 0, 0), st), std::invalid_argument);
+  PlannerConfig bad;
+  bad.horizon_s = 3.05;
+  EXPECT_THROW(Planner(map, TestProfile(), bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace autonovi
