@@ -35,6 +35,21 @@ struct VehicleParams {
   // Distance from the centre of mass to the centre of the footprint box,
   // positive when the box centre is ahead of the centre of mass.
   double box_center_ahead_of_com_m = 0.0;
+
+  // --- Added by the dynamics work (fields appended; see vehicle_params.cc) ---
+  double track_m = 1.5;                 // lateral distance between the wheels of an axle
+  double wheel_radius_m = 0.31;
+  double wheel_inertia_kgm2 = 2.4;      // per axle (two wheels plus drivetrain share)
+  // Longitudinal slip stiffness per axle, as a multiple of the axle's static load
+  // (N per unit slip ratio per N of load).
+  double longitudinal_stiffness_per_load = 25.0;
+  double tire_shape_c = 1.3;            // Pacejka shape factor C of the combined-slip curve
+  // Load sensitivity k: a tire's friction is mu (1 - k (Fz / Fz0 - 1)), so lateral
+  // load transfer (CoG height / track) lowers an axle's total grip.
+  double tire_load_sensitivity = 0.25;
+  double steer_servo_time_s = 0.02;     // position servo time constant of the actuator
+  // Outward steering rate falls to (1 - k) of steer_rate_max_radps at the lock.
+  double steer_rate_lock_reduction = 0.5;
 };
 
 // The three paper vehicles.

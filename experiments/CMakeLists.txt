@@ -4,6 +4,7 @@ add_library(autonovi_experiments
   scenario.cc
   events.cc
   metrics.cc
+  demand.cc
 )
 target_include_directories(autonovi_experiments PUBLIC ${AUTONOVI_SOURCE_ROOT})
 target_link_libraries(autonovi_experiments
@@ -16,6 +17,8 @@ target_link_libraries(autonovi_experiments PRIVATE tinyxml2::tinyxml2)
 # registry; they are compiled into the executable so registration is kept.
 add_executable(autonovi
   main.cc
+  cmd_profile.cc
+  cmd_replay.cc
   cmd_demo.cc
 )
 target_link_libraries(autonovi PRIVATE autonovi_experiments)
