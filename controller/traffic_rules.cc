@@ -286,18 +286,42 @@ void Hold(Ctx& c, const Approach& a, RuleReason reason) {
   c.out.hold = true;
 }
 
+// Fills the yield request (region and lanes the planner checks) from the foes.
+void FillYield(Ctx& c, const Approach& a, const std::vector<FoePath>& foes) {
+  c.out.has_yield = true;
+  YieldRequest& y = c.out.yield;
+  y.junction = a.junction;
+  y.ego_connection = a.connection;
+  y.foes = foes;
+  y.foe_lanes.clear();
+  auto add = [&](LaneId l) {
+    if (std::find(y.foe_lanes.begin(), y.foe_lanes.end(), l) == y.foe_lanes.end()) y.foe_lanes.push_back(l);
+  };
+  for (const FoePath& f : foes) {
+    add(f.approach_lane);
+    for (LaneId l : f.via) add(l);
+  }
+}
+
 void StopSignRule(Ctx& c, const Approach& a) {
+  // The crossing traffic the planner must see clear (FoeArrivesWithin).
+  const std::vector<FoePath> foes = FindFoePaths(c.map, a.connection);
+  if (!foes.empty()) FillYield(c, a, foes);
+  c.out.yield.committed = c.state.go;
   if (c.state.go) {
     c.out.reason = RuleReason::kStopSign;
     return;
   }
-  if (!FullStop(c, a, RuleReason::kStopSign)) return;
-  if (c.in.path_clear) {
-    c.state.go = true;
-    c.out.reason = RuleReason::kStopSign;
-  } else {
+  if (FullStop(c, a, RuleReason::kStopSign)) {
+    if (c.in.path_clear) {
+      c.state.go = true;
+      c.out.yield.committed = true;
+      c.out.reason = RuleReason::kStopSign;
+      return;
+    }
     Hold(c, a, RuleReason::kStopSign);
   }
+  c.out.yield.max_speed_mps = c.out.v_rule_mps;
 }
 
 bool InsideJunction(const RoadMap& map, JunctionId j, LaneId lane) {
@@ -369,18 +393,8 @@ bool IsPermissive(const RoadMap& map, const Approach& a, const WorldSnapshot& sn
 void YieldRule(Ctx& c, const Approach& a) {
   const std::vector<FoePath> foes = FindFoePaths(c.map, a.connection);
   if (foes.empty() || !IsPermissive(c.map, a, c.snap, foes)) return;
-  c.out.has_yield = true;
+  FillYield(c, a, foes);
   YieldRequest& y = c.out.yield;
-  y.junction = a.junction;
-  y.ego_connection = a.connection;
-  y.foes = foes;
-  auto add = [&](LaneId l) {
-    if (std::find(y.foe_lanes.begin(), y.foe_lanes.end(), l) == y.foe_lanes.end()) y.foe_lanes.push_back(l);
-  };
-  for (const FoePath& f : foes) {
-    add(f.approach_lane);
-    for (LaneId l : f.via) add(l);
-  }
   const double d = a.distance_m - c.cfg.stop_margin_m;
   const bool cannot_stop = RequiredDecel(c.snap.ego.speed_mps, d) > c.cfg.comfortable_decel_mps2 || d <= 0.5;
   if (c.in.path_clear && cannot_stop) c.state.go = true;

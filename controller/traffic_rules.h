@@ -15,6 +15,9 @@
 //     stopped_speed_mps within stop_zone_m of the stop point), then hold at 0
 //     until the planner reports the path clear (inputs.path_clear, from its
 //     collision check of the guiding path), then go (latched per junction).
+//     The result carries a YieldRequest with the crossing foes (has_yield) so
+//     the planner's clear check can include FoeArrivesWithin: with v_rule = 0
+//     the guiding path itself is trivially collision-free.
 //   * all-way stop (kAllwayStop or link state 'w'): full stop as above; a queue
 //     of arrival order at the junction's approaches: a neighbour counts as
 //     arrived when it is on an incoming lane of the junction, within

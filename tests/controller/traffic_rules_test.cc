@@ -156,11 +156,17 @@ TEST_F(Rules, StopSignFullStopThenGoWhenClear) {
   // Stopped in a queue 10 m before the line: not the full stop at the line either.
   r = Apply(at(85.0, 0.0, 6.0), true);
   EXPECT_FALSE(state_.full_stop_done);
-  // Full stop at the line; path not clear: hold.
-  r = Apply(at(96.8, 0.05, 10.0), false);
+  // Full stop at the line; a major-road car is about to cross: not clear, hold.
+  WorldSnapshot w = at(96.8, 0.05, 10.0);
+  w.neighbors = {Car("major", "W_in_0", 75.0, 13.0)};
+  r = Apply(w, false);
+  ASSERT_TRUE(r.has_yield);  // the crossing traffic to check
+  EXPECT_TRUE(FoeArrivesWithin(map_, r.yield, w.neighbors, cfg_.conflict_time_gap_s));
   EXPECT_TRUE(state_.full_stop_done);
   EXPECT_TRUE(r.hold);
   EXPECT_DOUBLE_EQ(r.v_rule_mps, 0.0);
+  // Once it has crossed, the foes are clear.
+  EXPECT_FALSE(FoeArrivesWithin(map_, r.yield, {Car("major", "E_out_0", 20.0, 13.0)}, cfg_.conflict_time_gap_s));
   // The collision check says clear: go, and stay going.
   r = Apply(at(96.8, 0.0, 11.0), true);
   EXPECT_FALSE(r.must_stop);
