@@ -73,18 +73,21 @@ bool ContainsPoint(const ConvexPolygon& poly, const Vec2& p) {
 
 double DistanceToPolygon(const ConvexPolygon& poly, const Vec2& p) {
   // The closest boundary point of a convex polygon to an outside point lies on
-  // an edge that faces the point, so only those edges need a segment distance.
+  // an edge that faces the point, so only those edges need a segment distance
+  // (squared, one square root at the end).
   bool inside = true;
-  double d = std::numeric_limits<double>::infinity();
+  double d2 = std::numeric_limits<double>::infinity();
   for (int k = 0; k < poly.n; ++k) {
     const Vec2& a = poly.v[static_cast<size_t>(k)];
     const Vec2& b = poly.v[static_cast<size_t>(k + 1 < poly.n ? k + 1 : 0)];
-    if (Cross(b - a, p - a) < 0.0) {
-      inside = false;
-      d = std::min(d, PointSegmentDistance(p, a, b));
-    }
+    const Vec2 e = b - a, ap = p - a;
+    if (Cross(e, ap) >= 0.0) continue;
+    inside = false;
+    const double len2 = e.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp(ap.dot(e) / len2, 0.0, 1.0) : 0.0;
+    d2 = std::min(d2, (ap - t * e).squaredNorm());
   }
-  return inside ? 0.0 : d;
+  return inside ? 0.0 : std::sqrt(d2);
 }
 
 ConvexPolygon ControlObstacleShapeCS(double nc, double ns, double nl, double nw, double ec,

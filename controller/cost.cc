@@ -89,7 +89,11 @@ double ProximityCost(const CostContext& cx, const EgoSweep& sw, const Aabb& ego_
   for (int n = 0; n < pred.num_neighbors(); ++n) {
     const double c_type = (*cx.prox_constant)[static_cast<size_t>(n)];
     if (c_type <= 0.0 || !ego_bounds.Overlaps(pred.swept_bounds(n))) continue;
-    const double reach = ego_radius + pred.radius_m(n) + cutoff, reach2 = reach * reach;
+    // Skip pairs whose term is below prox_epsilon even at the lower bound
+    // d >= |p_en| - r_e - r_n: per-type reach ln(C / eps), at most prox_cutoff_m.
+    const double type_cutoff =
+        std::min(cutoff, std::log(std::max(c_type / cx.weights.prox_epsilon, 1.0)));
+    const double reach = ego_radius + pred.radius_m(n) + type_cutoff, reach2 = reach * reach;
     const PredictedPose* q = pred.poses_of(n);
     for (int i = 1; i < sw.n; ++i) {
       const size_t k = static_cast<size_t>(i);

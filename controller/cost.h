@@ -19,8 +19,9 @@
 //             distance between the ego and neighbour boxes (not between their
 //             centres: for long vehicles the centre distance says little about the
 //             gap), from the Minkowski polygon of controller/control_obstacle.h.
-//             Pairs whose bounding circles are farther than prox_cutoff_m apart are
-//             skipped (exp(-8) = 3e-4).
+//             Pairs whose bounding circles are farther apart than
+//             min(prox_cutoff_m, ln(C_type / prox_epsilon)) are skipped: their term
+//             is below prox_epsilon (0.05) per sample.
 //   c_road  = w_offroad per sample whose footprint leaves the road (the outer edge
 //             of the outermost lane next to the current one, less road_edge_tolerance_m)
 //             -- not in the paper, whose lanes always had neighbours or curbs: without
@@ -58,6 +59,7 @@ struct CostWeights {
   double prox_pedestrian = 1000.0; // C_type: pedestrian (above vehicles)
   double prox_obstruction = 20.0;  // C_type: obstruction
   double prox_cutoff_m = 8.0;
+  double prox_epsilon = 0.05;  // pairs contributing less than this per sample are skipped
   double offroad = 500.0;  // per sample with the footprint off the road
   double road_edge_tolerance_m = 0.2;
   double min_progress_norm_m = 1.0;

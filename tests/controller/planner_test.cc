@@ -96,21 +96,22 @@ TEST(Planner, StoppedCarAheadBlockedNextLaneBrakesInLane) {
 TEST(Planner, PedestrianSteppingIntoTheLaneStopsShort) {
   Sim sim(MakeStraightRoad(1, 400.0, 13.89));
   sim.ego = MakeEgo(20.0, 1.6, 0.0, 10.0);
-  // Walks across the road at 1.2 m/s from the curb side, reaching the lane
-  // when the ego is about 25 m away.
+  // Steps off the curb side at 1.2 m/s and stops in the middle of the lane.
   sim.snap.neighbors.push_back(
       MakeNeighbor("ped", NeighborType::kPedestrian, Vec2(60.0, -1.5), kPi / 2, 1.2, 0.5, 0.5));
-  double min_speed = 1e9;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 120; ++i) {
     sim.Step();
-    min_speed = std::min(min_speed, sim.ego.speed_mps);
-    const Vec2 pc = sim.snap.neighbors[0].box.center;
-    if (pc.y() > 0.0 && pc.y() < 3.2) {  // while the pedestrian is in the lane
-      EXPECT_LT(sim.ego.x_m + 0.5 * sim.profile.length_m, 60.0 - 0.25) << "step " << i;
+    Neighbor& ped = sim.snap.neighbors[0];
+    if (ped.box.center.y() >= 1.6) {
+      ped.velocity = Vec2::Zero();
+      ped.speed_mps = 0.0;
+    }
+    if (ped.box.center.y() > 0.0) {  // while the pedestrian is in the lane
+      ASSERT_LT(sim.ego.x_m + 0.5 * sim.profile.length_m, 60.0 - 0.25) << "step " << i;
     }
   }
   EXPECT_GT(sim.min_gap_m, 0.5);
-  EXPECT_LT(min_speed, 1.0);  // it (nearly) stopped for them
+  EXPECT_LT(sim.ego.speed_mps, 0.3);  // stopped short of them
 }
 
 TEST(Planner, RedLightStopsBeforeTheLineGreenMovesOff) {
