@@ -36,19 +36,19 @@ ControlGains GainsFor(const std::string& vehicle) {
   g.speed.out_min = -12.0;
   g.speed.out_max = 12.0;
   g.speed.integral_limit = 2.0;
-  g.speed.integral_band = 2.0;
+  g.speed.integral_band = 0.5;
   g.steer.out_min = -1.2;
   g.steer.out_max = 1.2;
   g.steer.integral_limit = 0.05;
   g.steer.integral_band = 0.05;
   if (name == "hatchback") {
-    g.speed.kp = 1.2; g.speed.ki = 0.4;
+    g.speed.kp = 1.8; g.speed.ki = 0.6;
     g.steer.kp = 0.5; g.steer.ki = 1.0;
   } else if (name == "sports") {
-    g.speed.kp = 1.5; g.speed.ki = 0.5;
+    g.speed.kp = 2.0; g.speed.ki = 0.7;
     g.steer.kp = 0.6; g.steer.ki = 1.2;
   } else {
-    g.speed.kp = 1.0; g.speed.ki = 0.3;
+    g.speed.kp = 1.5; g.speed.ki = 0.5;
     g.steer.kp = 0.4; g.steer.ki = 0.8;
   }
   return g;

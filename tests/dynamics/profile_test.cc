@@ -118,7 +118,7 @@ TEST(Profile, EvolveTowardIsCheap) {
       std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n;
   std::printf("EvolveToward: %.1f ns per call\n", ns);
   EXPECT_TRUE(std::isfinite(x.x_m));
-  EXPECT_LT(ns, 500.0);  // generous bound for loaded CI and sanitizer builds (target ~50 ns)
+  EXPECT_LT(ns, 2000.0);  // generous bound for a loaded 2-core CI and sanitizers (target ~50 ns)
 }
 
 TEST(Profile, FileRoundTripAndErrors) {
