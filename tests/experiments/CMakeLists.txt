@@ -5,3 +5,5 @@ autonovi_add_test(events_test SOURCES events_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 autonovi_add_test(metrics_test SOURCES metrics_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 120)
+autonovi_add_test(plot_runs_test SOURCES plot_runs_test.cc
+  LIBS autonovi_experiments LABELS experiments TIMEOUT 180)
