@@ -196,10 +196,12 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
     FollowLane(target, s_t, config_.lane_sequence_ahead_m, &dest_seq_);
     gin.destination = LaneTrack{&dest_seq_, s_t};
   }
-  gin.rule_speed_cap_mps = std::min(rules.v_rule_mps, params.max_speed_mps);
+  gin.rule_speed_cap_mps =
+      std::min({rules.v_rule_mps, params.max_speed_mps, config_.cruise_speed_mps});
   ComputeGuidingPath(map_, gin, profile_, config_.guide, &guide_);
   out->guide_speed_mps = guide_.target_speed_mps;
   out->guide_steer_rad = guide_.target_steer_rad;
+  out->guide_arc = guide_.arc;
   const auto t2 = Clock::now();
   out->timing.guide_ms = Ms(t1, t2);
 

@@ -19,6 +19,7 @@
 // allocate on events such as a re-plan).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct PlannerConfig {
   double min_horizon_s = 0.5;
   std::string vclass = "passenger";
   double box_ahead_of_com_m = 0.0;  // ego footprint centre ahead of the centre of mass
+  // The driver's preferred cruise speed: v' never exceeds it (besides the speed
+  // limit, the curve limit sqrt(mu r g) and the traffic rules). +inf: limits only.
+  double cruise_speed_mps = std::numeric_limits<double>::infinity();
   double lane_sequence_ahead_m = 200.0;  // when no route plan: follow the lane this far
   double lane_reference_behind_m = 5.0;
   double lane_reference_step_m = 1.0;
@@ -136,6 +140,7 @@ struct PlanResult {
   double horizon_used_s = 0.0;     // tau after shrinking
   double guide_speed_mps = 0.0;    // v' / phi' of the guiding path
   double guide_steer_rad = 0.0;
+  GuidingArc guide_arc;            // the guiding arc of this update (for logs and replay)
   CandidateSource source = CandidateSource::kGuide;
   CostTerms cost;                  // of the chosen candidate
   LaneChangeDirection lane_change = LaneChangeDirection::kNoChange;  // chosen crosses a boundary
