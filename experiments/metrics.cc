@@ -82,6 +82,27 @@ std::optional<double> TimeToCollision(const OrientedBox& a, const Vec2& va, cons
   return t_lo;
 }
 
+StepSample SampleFromSnapshot(const WorldSnapshot& w, const RoadMap& map) {
+  StepSample s;
+  s.time_s = w.time_s;
+  s.ego_box = w.ego.box;
+  s.speed_mps = w.ego.speed_mps;
+  s.accel_mps2 = w.ego.accel_mps2;
+  s.yaw_rate_radps = w.ego.yaw_rate_radps;
+  const auto n_lanes = static_cast<LaneId>(map.lanes().size());
+  if (w.ego.lane != kNone && w.ego.lane < n_lanes) s.lane_id = map.lane(w.ego.lane).id;
+  for (const Neighbor& n : w.neighbors) s.neighbors.push_back({n.id, n.type, n.box, n.velocity});
+  if (w.signal) {
+    s.signal = SignalSample{w.signal->tls_id, w.signal->link_index, w.signal->state,
+                            w.signal->distance_m};
+  }
+  if (w.junction) {
+    s.junction = JunctionSample{w.junction->sumo_id, w.junction->type, w.junction->ego_has_priority,
+                                w.junction->distance_m};
+  }
+  return s;
+}
+
 MetricsAccumulator::MetricsAccumulator(RunInfo info, MetricsConfig config)
     : info_(std::move(info)), config_(config) {
   m_.info = info_;

@@ -107,6 +107,11 @@ struct StepSample {
   std::optional<double> planner_ms;             // this step's planner update time
 };
 
+// A sample from what perception reports (ego, neighbours, signal and junction
+// ahead); lane ids are the map's SUMO ids. The caller adds planner_ms and
+// sumo_collision_ids.
+StepSample SampleFromSnapshot(const WorldSnapshot& w, const RoadMap& map);
+
 struct RunInfo {
   std::string scenario;  // full name, e.g. "car_entering:30mph_right"
   std::string vehicle;   // hatchback | sports | suv

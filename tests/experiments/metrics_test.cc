@@ -315,6 +315,54 @@ TEST(MetricsTest, JsonHasEveryRequiredKey) {
   EXPECT_THROW(WriteMetricsJson("/nonexistent-dir/metrics.json", acc.Result()), std::runtime_error);
 }
 
+TEST(MetricsTest, SampleFromSnapshotCopiesWhatMetricsNeed) {
+  RoadMap map;
+  Edge e;
+  e.id = "e0";
+  const EdgeId eid = map.AddEdge(e);
+  Lane l;
+  l.id = "e0_1";
+  l.edge = eid;
+  l.index = 1;
+  l.center = Polyline({Vec2(0, 0), Vec2(100, 0)});
+  l.length_m = 100.0;
+  const LaneId lid = map.AddLane(l);
+  map.Finalize();
+  WorldSnapshot w;
+  w.time_s = 3.5;
+  w.ego.box = Box(10, 0);
+  w.ego.speed_mps = 8.0;
+  w.ego.accel_mps2 = -1.0;
+  w.ego.yaw_rate_radps = 0.1;
+  w.ego.lane = lid;
+  Neighbor n;
+  n.id = "ped";
+  n.type = NeighborType::kPedestrian;
+  n.box = Box(20, 3, 0, 0.5, 0.5);
+  n.velocity = Vec2(0, -1);
+  w.neighbors = {n};
+  w.signal = SignalAhead{"tl", 2, SignalState::kRed, 4.0, 30.0, lid};
+  JunctionAhead j;
+  j.sumo_id = "J";
+  j.type = JunctionType::kAllwayStop;
+  j.distance_m = 30.0;
+  w.junction = j;
+  const StepSample s = SampleFromSnapshot(w, map);
+  EXPECT_DOUBLE_EQ(s.time_s, 3.5);
+  EXPECT_EQ(s.lane_id, "e0_1");
+  EXPECT_DOUBLE_EQ(s.accel_mps2, -1.0);
+  ASSERT_EQ(s.neighbors.size(), 1u);
+  EXPECT_EQ(s.neighbors[0].type, NeighborType::kPedestrian);
+  EXPECT_DOUBLE_EQ(s.neighbors[0].velocity.y(), -1.0);
+  ASSERT_TRUE(s.signal && s.junction);
+  EXPECT_EQ(s.signal->state, SignalState::kRed);
+  EXPECT_DOUBLE_EQ(s.signal->distance_m, 30.0);
+  EXPECT_EQ(s.junction->id, "J");
+  EXPECT_EQ(s.junction->type, JunctionType::kAllwayStop);
+  w.ego.lane = kNone;
+  EXPECT_EQ(SampleFromSnapshot(w, map).lane_id, "");
+}
+
 const std::string kTestData = std::string(AUTONOVI_TEST_DATA_DIR) + "/data";
 
 TEST(SsmTest, ParsesCommittedSumoSample) {
