@@ -235,6 +235,12 @@ void Session::Impl::ReadAndAudit() {
   }
   snapshot = perception->Build(raw, cfg.step_s, ego.vehicle.length_m, ego.vehicle.width_m, route);
   hits.clear();
+  if (has_ego && !ego.sumo_driven) {
+    // SUMO derives the remote-controlled ego's speed from the placement
+    // displacement; the project's dynamics own the true speed and accel.
+    snapshot.ego.speed_mps = pose.speed_mps;
+    snapshot.ego.accel_mps2 = pose.accel_mps2;
+  }
   if (has_ego && ego.sumo_driven) {
     // SUMO drove the ego: its reported pose is the truth for audit and log.
     pose = EgoPose{snapshot.ego.box.center, snapshot.ego.box.heading_rad, snapshot.ego.speed_mps,
@@ -495,6 +501,7 @@ long Session::audit_contacts() const { return impl_->audit.contacts(); }
 const RoadMap& Session::road_map() const { return *impl_->map; }
 const SessionConfig& Session::config() const { return impl_->cfg; }
 const std::vector<std::string>& Session::route() const { return impl_->route; }
+const std::vector<std::string>& Session::sumo_route() const { return impl_->raw.ego.route; }
 const std::vector<std::string>& Session::sumo_args() const { return impl_->args; }
 int Session::server_pid() const { return impl_->sumo ? impl_->sumo->server_pid() : -1; }
 

@@ -29,6 +29,12 @@
 // moves it on its own, but traffic, signals and detectors see it. Its SUMO
 // route is kept equal to the project's route (SetRoute()).
 //
+// The snapshot's ego box is SUMO's read-back of the placed pose (equal to the
+// commanded one within 1 cm); its speed and acceleration are the commanded
+// ones. (SUMO's read-back speed of a moved vehicle is its own displacement
+// estimate, which jumps between internal lanes; setPreviousSpeed before each
+// step makes other vehicles plan with the commanded speed.)
+//
 // Run directory (SessionConfig::run_dir, created if missing):
 //   config.json          exact configuration (session, SUMO command line, ego, run_info)
 //   ego_log.csv          one row per LogEgo(): time_s,x_m,y_m,heading_rad,speed_mps,
@@ -225,6 +231,8 @@ class Session {
   const RoadMap& road_map() const;
   const SessionConfig& config() const;
   const std::vector<std::string>& route() const;
+  // SUMO's current route of the ego, as read by the last Step() (subscription).
+  const std::vector<std::string>& sumo_route() const;
   // The exact SUMO command line (options, without the binary).
   const std::vector<std::string>& sumo_args() const;
   // libtraci: pid of the SUMO server process; -1 otherwise or after Close().

@@ -66,8 +66,9 @@ TEST(ScenarioTest, EveryShippedScenarioLoadsWithItsVariants) {
   EXPECT_EQ(names.size(), all.size());
   EXPECT_THAT(names, ::testing::IsSupersetOf({"bicycle:free", "bicycle:adjacent", "highway:empty",
                                                "highway:traffic", "car_entering:10mph_right",
-                                               "car_entering:50mph_both", "jaywalk", "city"}));
-  EXPECT_EQ(all.size(), 14u);
+                                               "car_entering:50mph_both", "jaywalk:near", "jaywalk:far",
+                                               "city", "s_turns", "dense_turn"}));
+  EXPECT_EQ(all.size(), 15u);
 }
 
 // Property over every variant: the network and every file exist, the ego's
@@ -120,12 +121,22 @@ TEST(ScenarioTest, VariantsOverrideFieldsAndMergeEventsById) {
 
 TEST(ScenarioTest, BareNameMeansFirstVariantAndPlainFilesHaveNone) {
   EXPECT_EQ(LoadScenario("bicycle", kData).variant, "free");
-  const Scenario j = LoadScenario("jaywalk", kData);
-  EXPECT_EQ(j.variant, "");
-  EXPECT_EQ(j.FullName(), "jaywalk");
-  ASSERT_EQ(j.events.size(), 1u);
-  EXPECT_EQ(j.events[0].type, EventType::kJaywalk);
-  EXPECT_EQ(j.events[0].trigger.to_actor, "jay");
+  const Scenario near = LoadScenario("jaywalk", kData);
+  EXPECT_EQ(near.variant, "near");
+  ASSERT_EQ(near.events.size(), 1u);
+  EXPECT_EQ(near.events[0].type, EventType::kJaywalk);
+  EXPECT_EQ(near.events[0].trigger.to_actor, "jay");
+  const Scenario far = LoadScenario("jaywalk:far", kData);
+  ASSERT_EQ(far.events.size(), 1u);
+  EXPECT_EQ(far.events[0].actor, "jay_far");
+  EXPECT_EQ(far.events[0].trigger.to_actor, "jay_far");
+  EXPECT_DOUBLE_EQ(*far.events[0].trigger.ego_distance_m, 50.0);
+  EXPECT_DOUBLE_EQ(far.events[0].move.to.y(), -7.4);
+  EXPECT_DOUBLE_EQ(far.events[0].move.speed_mps, 1.4);  // kept from the base
+  const Scenario plain = LoadScenario("s_turns", kData);
+  EXPECT_EQ(plain.variant, "");
+  EXPECT_EQ(plain.FullName(), "s_turns");
+  EXPECT_TRUE(plain.route_files.empty());
 }
 
 TEST(ScenarioTest, UnknownNamesListTheValidOnes) {

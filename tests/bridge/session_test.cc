@@ -1,0 +1,391 @@
+// Tests of bridge/session against the real SUMO (networks/demo). gtest
+// discovery runs every TEST in its own process, so each has its own SUMO.
+// Parameterised tests run with both backends (libsumo in-process, libtraci
+// over a socket to a `sumo` server).
+#include "bridge/session.h"
+
+#include <signal.h>
+#include <sys/types.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "bridge/net_reader.h"
+
+namespace autonovi::bridge {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kData = AUTONOVI_DATA_DIR;
+const std::string kDemoNet = kData + "/networks/demo/demo.net.xml";
+const std::string kDemoRoutes = kData + "/routes/demo.rou.xml";
+
+std::string RunDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+  for (char& c : name) {
+    if (c == '/') c = '_';
+  }
+  const fs::path d = fs::temp_directory_path() / ("autonovi_session_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  return d.string();
+}
+
+SessionConfig DemoConfig(Backend b, bool traffic) {
+  SessionConfig c;
+  c.backend = b;
+  c.net_file = kDemoNet;
+  if (traffic) c.route_files = {kDemoRoutes};
+  c.seed = 7;
+  c.run_dir = RunDir();
+  return c;
+}
+
+// Ego on `lane` with its box centre at arc length s, heading along the lane.
+EgoSpec EgoOn(const RoadMap& map, const std::string& lane, double s, std::vector<std::string> route,
+              double speed) {
+  const LaneId l = map.FindLane(lane);
+  EgoSpec e;
+  e.route = std::move(route);
+  e.center = map.PointOnLane(l, s);
+  e.heading_rad = map.HeadingOnLane(l, s);
+  e.speed_mps = speed;
+  return e;
+}
+
+std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (!line.empty() && line.back() == ',') f.push_back("");
+    rows.push_back(f);
+  }
+  return rows;
+}
+
+const Neighbor* Find(const WorldSnapshot& w, const std::string& id) {
+  for (const Neighbor& n : w.neighbors) {
+    if (n.id == id) return &n;
+  }
+  return nullptr;
+}
+
+class SessionBackends : public ::testing::TestWithParam<Backend> {};
+
+// The pose given to SetEgoPose is where SUMO has the ego after Step(), within
+// 1 cm and 1 mrad: along a left turn through junction C (W_C_2 -> :C_13_0 ->
+// C_N_1), with a lateral offset and a heading offset from the lane.
+TEST_P(SessionBackends, PlacedPoseMatchesCommandedPose) {
+  const RoadMap map = ReadNet(kDemoNet);
+  Session s(DemoConfig(GetParam(), /*traffic=*/true), &map);
+  const LaneId a = map.FindLane("W_C_2"), b = map.FindLane("C_N_1");
+  std::vector<LaneId> seq = {a};
+  for (LaneId v : map.ViaChain(map.FindConnection(a, b))) seq.push_back(v);
+  seq.push_back(b);
+  const std::vector<std::string> route = {"W_C", "C_N"};
+  s.AddEgo(EgoOn(map, "W_C_2", 200.0, route, 8.0));
+  double max_err = 0.0, max_heading_err = 0.0;
+  bool crossed_junction = false;
+  for (int k = 1; k <= 160; ++k) {  // 8 s, 64 m: from 42.8 m before the stop line into C_N
+    const RoadMap::PathPoint p = map.PointAlong(seq, 200.0, 0.4 * k);
+    const double lateral = 0.3 * std::sin(0.1 * k);  // left of the path
+    EgoPose pose;
+    pose.center = p.point + lateral * HeadingVector(p.heading_rad + kPi / 2);
+    pose.heading_rad = WrapAngle(p.heading_rad + 0.05 * std::cos(0.1 * k));
+    pose.speed_mps = 8.0;
+    s.SetEgoPose(pose);
+    s.Step();
+    const EgoObservation& e = s.Sense().ego;
+    max_err = std::max(max_err, (e.box.center - pose.center).norm());
+    max_heading_err = std::max(max_heading_err, std::abs(WrapAngle(e.box.heading_rad - pose.heading_rad)));
+    EXPECT_DOUBLE_EQ(e.speed_mps, 8.0);  // the commanded speed, not SUMO's displacement estimate
+    if (e.lane != kNone && map.lane(e.lane).internal) crossed_junction = true;
+    if (auto st = s.ActorState("ego")) {
+      EXPECT_LT((st->center - pose.center).norm(), 0.01);
+    } else {
+      ADD_FAILURE() << "ActorState(ego) empty at k=" << k;
+    }
+  }
+  EXPECT_LT(max_err, 0.01);
+  EXPECT_LT(max_heading_err, 1e-3);
+  EXPECT_TRUE(crossed_junction);
+  EXPECT_EQ(map.lane(s.Sense().ego.lane).id, "C_N_1");
+  EXPECT_EQ(s.sumo_route(), route);
+}
+
+TEST_P(SessionBackends, SumoRouteFollowsTheProjectRoute) {
+  const RoadMap map = ReadNet(kDemoNet);
+  Session s(DemoConfig(GetParam(), /*traffic=*/false), &map);
+  EgoSpec e = EgoOn(map, "W_C_2", 100.0, {"W_C", "C_E", "E_X"}, 0.0);
+  s.AddEgo(e);
+  EXPECT_EQ(s.sumo_route(), std::vector<std::string>({"W_C", "C_E", "E_X"}));
+  s.SetRoute({"W_C", "C_N"});
+  s.SetEgoPose(EgoPose{e.center, e.heading_rad, 0.0, 0.0});
+  s.Step();
+  EXPECT_EQ(s.sumo_route(), std::vector<std::string>({"W_C", "C_N"}));
+  ASSERT_TRUE(s.Sense().junction);
+  EXPECT_EQ(map.lane(map.connection(s.Sense().junction->connection).to_lane).id, "C_N_1");
+}
+
+// Known actors around the ego come back with the right relative position,
+// heading, type and lane.
+TEST_P(SessionBackends, NeighboursHaveCorrectRelativePoseAndType) {
+  const RoadMap map = ReadNet(kDemoNet);
+  Session s(DemoConfig(GetParam(), /*traffic=*/false), &map);
+  auto add = [&](const std::string& id, const std::string& edge, int lane, double pos,
+                 const std::string& type, const std::string& vclass) {
+    TrafficVehicleSpec v;
+    v.id = id;
+    v.route = {edge};
+    v.type_id = type;
+    v.create_type = true;
+    v.vclass = vclass;
+    v.length_m = vclass == "bicycle" ? 1.8 : 4.5;
+    v.width_m = vclass == "bicycle" ? 0.65 : 1.8;
+    v.depart_lane = lane;
+    v.depart_pos_m = pos;
+    v.hold_speed_mps = 0.0;
+    s.AddVehicle(v);
+  };
+  add("ahead_left", "W_C", 2, 100.0, "car_t", "passenger");
+  add("oncoming", "C_W", 1, 150.0, "car_t2", "passenger");
+  add("bike", "W_C", 1, 130.0, "bike_t", "bicycle");
+  add("box", "W_C", 2, 60.0, "obstruction_box", "ignoring");
+  add("far", "W_C", 2, 235.0, "car_t3", "passenger");
+  s.AddPedestrian("walker", {"W_C"}, 90.0, 240.0);
+  const Vec2 ego_c = map.PointOnLane(map.FindLane("W_C_1"), 80.0);
+  s.AddEgo(EgoOn(map, "W_C_1", 80.0, {"W_C", "C_E"}, 0.0));
+  for (int k = 0; k < 4; ++k) {
+    s.SetEgoPose(EgoPose{ego_c, 0.0, 0.0, 0.0});
+    s.Step();
+  }
+  const WorldSnapshot& w = s.Sense();
+  const Neighbor* n = Find(w, "ahead_left");
+  ASSERT_NE(n, nullptr);
+  // W_C_2 is y = -1.6, W_C_1 y = -4.8; front at 100 m -> centre at 97.75 m.
+  EXPECT_NEAR(n->box.center.x() - ego_c.x(), 17.75, 0.01);
+  EXPECT_NEAR(n->box.center.y() - ego_c.y(), 3.2, 0.01);
+  EXPECT_NEAR(n->box.heading_rad, 0.0, 1e-3);
+  EXPECT_NEAR(n->box.length_m, 4.5, 1e-9);
+  EXPECT_NEAR(n->box.width_m, 1.8, 1e-9);
+  EXPECT_EQ(n->type, NeighborType::kVehicle);
+  EXPECT_EQ(n->sumo_lane, "W_C_2");
+  EXPECT_EQ(map.lane(n->lane).id, "W_C_2");
+  EXPECT_NEAR(n->lane_s_m, 97.75, 0.01);
+  EXPECT_NEAR(n->speed_mps, 0.0, 1e-9);
+  const Neighbor* o = Find(w, "oncoming");
+  ASSERT_NE(o, nullptr);
+  // C_W_1 runs west at y = 4.8 from x = -7.2: front at x = -157.2, centre 2.25 m behind it (east).
+  EXPECT_NEAR(o->box.center.x() - ego_c.x(), (-157.2 + 2.25) - ego_c.x(), 0.01);
+  EXPECT_NEAR(o->box.center.x(), -154.95, 0.01);
+  EXPECT_NEAR(o->box.center.y() - ego_c.y(), 9.6, 0.01);
+  EXPECT_NEAR(std::abs(WrapAngle(o->box.heading_rad - w.ego.box.heading_rad)), kPi, 1e-3);
+  const Neighbor* bike = Find(w, "bike");
+  ASSERT_NE(bike, nullptr);
+  EXPECT_EQ(bike->type, NeighborType::kCyclist);
+  const Neighbor* box = Find(w, "box");
+  ASSERT_NE(box, nullptr);
+  EXPECT_EQ(box->type, NeighborType::kObstruction);
+  const Neighbor* ped = Find(w, "walker");
+  ASSERT_NE(ped, nullptr);
+  EXPECT_EQ(ped->type, NeighborType::kPedestrian);
+  EXPECT_EQ(ped->sumo_lane, "W_C_0");
+  EXPECT_NEAR(std::abs(ped->box.center.y() - (-7.4)), 0.0, 1.0);
+  EXPECT_GT(ped->box.width_m, 0.0);
+  EXPECT_LT(ped->box.length_m, 1.0);
+  // "far" (gap ~ 146 m) is in SUMO but beyond the 100 m sensing radius.
+  EXPECT_EQ(Find(w, "far"), nullptr);
+  EXPECT_TRUE(s.ActorState("far"));
+  EXPECT_FALSE(s.ActorState("nobody"));
+}
+
+// The audit reports a collision when the scripted ego drives into a stopped
+// vehicle, at the step when the boxes first overlap.
+TEST_P(SessionBackends, AuditReportsDrivingIntoAStoppedVehicle) {
+  const RoadMap map = ReadNet(kDemoNet);
+  SessionConfig cfg = DemoConfig(GetParam(), /*traffic=*/false);
+  Session s(cfg, &map);
+  TrafficVehicleSpec v;
+  v.id = "stopped";
+  v.route = {"W_C"};
+  v.type_id = "car_t";
+  v.create_type = true;
+  v.depart_lane = 1;
+  v.depart_pos_m = 120.0;  // rear bumper at 115.5 m
+  v.hold_speed_mps = 0.0;
+  s.AddVehicle(v);
+  const LaneId lane = map.FindLane("W_C_1");
+  EgoSpec e = EgoOn(map, "W_C_1", 90.0, {"W_C", "C_E"}, 10.0);
+  s.AddEgo(e);  // hatchback: 3.8 m, front at 91.9 m
+  double first_hit_s = -1.0;
+  for (int k = 1; k <= 80 && first_hit_s < 0.0; ++k) {
+    const double centre_s = 90.0 + 0.5 * k;
+    s.SetEgoPose(EgoPose{map.PointOnLane(lane, centre_s), 0.0, 10.0, 0.0});
+    s.Step();
+    for (const AuditHit& h : s.audit_hits()) {
+      EXPECT_EQ(h.other_id, "stopped");
+      EXPECT_EQ(h.other_type, NeighborType::kVehicle);
+      EXPECT_TRUE(h.new_contact);
+      first_hit_s = centre_s;
+    }
+  }
+  // Contact when front (centre + 1.9) reaches the rear at 115.5: centre 113.6.
+  EXPECT_NEAR(first_hit_s, 113.6, 0.5);
+  EXPECT_EQ(s.audit_contacts(), 1);
+  s.Close();
+  const auto rows = ReadCsv(cfg.run_dir + "/collisions.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0][1], "other_id");
+  EXPECT_EQ(rows[1][1], "stopped");
+  EXPECT_EQ(rows[1][2], "vehicle");
+}
+
+TEST_P(SessionBackends, AuditIsQuietOnAClearRoad) {
+  const RoadMap map = ReadNet(kDemoNet);
+  SessionConfig cfg = DemoConfig(GetParam(), /*traffic=*/false);
+  Session s(cfg, &map);
+  const LaneId lane = map.FindLane("W_C_1");
+  s.AddEgo(EgoOn(map, "W_C_1", 10.0, {"W_C", "C_E"}, 10.0));
+  for (int k = 1; k <= 200; ++k) {
+    s.SetEgoPose(EgoPose{map.PointOnLane(lane, 10.0 + 0.5 * k), 0.0, 10.0, 0.0});
+    s.Step();
+    EXPECT_TRUE(s.audit_hits().empty());
+    EXPECT_TRUE(s.sumo_collisions().empty());
+  }
+  EXPECT_EQ(s.audit_contacts(), 0);
+  s.Close();
+  EXPECT_EQ(ReadCsv(cfg.run_dir + "/collisions.csv").size(), 1u);  // header only
+}
+
+// The number of SUMO API calls per step does not depend on how many actors
+// are around the ego (subscriptions, not polling).
+TEST_P(SessionBackends, ApiCallsPerStepIndependentOfTraffic) {
+  const RoadMap map = ReadNet(kDemoNet);
+  Session s(DemoConfig(GetParam(), /*traffic=*/false), &map);
+  const LaneId lane = map.FindLane("W_C_1");
+  const Vec2 c = map.PointOnLane(lane, 200.0);
+  s.AddEgo(EgoOn(map, "W_C_1", 200.0, {"W_C", "C_E"}, 0.0));
+  int added = 0;
+  auto add_vehicles = [&](int n) {
+    const std::vector<std::pair<std::string, int>> lanes = {{"W_C", 2}, {"C_W", 1}, {"C_W", 2}, {"W_C", 1}};
+    for (int i = 0; i < n; ++i, ++added) {
+      TrafficVehicleSpec v;
+      v.id = "v" + std::to_string(added);
+      const auto& [edge, li] = lanes[static_cast<size_t>(added % 4)];
+      v.route = {edge};
+      v.depart_lane = li;
+      // 16 per lane, 7.5 m apart, within ~60 m of the ego (edge W_C_1 keeps its last 20 m clear).
+      const double off = 7.5 * (added / 4);
+      v.depart_pos_m = edge == "W_C" ? (li == 1 ? 185.0 - off : 230.0 - off) : 10.0 + off;
+      v.hold_speed_mps = 0.0;
+      s.AddVehicle(v);
+    }
+  };
+  auto calls_per_step = [&](int steps) {
+    for (int k = 0; k < 3; ++k) {  // let insertions and first sightings settle
+      s.SetEgoPose(EgoPose{c, 0.0, 0.0, 0.0});
+      s.Step();
+    }
+    const long before = s.api_calls();
+    for (int k = 0; k < steps; ++k) {
+      s.SetEgoPose(EgoPose{c, 0.0, 0.0, 0.0});
+      s.Step();
+    }
+    return static_cast<double>(s.api_calls() - before) / steps;
+  };
+  add_vehicles(5);
+  s.AddPedestrian("p0", {"W_C"}, 180.0, 240.0);
+  const double few = calls_per_step(20);
+  const size_t n_few = s.Sense().neighbors.size();
+  add_vehicles(45);
+  s.AddPedestrian("p1", {"W_C"}, 185.0, 240.0);
+  s.AddPedestrian("p2", {"C_W"}, 10.0, 100.0);
+  const double many = calls_per_step(20);
+  const size_t n_many = s.Sense().neighbors.size();
+  EXPECT_EQ(n_few, 6u);
+  EXPECT_EQ(n_many, 53u);
+  EXPECT_DOUBLE_EQ(few, many);
+  EXPECT_LE(many, 10.0);
+  RecordProperty("calls_per_step", std::to_string(many));
+}
+
+// SUMO failing to start (a malformed route file) gives an error quoting SUMO's reason.
+TEST_P(SessionBackends, BadInputFileFailsClearly) {
+  SessionConfig cfg = DemoConfig(GetParam(), /*traffic=*/false);
+  fs::create_directories(cfg.run_dir);
+  const std::string bad = cfg.run_dir + "/bad.rou.xml";
+  std::ofstream(bad) << "<routes>\n  <vehicle id=\"x\" depart=\"0\" route=\"nowhere\">\n</routes>\n";
+  cfg.route_files = {bad};
+  try {
+    Session s(cfg);
+    ADD_FAILURE() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("failed to start"));
+    EXPECT_THAT(e.what(), HasSubstr("bad.rou.xml"));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, SessionBackends,
+                         ::testing::Values(Backend::kLibsumo, Backend::kLibtraci),
+                         [](const auto& p) { return std::string(ToString(p.param)); });
+
+// SUMO killed mid-run (libtraci: the server process is killed) gives a clear
+// error, and the outputs written so far stay readable.
+TEST(SessionLibtraci, ServerKilledMidRunGivesClearErrorAndReadableOutputs) {
+  const RoadMap map = ReadNet(kDemoNet);
+  SessionConfig cfg = DemoConfig(Backend::kLibtraci, /*traffic=*/true);
+  cfg.ego_log_extra_columns = {"note"};
+  Session s(cfg, &map);
+  const LaneId lane = map.FindLane("W_C_1");
+  s.AddEgo(EgoOn(map, "W_C_1", 20.0, {"W_C", "C_E"}, 10.0));
+  for (int k = 1; k <= 20; ++k) {
+    s.SetEgoPose(EgoPose{map.PointOnLane(lane, 20.0 + 0.5 * k), 0.0, 10.0, 0.0});
+    s.Step();
+    s.LogEgo(EgoLogRow{0.0, "scripted", 0.0, {"a,b"}});
+  }
+  const int pid = s.server_pid();
+  ASSERT_GT(pid, 0);
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  try {
+    for (int k = 0; k < 5; ++k) {
+      s.SetEgoPose(EgoPose{map.PointOnLane(lane, 40.0), 0.0, 10.0, 0.0});
+      s.Step();
+    }
+    ADD_FAILURE() << "no error after the server was killed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("SUMO connection lost at t=1.05 s"));
+    EXPECT_THAT(e.what(), HasSubstr("killed by signal 9"));
+  }
+  EXPECT_THROW(s.Step(), std::logic_error);
+  const auto rows = ReadCsv(cfg.run_dir + "/ego_log.csv");
+  ASSERT_EQ(rows.size(), 21u);
+  EXPECT_EQ(rows[0][0], "time_s");
+  for (size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_NEAR(std::stod(rows[i][0]), 0.05 * static_cast<double>(i + 1), 1e-6);
+    EXPECT_EQ(rows[i][7], "scripted");
+    EXPECT_EQ(rows[i][9], "W_C_1");
+    EXPECT_EQ(rows[i].back(), "b\"");  // the quoted field "a,b" survives the split as two halves
+  }
+  std::ifstream cj(cfg.run_dir + "/config.json");
+  const nlohmann::json j = nlohmann::json::parse(cj);
+  EXPECT_EQ(j["session"]["backend"], "libtraci");
+  EXPECT_EQ(j["ego"]["route"][1], "C_E");
+  EXPECT_EQ(ReadCsv(cfg.run_dir + "/collisions.csv").size(), 1u);
+}
+
+}  // namespace
+}  // namespace autonovi::bridge
