@@ -148,18 +148,16 @@ bool DynamicsProfile::Feasible(const KinematicState& x, double target_speed_mps,
   return true;
 }
 
-// q(X, u, dt), eq. motionequations: v' = A(v, u_t), phi' = Phi(phi, u_s),
-// theta' = v tan(phi) / (L_f + L_r), p' = v (cos theta, sin theta).
-// v and phi are stepped first (explicit in A and Phi, v clamped to [0, v_max],
-// phi to [-phi_max, phi_max]); the pose uses their step averages and the
-// mid-step heading (second order in dt). No allocation, no exceptions.
-KinematicState Evolve(const KinematicState& x, double u_t, double u_s, double dt_s,
-                      const DynamicsProfile& p) {
+namespace {
+
+// One step of eq. motionequations with v' = a and phi' = rate held over dt:
+// v and phi are stepped first (v clamped to [0, v_max], phi to +-phi_max); the
+// pose uses their step averages and the mid-step heading (second order in dt).
+KinematicState Integrate(const KinematicState& x, double a, double rate, double dt_s,
+                         const DynamicsProfile& p) {
   KinematicState n = x;
-  if (!(dt_s > 0.0)) return n;
-  n.speed_mps = Clamp(x.speed_mps + p.A(x.speed_mps, u_t) * dt_s, 0.0, p.max_speed_mps);
-  n.steer_rad = Clamp(x.steer_rad + p.Phi(x.steer_rad, u_s) * dt_s, -p.max_steer_rad,
-                      p.max_steer_rad);
+  n.speed_mps = Clamp(x.speed_mps + a * dt_s, 0.0, p.max_speed_mps);
+  n.steer_rad = Clamp(x.steer_rad + rate * dt_s, -p.max_steer_rad, p.max_steer_rad);
   const double v = 0.5 * (x.speed_mps + n.speed_mps);
   const double phi = 0.5 * (x.steer_rad + n.steer_rad);
   const double yaw_rate = v * std::tan(phi) / std::max(p.wheelbase_m, kEps);
@@ -170,21 +168,33 @@ KinematicState Evolve(const KinematicState& x, double u_t, double u_s, double dt
   return n;
 }
 
+}  // namespace
+
+// q(X, u, dt), eq. motionequations: v' = A(v, u_t), phi' = Phi(phi, u_s),
+// theta' = v tan(phi) / (L_f + L_r), p' = v (cos theta, sin theta), A and Phi
+// evaluated at the start of the step. No allocation, no exceptions.
+KinematicState Evolve(const KinematicState& x, double u_t, double u_s, double dt_s,
+                      const DynamicsProfile& p) {
+  if (!(dt_s > 0.0)) return x;
+  return Integrate(x, p.A(x.speed_mps, u_t), p.Phi(x.steer_rad, u_s), dt_s, p);
+}
+
 // Closed-loop q: the controls that reach (v', phi') within this step if A and
-// Phi allow it (deadbeat), saturated at |u| = 1 otherwise. This is the limit of
-// the speed and steering PIDs at high gain with the profile's output clamps.
+// Phi allow it (deadbeat), saturated at |u| = 1 otherwise; identical to Evolve
+// with those controls. This is the limit of the speed and steering PIDs at high
+// gain with the profile's output clamps.
 KinematicState EvolveToward(const KinematicState& x, double target_speed_mps,
                             double target_steer_rad, double dt_s, const DynamicsProfile& p) {
   if (!(dt_s > 0.0)) return x;
   const double v_t = Clamp(target_speed_mps, 0.0, p.max_speed_mps);
   const double phi_t = Clamp(target_steer_rad, -p.max_steer_rad, p.max_steer_rad);
   const double a_need = (v_t - x.speed_mps) / dt_s;
-  const double a_env = p.A(x.speed_mps, a_need >= 0.0 ? 1.0 : -1.0);
-  const double u_t = std::fabs(a_env) > kEps ? Clamp(a_need / std::fabs(a_env), -1.0, 1.0) : 0.0;
+  const double a = a_need >= 0.0 ? std::min(a_need, p.A(x.speed_mps, 1.0))
+                                 : std::max(a_need, p.A(x.speed_mps, -1.0));
   const double r_need = (phi_t - x.steer_rad) / dt_s;
-  const double r_env = p.Phi(x.steer_rad, r_need >= 0.0 ? 1.0 : -1.0);
-  const double u_s = std::fabs(r_env) > kEps ? Clamp(r_need / std::fabs(r_env), -1.0, 1.0) : 0.0;
-  return Evolve(x, u_t, u_s, dt_s, p);
+  const double r = r_need >= 0.0 ? std::min(r_need, p.Phi(x.steer_rad, 1.0))
+                                 : std::max(r_need, p.Phi(x.steer_rad, -1.0));
+  return Integrate(x, std::isfinite(a) ? a : 0.0, std::isfinite(r) ? r : 0.0, dt_s, p);
 }
 
 PiecewiseQuadratic BlendPiecewise(const PiecewiseQuadratic& a, const PiecewiseQuadratic& b,
