@@ -474,7 +474,7 @@ std::string GuiSettingsXml() {
         <background backgroundColor="white" showGrid="0"/>
         <vehicles vehicleQuality="2" minVehicleSize="1.00" vehicleExaggeration="1.00" vehicleName_show="0"/>
         <persons personQuality="2" person_minSize="1.00" person_exaggeration="1.50" personName_show="0"/>
-        <pois poiName_show="0" poiType_show="1" poiType_size="90.00" poiType_color="255,140,0" poiType_bgColor="255,255,255,200" poiType_constantSize="1"/>
+        <pois poiName_show="0" poiType_show="1" poiType_size="60.00" poiType_color="255,140,0" poiType_bgColor="0,0,0,0" poiType_constantSize="1"/>
     </scheme>
     <delay value="0"/>
 </viewsettings>
@@ -488,15 +488,17 @@ class GuiProcess {
     const fs::path settings = tmp / "replay.view.xml";
     std::ofstream(settings) << GuiSettingsXml();
     log_ = (tmp / "sumo-gui.log").string();
+    messages_ = (tmp / "sumo-gui.errors.log").string();
     const int port = FreePort();
     std::vector<std::string> args = {o.binary,
                                      "-n", rec.net_file,
                                      "--step-length", fmt::format("{}", rec.step_s),
-                                     "--begin", fmt::format("{}", rec.fcd.frames.front().time_s - rec.step_s),
+                                     "--begin", fmt::format("{}", Begin(rec)),
                                      "--gui-settings-file", settings.string(),
                                      "--start", "true", "--quit-on-end", "true",
                                      "--collision.action", "none", "--time-to-teleport", "-1",
                                      "--no-step-log", "true", "--no-warnings", "true",
+                                     "--error-log", messages_,
                                      "--window-size", fmt::format("{},{}", o.width_px + 64, o.height_px + 160),
                                      "--window-pos", "0,0",
                                      "--remote-port", std::to_string(port)};
@@ -557,7 +559,7 @@ class GuiProcess {
       int st = 0;
       if (waitpid(pid_, &st, WNOHANG) == pid_) {
         pid_ = -1;
-        throw ReplayError(fmt::format("{} exited before accepting a TraCI connection: {}", binary, Tail(log_)));
+        throw ReplayError(fmt::format("{} exited before accepting a TraCI connection: {}", binary, Why()));
       }
       try {
         libtraci::Simulation::init(port, 0, "localhost", fmt::format("replay_{}", pid_));
@@ -567,15 +569,22 @@ class GuiProcess {
       }
       if (std::chrono::steady_clock::now() > deadline) {
         Close();
-        throw ReplayError(fmt::format("{} did not accept a TraCI connection within {} s: {}", binary, timeout_s, Tail(log_)));
+        throw ReplayError(fmt::format("{} did not accept a TraCI connection within {} s: {}", binary, timeout_s, Why()));
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   }
 
+  // SUMO time before the first recorded step: stepping once shows that step
+  // at its recorded time (SUMO cannot begin before 0: then one step late).
+  static double Begin(const RunRecording& rec) {
+    return std::max(0.0, rec.fcd.frames.front().time_s - rec.step_s);
+  }
+  std::string Why() const { return Tail(messages_) + Tail(log_); }
+
   pid_t pid_ = -1;
   bool connected_ = false;
-  std::string log_;
+  std::string log_, messages_;
 };
 
 const char* kView = "View #0";
@@ -756,11 +765,12 @@ class Player {
       if (a.id == rec_.ego_id) ego = &a;
     }
     if (behavior.empty() || ego == nullptr) return;
-    // The label sits 4 m to the ego's left (SUMO angle: clockwise from north).
+    // The label sits 7 m to the ego's left (SUMO angle: clockwise from north).
     const double h = kPi / 2 - ego->angle_deg * kPi / 180.0;
-    const double x = ego->x_m - 4.0 * std::sin(h), y = ego->y_m + 4.0 * std::cos(h);
+    const double x = ego->x_m - 7.0 * std::sin(h), y = ego->y_m + 7.0 * std::cos(h);
     if (!poi_) {
-      libtraci::POI::add(kBehaviorPoi, x, y, Rgb(255, 140, 0), behavior, 110, "", 0.5, 0.5);
+      // Transparent marker: only its type (the label) is visible.
+      libtraci::POI::add(kBehaviorPoi, x, y, libsumo::TraCIColor(255, 140, 0, 0), behavior, 110, "", 0.5, 0.5);
       poi_ = true;
     } else {
       libtraci::POI::setPosition(kBehaviorPoi, x, y);

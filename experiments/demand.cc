@@ -135,14 +135,18 @@ struct Generator {
 
   void InitialVehicles() {
     const double rho = spec.vehicles_per_km_lane;
-    for (const Lane& l : map.lanes()) {
+    // Downstream first (last lanes, then decreasing position): each car is
+    // inserted behind cars already there, so SUMO's insertion (which stops
+    // trying an edge after a car that does not fit) takes them all at once.
+    for (auto it = map.lanes().rbegin(); it != map.lanes().rend(); ++it) {
+      const Lane& l = *it;
       if (!Drivable(map, l)) continue;
       const double len = map.lane_length(lane_index(l));
       sum.drivable_lane_km += len / 1000.0;
       const int n = Round(rho * len / 1000.0);
       if (n <= 0) continue;
       const double spacing = len / n;
-      for (int k = 0; k < n; ++k) {
+      for (int k = n - 1; k >= 0; --k) {
         double pos = (k + 0.5 + Uniform(-0.2, 0.2)) * spacing;
         pos = std::clamp(pos, std::min(spec.car_length_m + 0.5, len), std::max(len - 0.5, 0.0));
         if (Cleared(spec.keep_clear, l.id, pos)) continue;

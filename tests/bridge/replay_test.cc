@@ -279,7 +279,7 @@ TEST(ReplayPlay, RendersFramesShowingTheEgo) {
   o.screenshot_every = 10;
   o.width_px = 640;
   o.height_px = 480;
-  o.zoom = 1500;
+  o.zoom = 5000;
   o.headless = true;  // private Xvfb: no display needed
   o.speed = 0;
   const ReplayResult r = Replay(rec, o);

@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""Timing plots of the AutonoVi paper ("Timing Results") from a density sweep.
+
+Usage:
+    scripts/plot_timing.py OUT/sweep.csv [--out DIR]
+    scripts/plot_timing.py OUT            (the sweep's output directory)
+
+Reads the sweep CSV (written by `autonovi sweep`, one row per run) and, for
+every finished run, its planner.csv (one row per planning update, logged by
+the planner in the co-simulation). Writes, next to the CSV unless --out:
+
+    collision_per_trajectory.png  collision-avoidance time of one trajectory
+                                  (collision_ms / collision_checked) vs the
+                                  number of nearby entities (neighbors)
+    cost_vs_candidates.png        cost-function evaluation time (cost_ms) vs
+                                  the number of candidate trajectories costed
+    total_time.png                total planning update time: histogram and
+                                  vs the number of nearby entities
+    total_vs_density.png          p50 / p99 of the update time per run vs the
+                                  sweep's density (vehicles/km/lane)
+    timing_fits.json              slope, intercept, R^2 and point count of
+                                  every linear fit
+
+Each scatter has a least-squares line y = a + b x and its R^2 = 1 - SS_res /
+SS_tot. Only Debian's python3-matplotlib and python3-numpy are needed.
+"""
+import argparse
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def linear_fit(x, y):
+    """Least squares y = a + b x; returns (a, b, r2)."""
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    if len(x) < 2 or np.ptp(x) == 0:
+        return float(np.mean(y)) if len(y) else float("nan"), 0.0, float("nan")
+    b, a = np.polyfit(x, y, 1)
+    ss_res = float(np.sum((y - (a + b * x)) ** 2))
+    ss_tot = float(np.sum((y - np.mean(y)) ** 2))
+    r2 = 1.0 - ss_res / ss_tot if ss_tot > 0 else float("nan")
+    return float(a), float(b), r2
+
+
+def find_run_dir(row, csv_dir):
+    cands = [row.get("run_dir", ""), os.path.join(csv_dir, row.get("run_dir", "")),
+             os.path.join(csv_dir, "runs", row.get("run_id", ""))]
+    for c in cands:
+        if c and os.path.isfile(os.path.join(c, "planner.csv")):
+            return c
+    return None
+
+
+def read_planner(path):
+    cols = {k: [] for k in ("neighbors", "candidates", "collision_checked", "costed",
+                             "collision_ms", "cost_ms", "total_ms")}
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            try:
+                vals = {k: float(r[k]) for k in cols}
+            except (KeyError, TypeError, ValueError):
+                continue  # incomplete last line of a killed run
+            for k, v in vals.items():
+                cols[k].append(v)
+    return {k: np.asarray(v) for k, v in cols.items()}
+
+
+def load(csv_path):
+    csv_dir = os.path.dirname(os.path.abspath(csv_path))
+    runs, updates = [], {k: [] for k in ("neighbors", "candidates", "collision_checked", "costed",
+                                          "collision_ms", "cost_ms", "total_ms", "density")}
+    with open(csv_path, newline="") as f:
+        for row in csv.DictReader(f):
+            if row.get("state") not in ("done", "skipped"):
+                continue
+            d = find_run_dir(row, csv_dir)
+            if d is None:
+                continue
+            p = read_planner(os.path.join(d, "planner.csv"))
+            if len(p["total_ms"]) == 0:
+                continue
+            dens = float(row.get("vehicles_per_km_lane") or 0)
+            for k in p:
+                updates[k].append(p[k])
+            updates["density"].append(np.full(len(p["total_ms"]), dens))
+            runs.append({"density": dens, "vehicle": row.get("vehicle", ""),
+                         "p50": float(np.percentile(p["total_ms"], 50)),
+                         "p99": float(np.percentile(p["total_ms"], 99))})
+    if not runs:
+        return runs, None
+    return runs, {k: np.concatenate(v) for k, v in updates.items()}
+
+
+def scatter_fit(ax, x, y, xlabel, ylabel, title, color):
+    a, b, r2 = linear_fit(x, y)
+    ax.scatter(x, y, s=4, alpha=0.25, color=color, label="planning updates")
+    # Mean per distinct x (the counts are integers) makes the trend readable.
+    ux = np.unique(x)
+    if len(ux) <= 200:
+        ax.plot(ux, [np.mean(y[x == v]) for v in ux], "o", ms=4, color="black", label="mean per count")
+    if np.isfinite(b) and len(x) >= 2:
+        xs = np.linspace(float(np.min(x)), float(np.max(x)), 50)
+        ax.plot(xs, a + b * xs, "-", color="red", lw=2,
+                label=f"fit y = {a:.4g} + {b:.4g} x, R\u00b2 = {r2:.3f}")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
+    return {"intercept": a, "slope": b, "r2": r2, "points": int(len(x))}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("sweep", help="sweep.csv or the sweep's output directory")
+    ap.add_argument("--out", help="directory for the PNGs (default: next to the CSV)")
+    args = ap.parse_args()
+    csv_path = args.sweep
+    if os.path.isdir(csv_path):
+        csv_path = os.path.join(csv_path, "sweep.csv")
+    if not os.path.isfile(csv_path):
+        sys.exit(f"plot_timing: {csv_path}: no such sweep CSV")
+    out = args.out or os.path.dirname(os.path.abspath(csv_path))
+    os.makedirs(out, exist_ok=True)
+    runs, u = load(csv_path)
+    if u is None:
+        sys.exit(f"plot_timing: {csv_path}: no finished run with a planner.csv (AutonoVi driver)")
+    fits = {}
+
+    m = u["collision_checked"] > 0
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fits["collision_per_trajectory_vs_neighbors"] = scatter_fit(
+        ax, u["neighbors"][m], u["collision_ms"][m] / u["collision_checked"][m],
+        "nearby entities (neighbors)", "collision avoidance per trajectory (ms)",
+        "Collision-avoidance time of one trajectory", "tab:blue")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "collision_per_trajectory.png"), dpi=120)
+    plt.close(fig)
+
+    m = u["costed"] > 0
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fits["cost_vs_candidates"] = scatter_fit(
+        ax, u["costed"][m], u["cost_ms"][m], "candidate trajectories costed",
+        "cost evaluation per update (ms)", "Cost-function evaluation time", "tab:green")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "cost_vs_candidates.png"), dpi=120)
+    plt.close(fig)
+
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))
+    t = u["total_ms"]
+    a1.hist(t, bins=60, color="tab:purple", alpha=0.8)
+    for q, ls in ((50, "--"), (99, ":")):
+        v = float(np.percentile(t, q))
+        a1.axvline(v, color="black", ls=ls, label=f"p{q} = {v:.3f} ms")
+    a1.set_xlabel("planning update time (ms)")
+    a1.set_ylabel("updates")
+    a1.set_title(f"Total planning update time ({len(t)} updates, {len(runs)} runs)")
+    a1.legend(fontsize=8)
+    a1.grid(alpha=0.3)
+    fits["total_vs_neighbors"] = scatter_fit(
+        a2, u["neighbors"], t, "nearby entities (neighbors)", "planning update time (ms)",
+        "Total update time vs nearby entities", "tab:purple")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "total_time.png"), dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    d = np.array([r["density"] for r in runs])
+    ax.plot(d, [r["p50"] for r in runs], "o", label="p50 per run")
+    ax.plot(d, [r["p99"] for r in runs], "^", label="p99 per run")
+    ax.set_xlabel("density (vehicles / km / lane)")
+    ax.set_ylabel("planning update time (ms)")
+    ax.set_title("Planning update time vs demand density")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "total_vs_density.png"), dpi=120)
+    plt.close(fig)
+
+    with open(os.path.join(out, "timing_fits.json"), "w") as f:
+        json.dump(fits, f, indent=2)
+    for name, fit in fits.items():
+        print(f"{name}: y = {fit['intercept']:.5g} + {fit['slope']:.5g} x, R^2 = {fit['r2']:.3f} "
+              f"({fit['points']} updates)")
+    print(f"plot_timing: {len(runs)} runs -> {out}")
+
+
+if __name__ == "__main__":
+    main()
