@@ -120,6 +120,80 @@ ConvexPolygon ControlObstacleShapeCS(double nc, double ns, double nl, double nw,
   return out;
 }
 
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr Aabb kEmptyBounds{kInf, kInf, -kInf, -kInf};
+
+void Grow(Aabb* b, double x, double y) {
+  b->min_x = std::min(b->min_x, x);
+  b->max_x = std::max(b->max_x, x);
+  b->min_y = std::min(b->min_y, y);
+  b->max_y = std::max(b->max_y, y);
+}
+
+Aabb Inflated(Aabb b, double r) {
+  b.min_x -= r;
+  b.min_y -= r;
+  b.max_x += r;
+  b.max_y += r;
+  return b;
+}
+
+}  // namespace
+
+bool BoxesOverlap(const BoxPair& b, double dx, double dy) {
+  // D: p_e - p_n in the neighbour frame; (C, S) = (cos, sin) of the relative
+  // heading h_e - h_n, so the ego axes in that frame are (C, S) and (-S, C).
+  const double Dx = b.nc * dx + b.ns * dy, Dy = -b.ns * dx + b.nc * dy;
+  const double C = b.nc * b.ec + b.ns * b.es, S = b.nc * b.es - b.ns * b.ec;
+  const double aC = std::fabs(C), aS = std::fabs(S);
+  // Projections on the neighbour's axes: |D . axis| <= sum of the support radii.
+  if (std::fabs(Dx) > b.n_half_len + b.e_half_len * aC + b.e_half_wid * aS) return false;
+  if (std::fabs(Dy) > b.n_half_wid + b.e_half_len * aS + b.e_half_wid * aC) return false;
+  // ... and on the ego's axes (D rotated by -(h_e - h_n)).
+  const double Ex = C * Dx + S * Dy, Ey = -S * Dx + C * Dy;
+  if (std::fabs(Ex) > b.e_half_len + b.n_half_len * aC + b.n_half_wid * aS) return false;
+  if (std::fabs(Ey) > b.e_half_wid + b.n_half_len * aS + b.n_half_wid * aC) return false;
+  return true;
+}
+
+namespace {
+
+// Squared distance from the corners P + sa ua + sb ub (sa = +-ha, sb = +-hb)
+// to the axis-aligned box [-bx, bx] x [-by, by]: the minimum over the corners.
+double CornerDist2(double px, double py, double uax, double uay, double ubx, double uby,
+                   double bx, double by) {
+  double best = kInf;
+  for (int k = 0; k < 4; ++k) {
+    const double sa = (k & 1) ? 1.0 : -1.0, sb = (k & 2) ? 1.0 : -1.0;
+    const double qx = std::max(std::fabs(px + sa * uax + sb * ubx) - bx, 0.0);
+    const double qy = std::max(std::fabs(py + sa * uay + sb * uby) - by, 0.0);
+    best = std::min(best, qx * qx + qy * qy);
+  }
+  return best;
+}
+
+}  // namespace
+
+double BoxDistance(const BoxPair& b, double dx, double dy) {
+  // Two disjoint convex polygons have a closest pair with a vertex of one of
+  // them, so the distance is the smallest corner-to-box distance, corners of
+  // each box taken in the other's frame (where that box is axis-aligned).
+  if (BoxesOverlap(b, dx, dy)) return 0.0;
+  const double Dx = b.nc * dx + b.ns * dy, Dy = -b.ns * dx + b.nc * dy;
+  const double C = b.nc * b.ec + b.ns * b.es, S = b.nc * b.es - b.ns * b.ec;
+  // Ego corners D + -ehl (C, S) + -ehw (-S, C) against the neighbour box.
+  const double d_e = CornerDist2(Dx, Dy, b.e_half_len * C, b.e_half_len * S, -b.e_half_wid * S,
+                                 b.e_half_wid * C, b.n_half_len, b.n_half_wid);
+  // Neighbour corners in the ego frame: p_n - p_e = -E, axes (C, -S), (S, C);
+  // the box is symmetric, so E + -nhl (C, -S) + -nhw (S, C) has the same distances.
+  const double Ex = C * Dx + S * Dy, Ey = -S * Dx + C * Dy;
+  const double d_n = CornerDist2(Ex, Ey, b.n_half_len * C, -b.n_half_len * S, b.n_half_wid * S,
+                                 b.n_half_wid * C, b.e_half_len, b.e_half_wid);
+  return std::sqrt(std::min(d_e, d_n));
+}
+
 void EgoSweep::Compute(const EgoShape& shape, const dynamics::KinematicState* traj,
                        int num_samples, int first) {
   if (static_cast<int>(x.size()) < num_samples) {
@@ -128,20 +202,28 @@ void EgoSweep::Compute(const EgoShape& shape, const dynamics::KinematicState* tr
     c.resize(static_cast<size_t>(num_samples));
     s.resize(static_cast<size_t>(num_samples));
   }
+  const int chunks = (num_samples + kChunk - 1) / kChunk;
+  if (static_cast<int>(chunk_bounds.size()) < chunks) chunk_bounds.resize(static_cast<size_t>(chunks));
+  std::fill(chunk_bounds.begin(), chunk_bounds.begin() + chunks, kEmptyBounds);
   n = num_samples;
-  bounds = Aabb{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  bounds = kEmptyBounds;
   for (int i = 0; i < num_samples; ++i) {
     const size_t k = static_cast<size_t>(i);
-    c[k] = std::cos(traj[i].heading_rad);
-    s[k] = std::sin(traj[i].heading_rad);
+    const double step = i > 0 ? traj[i].heading_rad - traj[i - 1].heading_rad : kInf;
+    if (std::fabs(step) <= kMaxSeriesStepRad) {
+      double cd, sd;
+      SmallAngleCosSin(step, &cd, &sd);
+      c[k] = cd * c[k - 1] - sd * s[k - 1];
+      s[k] = sd * c[k - 1] + cd * s[k - 1];
+    } else {
+      c[k] = std::cos(traj[i].heading_rad);
+      s[k] = std::sin(traj[i].heading_rad);
+    }
     x[k] = traj[i].x_m + shape.box_ahead_of_com_m * c[k];
     y[k] = traj[i].y_m + shape.box_ahead_of_com_m * s[k];
     if (i < first) continue;
-    bounds.min_x = std::min(bounds.min_x, x[k]);
-    bounds.max_x = std::max(bounds.max_x, x[k]);
-    bounds.min_y = std::min(bounds.min_y, y[k]);
-    bounds.max_y = std::max(bounds.max_y, y[k]);
+    Grow(&bounds, x[k], y[k]);
+    Grow(&chunk_bounds[static_cast<size_t>(i / kChunk)], x[k], y[k]);
   }
 }
 
@@ -153,23 +235,26 @@ void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoSh
   len_ = ego.length_m + 2.0 * config.safety_margin_m;
   wid_ = ego.width_m + 2.0 * config.safety_margin_m;
   radius_ = 0.5 * std::hypot(len_, wid_);
+  // Chunk bounds of every neighbour (all samples, grown by its radius).
+  const int nn = prediction != nullptr ? prediction->num_neighbors() : 0;
+  const int ns = prediction != nullptr ? prediction->num_samples() : 0;
+  chunks_ = (ns + EgoSweep::kChunk - 1) / EgoSweep::kChunk;
+  nb_chunks_.assign(static_cast<size_t>(nn) * static_cast<size_t>(chunks_), kEmptyBounds);
+  for (int n = 0; n < nn; ++n) {
+    const PredictedPose* q = prediction->poses_of(n);
+    Aabb* b = nb_chunks_.data() + static_cast<size_t>(n) * static_cast<size_t>(chunks_);
+    for (int i = 0; i < ns; ++i) Grow(&b[i / EgoSweep::kChunk], q[i].x_m, q[i].y_m);
+    for (int k = 0; k < chunks_; ++k) b[k] = Inflated(b[k], prediction->radius_m(n));
+  }
 }
 
 Aabb CollisionChecker::EgoBounds(const dynamics::KinematicState* traj, int num_samples) const {
-  Aabb b{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-         -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  Aabb b = kEmptyBounds;
   for (int i = 0; i < num_samples; ++i) {
     const Vec2 c = ego_.BoxCenter(traj[i]);
-    b.min_x = std::min(b.min_x, c.x());
-    b.max_x = std::max(b.max_x, c.x());
-    b.min_y = std::min(b.min_y, c.y());
-    b.max_y = std::max(b.max_y, c.y());
+    Grow(&b, c.x(), c.y());
   }
-  b.min_x -= radius_;
-  b.min_y -= radius_;
-  b.max_x += radius_;
-  b.max_y += radius_;
-  return b;
+  return Inflated(b, radius_);
 }
 
 CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int num_samples) const {
@@ -179,26 +264,40 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
   const int first = config_.first_sample;
   if (num_samples <= first) return hit;
   sweep_.Compute(ego_, traj, num_samples, first);
-  Aabb eb = sweep_.bounds;
-  eb.min_x -= radius_;
-  eb.min_y -= radius_;
-  eb.max_x += radius_;
-  eb.max_y += radius_;
+  const Aabb eb = Inflated(sweep_.bounds, radius_);
+  const int ego_chunks = (num_samples + EgoSweep::kChunk - 1) / EgoSweep::kChunk;
+  for (int k = 0; k < ego_chunks; ++k) {
+    sweep_.chunk_bounds[static_cast<size_t>(k)] =
+        Inflated(sweep_.chunk_bounds[static_cast<size_t>(k)], radius_);
+  }
   const double* ex = sweep_.x.data();
   const double* ey = sweep_.y.data();
+  const double* ec = sweep_.c.data();
+  const double* es = sweep_.s.data();
   int limit = num_samples;  // only overlaps earlier than the best so far matter
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     if (!eb.Overlaps(pred_->swept_bounds(n))) continue;
     const PredictedPose* q = pred_->poses_of(n);
+    const Aabb* nbc = nb_chunks_.data() + static_cast<size_t>(n) * static_cast<size_t>(chunks_);
     const double r = radius_ + pred_->radius_m(n), r2 = r * r;
+    BoxPair bp{1.0, 0.0, 0.5 * pred_->length_m(n), 0.5 * pred_->width_m(n),
+               1.0, 0.0, 0.5 * len_,               0.5 * wid_};
     for (int i = first; i < limit; ++i) {
+      if (i % EgoSweep::kChunk == 0 || i == first) {
+        // Skip the rest of this chunk when its bounds do not meet the neighbour's.
+        const int k = i / EgoSweep::kChunk;
+        if (!sweep_.chunk_bounds[static_cast<size_t>(k)].Overlaps(nbc[k])) {
+          i = (k + 1) * EgoSweep::kChunk - 1;
+          continue;
+        }
+      }
       const double dx = ex[i] - q[i].x_m, dy = ey[i] - q[i].y_m;
       if (dx * dx + dy * dy > r2) continue;  // bounding circles apart
-      const ConvexPolygon o =
-          ControlObstacleShapeCS(q[i].cos_h, q[i].sin_h, pred_->length_m(n), pred_->width_m(n),
-                                 sweep_.c[static_cast<size_t>(i)], sweep_.s[static_cast<size_t>(i)],
-                                 len_, wid_);
-      if (ContainsPoint(o, Vec2(dx, dy))) {
+      bp.nc = q[i].cos_h;
+      bp.ns = q[i].sin_h;
+      bp.ec = ec[i];
+      bp.es = es[i];
+      if (BoxesOverlap(bp, dx, dy)) {
         hit.neighbor = n;
         hit.sample = i;
         limit = i;
@@ -214,10 +313,9 @@ bool CollisionChecker::Overlaps(const dynamics::KinematicState& st, int n, int i
   const Vec2 rel = ego_.BoxCenter(st) - Vec2(q.x_m, q.y_m);
   const double r = radius_ + pred_->radius_m(n);
   if (rel.squaredNorm() > r * r) return false;  // bounding circles apart
-  const ConvexPolygon o = ControlObstacleShapeCS(q.cos_h, q.sin_h, pred_->length_m(n),
-                                                 pred_->width_m(n), std::cos(st.heading_rad),
-                                                 std::sin(st.heading_rad), len_, wid_);
-  return ContainsPoint(o, rel);
+  const BoxPair bp{q.cos_h, q.sin_h, 0.5 * pred_->length_m(n), 0.5 * pred_->width_m(n),
+                   std::cos(st.heading_rad), std::sin(st.heading_rad), 0.5 * len_, 0.5 * wid_};
+  return BoxesOverlap(bp, rel.x(), rel.y());
 }
 
 }  // namespace autonovi

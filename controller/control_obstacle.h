@@ -50,6 +50,22 @@ bool ContainsPoint(const ConvexPolygon& poly, const Vec2& p);
 // Euclidean distance from p to the polygon (0 inside).
 double DistanceToPolygon(const ConvexPolygon& poly, const Vec2& p);
 
+// Two rectangles without building O_en (the hot paths of the collision check
+// and the proximity cost). Each box is given by its heading's cosine / sine and
+// its half length / half width; (dx, dy) = p_e - p_n is the ego centre minus
+// the neighbour centre. Both agree with the polygon versions above up to
+// rounding: BoxesOverlap == ContainsPoint(ControlObstacleShapeCS(..), d) and
+// BoxDistance == DistanceToPolygon(ControlObstacleShapeCS(..), d)
+// (tests/controller/rollout_equivalence_test.cc).
+struct BoxPair {
+  double nc, ns, n_half_len, n_half_wid;  // neighbour
+  double ec, es, e_half_len, e_half_wid;  // ego
+};
+// Separating-axis test on the four box axes (touching counts as overlap).
+bool BoxesOverlap(const BoxPair& b, double dx, double dy);
+// Euclidean distance between the boxes, 0 when they overlap.
+double BoxDistance(const BoxPair& b, double dx, double dy);
+
 // Ego geometry the rollouts carry: the KinematicState position is the centre
 // of mass; the footprint centre is box_ahead_of_com_m ahead of it.
 struct EgoShape {
@@ -62,14 +78,30 @@ struct EgoShape {
 };
 
 // Footprint centres and heading cosines / sines of one rollout, computed once
-// per trajectory so the per-neighbour loops do no trigonometry.
+// per trajectory so the per-neighbour loops do no trigonometry. The cosines and
+// sines are propagated by rotation (cos, sin)(h_i) = R(h_i - h_{i-1}) (cos, sin)(h_{i-1})
+// with a series for the small step angle (|error| < 1e-14 over a horizon);
+// a heading step above kMaxSeriesStepRad falls back to std::cos / std::sin.
 struct EgoSweep {
+  static constexpr int kChunk = 8;  // samples per culling chunk
   std::vector<double> x, y, c, s;
+  std::vector<Aabb> chunk_bounds;  // centres of samples [k kChunk, (k+1) kChunk) from `first` on
   int n = 0;
   Aabb bounds;  // of the centres from sample `first` on, not grown
   void Compute(const EgoShape& shape, const dynamics::KinematicState* traj, int num_samples,
                int first);
 };
+
+// cos and sin of a small angle a (|a| <= kMaxSeriesStepRad) by their Taylor
+// series to a^12 / a^13: truncation below 2e-16 for |a| <= 0.35 rad.
+inline constexpr double kMaxSeriesStepRad = 0.35;
+inline void SmallAngleCosSin(double a, double* c, double* s) {
+  const double a2 = a * a;
+  *c = 1.0 + a2 * (-1.0 / 2 + a2 * (1.0 / 24 + a2 * (-1.0 / 720 + a2 * (1.0 / 40320 +
+       a2 * (-1.0 / 3628800 + a2 * (1.0 / 479001600))))));
+  *s = a * (1.0 + a2 * (-1.0 / 6 + a2 * (1.0 / 120 + a2 * (-1.0 / 5040 + a2 * (1.0 / 362880 +
+       a2 * (-1.0 / 39916800 + a2 * (1.0 / 6227020800.0)))))));
+}
 
 struct CollisionConfig {
   double safety_margin_m = 0.25;  // added to every side of the ego box
@@ -85,7 +117,11 @@ struct CollisionHit {
 
 // Tests rollouts against a prediction. Per trajectory: neighbours whose swept
 // bounds cannot meet the ego's swept bounds are culled first (AABB test), then
-// per sample a bounding-circle test, and only then the exact Minkowski test.
+// per chunk of EgoSweep::kChunk samples the same test on the chunk's bounds
+// (the neighbour's chunk bounds are computed once in Prepare), then per sample
+// a bounding-circle test, and only then the exact test (BoxesOverlap, the
+// separating-axis form of "p_en inside O_en"). Every cull is conservative, so
+// the result equals the plain per-sample Minkowski test.
 // Check() uses internal scratch: one checker per thread.
 class CollisionChecker {
  public:
@@ -109,6 +145,10 @@ class CollisionChecker {
   EgoShape ego_;
   CollisionConfig config_;
   double len_ = 0.0, wid_ = 0.0, radius_ = 0.0;  // inflated ego box
+  // Per neighbour and chunk: bounds of the predicted centres grown by
+  // radius_m(n) (neighbour-major, chunks_ per neighbour).
+  std::vector<Aabb> nb_chunks_;
+  int chunks_ = 0;
   mutable EgoSweep sweep_;  // scratch (a checker is not shared between threads)
 };
 

@@ -95,14 +95,18 @@ double ProximityCost(const CostContext& cx, const EgoSweep& sw, const Aabb& ego_
         std::min(cutoff, std::log(std::max(c_type / cx.weights.prox_epsilon, 1.0)));
     const double reach = ego_radius + pred.radius_m(n) + type_cutoff, reach2 = reach * reach;
     const PredictedPose* q = pred.poses_of(n);
+    BoxPair bp{1.0, 0.0, 0.5 * pred.length_m(n), 0.5 * pred.width_m(n),
+               1.0, 0.0, 0.5 * cx.ego.length_m, 0.5 * cx.ego.width_m};
     for (int i = 1; i < sw.n; ++i) {
       const size_t k = static_cast<size_t>(i);
       const double dx = sw.x[k] - q[i].x_m, dy = sw.y[k] - q[i].y_m;
       if (dx * dx + dy * dy > reach2) continue;
-      const ConvexPolygon o =
-          ControlObstacleShapeCS(q[i].cos_h, q[i].sin_h, pred.length_m(n), pred.width_m(n), sw.c[k],
-                                 sw.s[k], cx.ego.length_m, cx.ego.width_m);
-      sum += c_type * std::exp(-DistanceToPolygon(o, Vec2(dx, dy)));
+      // d_n(i): box-to-box distance, equal to the distance from p_en to O_en.
+      bp.nc = q[i].cos_h;
+      bp.ns = q[i].sin_h;
+      bp.ec = sw.c[k];
+      bp.es = sw.s[k];
+      sum += c_type * std::exp(-BoxDistance(bp, dx, dy));
     }
   }
   return sum;

@@ -39,6 +39,117 @@ void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_
   }
 }
 
+void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, int num_intervals,
+                             const dynamics::DynamicsProfile* profile) {
+  x0_ = x0;
+  dt_ = dt_s;
+  k_ = num_intervals;
+  p_ = profile;
+  speed_keys_.clear();
+  speed_rows_.clear();
+  steer_keys_.clear();
+  steer_rows_.clear();
+  tan_rows_.clear();
+}
+
+namespace {
+double Clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+}  // namespace
+
+const double* SeparableRollout::SpeedProfile(double speed_mps) {
+  const size_t row = static_cast<size_t>(k_ + 1);
+  for (size_t j = 0; j < speed_keys_.size(); ++j) {
+    if (speed_keys_[j] == speed_mps) return speed_rows_.data() + j * row;
+  }
+  speed_keys_.push_back(speed_mps);
+  speed_rows_.resize(speed_keys_.size() * row);
+  double* v = speed_rows_.data() + (speed_keys_.size() - 1) * row;
+  // Speed half of dynamics::EvolveToward (deadbeat within A's envelope).
+  const double vmax = p_->max_speed_mps;
+  const double v_t = Clamp(speed_mps, 0.0, vmax);
+  v[0] = x0_.speed_mps;
+  for (int i = 1; i <= k_; ++i) {
+    const double vi = v[i - 1];
+    const double a_need = (v_t - vi) / dt_;
+    double a = a_need >= 0.0 ? std::min(a_need, p_->A(vi, 1.0)) : std::max(a_need, p_->A(vi, -1.0));
+    if (!std::isfinite(a)) a = 0.0;
+    v[i] = Clamp(vi + a * dt_, 0.0, vmax);
+  }
+  return v;
+}
+
+const double* SeparableRollout::SteerProfile(double steer_rad, const double** tan_mid) {
+  const size_t row = static_cast<size_t>(k_ + 1);
+  for (size_t j = 0; j < steer_keys_.size(); ++j) {
+    if (steer_keys_[j] == steer_rad) {
+      *tan_mid = tan_rows_.data() + j * row;
+      return steer_rows_.data() + j * row;
+    }
+  }
+  steer_keys_.push_back(steer_rad);
+  steer_rows_.resize(steer_keys_.size() * row);
+  tan_rows_.resize(steer_keys_.size() * row);
+  double* phi = steer_rows_.data() + (steer_keys_.size() - 1) * row;
+  double* tn = tan_rows_.data() + (steer_keys_.size() - 1) * row;
+  // Steering half of dynamics::EvolveToward (deadbeat within Phi's envelope).
+  const double pmax = p_->max_steer_rad;
+  const double phi_t = Clamp(steer_rad, -pmax, pmax);
+  phi[0] = x0_.steer_rad;
+  tn[0] = 0.0;  // unused
+  for (int i = 1; i <= k_; ++i) {
+    const double pi = phi[i - 1];
+    const double r_need = (phi_t - pi) / dt_;
+    double r = r_need >= 0.0 ? std::min(r_need, p_->Phi(pi, 1.0)) : std::max(r_need, p_->Phi(pi, -1.0));
+    if (!std::isfinite(r)) r = 0.0;
+    phi[i] = Clamp(pi + r * dt_, -pmax, pmax);
+    tn[i] = std::tan(0.5 * (pi + phi[i]));
+  }
+  *tan_mid = tn;
+  return phi;
+}
+
+void SeparableRollout::Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out) {
+  const double* v = SpeedProfile(speed_mps);
+  const double* tn = nullptr;
+  const double* phi = SteerProfile(steer_rad, &tn);
+  const double inv_l = 1.0 / std::max(p_->wheelbase_m, 1e-9);
+  out[0] = x0_;
+  if (!(dt_ > 0.0)) {  // EvolveToward holds the state for dt <= 0
+    std::fill(out + 1, out + k_ + 1, x0_);
+    return;
+  }
+  double x = x0_.x_m, y = x0_.y_m, h = x0_.heading_rad;
+  double ch = std::cos(h), sh = std::sin(h);  // (cos, sin)(theta_{i-1})
+  for (int i = 1; i <= k_; ++i) {
+    const double vm = 0.5 * (v[i - 1] + v[i]);
+    const double omega = vm * tn[i] * inv_l;
+    const double half = 0.5 * omega * dt_;
+    double cm, sm;  // (cos, sin)(theta_mid)
+    if (std::fabs(half) <= kMaxSeriesStepRad) {
+      double cd, sd;
+      SmallAngleCosSin(half, &cd, &sd);
+      cm = cd * ch - sd * sh;
+      sm = sd * ch + cd * sh;
+      ch = cd * cm - sd * sm;
+      sh = sd * cm + cd * sm;
+    } else {
+      cm = std::cos(h + half);
+      sm = std::sin(h + half);
+      ch = std::cos(h + omega * dt_);
+      sh = std::sin(h + omega * dt_);
+    }
+    x += vm * cm * dt_;
+    y += vm * sm * dt_;
+    h += omega * dt_;
+    dynamics::KinematicState& o = out[i];
+    o.x_m = x;
+    o.y_m = y;
+    o.heading_rad = h;
+    o.speed_mps = v[i];
+    o.steer_rad = phi[i];
+  }
+}
+
 double CurvatureSpan(double speed_mps, const SamplingConfig& config) {
   const double v = std::max(speed_mps, config.min_span_speed_mps);
   return std::clamp(config.lateral_accel_span_mps2 / (v * v), config.min_curvature_span_1pm,
@@ -65,10 +176,7 @@ int AddCandidate(const Context& cx, double v, double phi, CandidateSource src) {
   c.source = src;
   c.feasible = cx.profile.Feasible(cx.in.ego, c.speed_mps, c.steer_rad, Horizon(cx.in));
   const int idx = cx.out->Add(c);
-  if (c.feasible) {
-    Rollout(cx.in.ego, c.speed_mps, c.steer_rad, cx.in.dt_s, cx.in.num_intervals, cx.profile,
-            cx.out->traj(idx));
-  }
+  if (c.feasible) cx.out->rollouts().Rollout(c.speed_mps, c.steer_rad, cx.out->traj(idx));
   return idx;
 }
 
@@ -99,7 +207,7 @@ void AddGuideCandidate(const Context& cx, const CollisionChecker& checker) {
     const double v = std::max(0.0, v0 * (1.0 - static_cast<double>(j) / steps));
     if (!cx.profile.Feasible(cx.in.ego, v, phi, Horizon(cx.in))) continue;
     dynamics::KinematicState* tr = cx.out->traj(scratch);
-    Rollout(cx.in.ego, v, phi, cx.in.dt_s, cx.in.num_intervals, cx.profile, tr);
+    cx.out->rollouts().Rollout(v, phi, tr);
     const CollisionHit hit = checker.Check(tr, n);
     const int first = hit.collides() ? hit.sample : n;
     if (first > best_sample) {
@@ -165,6 +273,7 @@ void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
                       const CollisionChecker& checker, CandidateSet* out) {
   const int total = std::max(1, config.candidate_count);
   out->Reset(in.num_intervals + 1, total + 2);
+  out->rollouts().Reset(in.ego, in.dt_s, in.num_intervals, &profile);
   const Context cx{in, bias, profile, config, out};
   AddGuideCandidate(cx, checker);
   const double frac = bias.previous_fraction >= 0.0 ? bias.previous_fraction

@@ -58,6 +58,46 @@ struct Candidate {
   CollisionHit hit;         // first collision within the full horizon
 };
 
+// Forward-integrates q from x0: out[0] = x0, out[i] = q(out[i-1], u, dt).
+void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_rad, double dt_s,
+             int num_intervals, const dynamics::DynamicsProfile& profile,
+             dynamics::KinematicState* out);
+
+// The same rollouts for many controls from one start state, separably.
+// dynamics::EvolveToward steps the speed by the deadbeat acceleration
+// a = clamp((v' - v) / dt, A(v, -1), A(v, +1)) and the steering by the rate
+// r = clamp((phi' - phi) / dt, Phi(phi, -1), Phi(phi, +1)): v_i depends on v'
+// alone and phi_i on phi' alone. So each distinct v' gets one speed profile
+// v_0..v_K, each distinct phi' one steering profile phi_0..phi_K with
+// tan(phi_mid,i), phi_mid,i = (phi_{i-1} + phi_i) / 2, and a rollout only
+// integrates the pose (eq. motionequations, as dynamics::EvolveToward does):
+//   v_mid = (v_{i-1} + v_i) / 2,  omega = v_mid tan(phi_mid) / L,
+//   theta_mid = theta + omega dt / 2,  p += v_mid dt (cos, sin)(theta_mid),
+//   theta += omega dt,
+// with (cos, sin)(theta) carried by rotations through omega dt / 2 (a series,
+// SmallAngleCosSin) instead of two trigonometric calls per step.
+// Rollout() equals the Rollout above to ~1e-12 m / rad
+// (tests/controller/rollout_equivalence_test.cc checks it against EvolveToward).
+class SeparableRollout {
+ public:
+  // Forgets the profiles; keeps the storage (no allocation after warm-up).
+  void Reset(const dynamics::KinematicState& x0, double dt_s, int num_intervals,
+             const dynamics::DynamicsProfile* profile);
+  void Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out);
+  int num_speed_profiles() const { return static_cast<int>(speed_keys_.size()); }
+  int num_steer_profiles() const { return static_cast<int>(steer_keys_.size()); }
+
+ private:
+  const double* SpeedProfile(double speed_mps);                 // v_0..v_K
+  const double* SteerProfile(double steer_rad, const double** tan_mid);  // phi_0..phi_K
+  dynamics::KinematicState x0_;
+  double dt_ = 0.1;
+  int k_ = 0;
+  const dynamics::DynamicsProfile* p_ = nullptr;
+  std::vector<double> speed_keys_, speed_rows_;   // rows of K + 1
+  std::vector<double> steer_keys_, steer_rows_, tan_rows_;  // rows of K + 1
+};
+
 // Candidates and their rollouts, stored contiguously (candidate-major).
 class CandidateSet {
  public:
@@ -74,8 +114,10 @@ class CandidateSet {
   }
   int Add(const Candidate& c);  // returns the index; grows storage if needed
   void PopBack();               // removes the last candidate
+  SeparableRollout& rollouts() { return rollouts_; }
 
  private:
+  SeparableRollout rollouts_;
   int num_samples_ = 0;
   std::vector<Candidate> cands_;
   std::vector<dynamics::KinematicState> states_;
@@ -91,11 +133,6 @@ struct SamplingInput {
   double dt_s = 0.1;
   int num_intervals = 30;         // K
 };
-
-// Forward-integrates q from x0: out[0] = x0, out[i] = q(out[i-1], u, dt).
-void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_rad, double dt_s,
-             int num_intervals, const dynamics::DynamicsProfile& profile,
-             dynamics::KinematicState* out);
 
 // Fills `out` with the candidates (feasibility decided, feasible ones rolled
 // out; only the guide candidate is collision-checked here, with `checker`).
