@@ -142,55 +142,61 @@ Aabb Inflated(Aabb b, double r) {
 
 }  // namespace
 
-bool BoxesOverlap(const BoxPair& b, double dx, double dy) {
-  // D: p_e - p_n in the neighbour frame; (C, S) = (cos, sin) of the relative
-  // heading h_e - h_n, so the ego axes in that frame are (C, S) and (-S, C).
-  const double Dx = b.nc * dx + b.ns * dy, Dy = -b.ns * dx + b.nc * dy;
-  const double C = b.nc * b.ec + b.ns * b.es, S = b.nc * b.es - b.ns * b.ec;
-  const double aC = std::fabs(C), aS = std::fabs(S);
-  // Projections on the neighbour's axes: |D . axis| <= sum of the support radii.
-  if (std::fabs(Dx) > b.n_half_len + b.e_half_len * aC + b.e_half_wid * aS) return false;
-  if (std::fabs(Dy) > b.n_half_wid + b.e_half_len * aS + b.e_half_wid * aC) return false;
-  // ... and on the ego's axes (D rotated by -(h_e - h_n)).
-  const double Ex = C * Dx + S * Dy, Ey = -S * Dx + C * Dy;
-  if (std::fabs(Ex) > b.e_half_len + b.n_half_len * aC + b.n_half_wid * aS) return false;
-  if (std::fabs(Ey) > b.e_half_wid + b.n_half_len * aS + b.n_half_wid * aC) return false;
-  return true;
-}
-
 namespace {
 
-// Squared distance from the corners P + sa ua + sb ub (sa = +-ha, sb = +-hb)
-// to the axis-aligned box [-bx, bx] x [-by, by]: the minimum over the corners.
-double CornerDist2(double px, double py, double uax, double uay, double ubx, double uby,
-                   double bx, double by) {
-  double best = kInf;
-  for (int k = 0; k < 4; ++k) {
-    const double sa = (k & 1) ? 1.0 : -1.0, sb = (k & 2) ? 1.0 : -1.0;
-    const double qx = std::max(std::fabs(px + sa * uax + sb * ubx) - bx, 0.0);
-    const double qy = std::max(std::fabs(py + sa * uay + sb * uby) - by, 0.0);
-    best = std::min(best, qx * qx + qy * qy);
+// The pair in both boxes' frames: D = p_e - p_n in the neighbour frame, E = D
+// in the ego frame, (C, S) = (cos, sin)(h_e - h_n); the ego axes in the
+// neighbour frame are (C, S), (-S, C) and the neighbour axes in the ego frame
+// (C, -S), (S, C).
+struct PairFrames {
+  double Dx, Dy, Ex, Ey, C, S;
+  explicit PairFrames(const BoxPair& b, double dx, double dy)
+      : Dx(b.nc * dx + b.ns * dy), Dy(-b.ns * dx + b.nc * dy),
+        C(b.nc * b.ec + b.ns * b.es), S(b.nc * b.es - b.ns * b.ec) {
+    Ex = C * Dx + S * Dy;
+    Ey = -S * Dx + C * Dy;
   }
-  return best;
+  // Separating-axis test: on each of the four axes |offset . axis| must not
+  // exceed the sum of the two support radii along it.
+  bool Overlap(const BoxPair& b) const {
+    const double aC = std::fabs(C), aS = std::fabs(S);
+    return std::fabs(Dx) <= b.n_half_len + b.e_half_len * aC + b.e_half_wid * aS &&
+           std::fabs(Dy) <= b.n_half_wid + b.e_half_len * aS + b.e_half_wid * aC &&
+           std::fabs(Ex) <= b.e_half_len + b.n_half_len * aC + b.n_half_wid * aS &&
+           std::fabs(Ey) <= b.e_half_wid + b.n_half_len * aS + b.n_half_wid * aC;
+  }
+};
+
+// Squared distance from the point (x, y) to the box [-bx, bx] x [-by, by].
+inline double PointBox2(double x, double y, double bx, double by) {
+  const double qx = std::max(std::fabs(x) - bx, 0.0), qy = std::max(std::fabs(y) - by, 0.0);
+  return qx * qx + qy * qy;
+}
+
+// Smallest squared distance of the corners P +- u +- w to that box.
+inline double CornerDist2(double px, double py, double ux, double uy, double wx, double wy,
+                          double bx, double by) {
+  const double ax = px + ux, ay = py + uy, cx = px - ux, cy = py - uy;
+  return std::min(std::min(PointBox2(ax + wx, ay + wy, bx, by), PointBox2(ax - wx, ay - wy, bx, by)),
+                  std::min(PointBox2(cx + wx, cy + wy, bx, by), PointBox2(cx - wx, cy - wy, bx, by)));
 }
 
 }  // namespace
 
+bool BoxesOverlap(const BoxPair& b, double dx, double dy) { return PairFrames(b, dx, dy).Overlap(b); }
+
 double BoxDistance(const BoxPair& b, double dx, double dy) {
   // Two disjoint convex polygons have a closest pair with a vertex of one of
-  // them, so the distance is the smallest corner-to-box distance, corners of
-  // each box taken in the other's frame (where that box is axis-aligned).
-  if (BoxesOverlap(b, dx, dy)) return 0.0;
-  const double Dx = b.nc * dx + b.ns * dy, Dy = -b.ns * dx + b.nc * dy;
-  const double C = b.nc * b.ec + b.ns * b.es, S = b.nc * b.es - b.ns * b.ec;
-  // Ego corners D + -ehl (C, S) + -ehw (-S, C) against the neighbour box.
-  const double d_e = CornerDist2(Dx, Dy, b.e_half_len * C, b.e_half_len * S, -b.e_half_wid * S,
-                                 b.e_half_wid * C, b.n_half_len, b.n_half_wid);
-  // Neighbour corners in the ego frame: p_n - p_e = -E, axes (C, -S), (S, C);
-  // the box is symmetric, so E + -nhl (C, -S) + -nhw (S, C) has the same distances.
-  const double Ex = C * Dx + S * Dy, Ey = -S * Dx + C * Dy;
-  const double d_n = CornerDist2(Ex, Ey, b.n_half_len * C, -b.n_half_len * S, b.n_half_wid * S,
-                                 b.n_half_wid * C, b.e_half_len, b.e_half_wid);
+  // them, so the distance is the smallest corner-to-box distance, the corners
+  // of each box taken in the other's frame (where that box is axis-aligned).
+  // The boxes are symmetric, so the neighbour corners p_n - p_e + ... = -E + ...
+  // may be taken as E + ... .
+  const PairFrames f(b, dx, dy);
+  if (f.Overlap(b)) return 0.0;
+  const double d_e = CornerDist2(f.Dx, f.Dy, b.e_half_len * f.C, b.e_half_len * f.S,
+                                 -b.e_half_wid * f.S, b.e_half_wid * f.C, b.n_half_len, b.n_half_wid);
+  const double d_n = CornerDist2(f.Ex, f.Ey, b.n_half_len * f.C, -b.n_half_len * f.S,
+                                 b.n_half_wid * f.S, b.n_half_wid * f.C, b.e_half_len, b.e_half_wid);
   return std::sqrt(std::min(d_e, d_n));
 }
 
@@ -235,17 +241,6 @@ void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoSh
   len_ = ego.length_m + 2.0 * config.safety_margin_m;
   wid_ = ego.width_m + 2.0 * config.safety_margin_m;
   radius_ = 0.5 * std::hypot(len_, wid_);
-  // Chunk bounds of every neighbour (all samples, grown by its radius).
-  const int nn = prediction != nullptr ? prediction->num_neighbors() : 0;
-  const int ns = prediction != nullptr ? prediction->num_samples() : 0;
-  chunks_ = (ns + EgoSweep::kChunk - 1) / EgoSweep::kChunk;
-  nb_chunks_.assign(static_cast<size_t>(nn) * static_cast<size_t>(chunks_), kEmptyBounds);
-  for (int n = 0; n < nn; ++n) {
-    const PredictedPose* q = prediction->poses_of(n);
-    Aabb* b = nb_chunks_.data() + static_cast<size_t>(n) * static_cast<size_t>(chunks_);
-    for (int i = 0; i < ns; ++i) Grow(&b[i / EgoSweep::kChunk], q[i].x_m, q[i].y_m);
-    for (int k = 0; k < chunks_; ++k) b[k] = Inflated(b[k], prediction->radius_m(n));
-  }
 }
 
 Aabb CollisionChecker::EgoBounds(const dynamics::KinematicState* traj, int num_samples) const {
@@ -265,11 +260,6 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
   if (num_samples <= first) return hit;
   sweep_.Compute(ego_, traj, num_samples, first);
   const Aabb eb = Inflated(sweep_.bounds, radius_);
-  const int ego_chunks = (num_samples + EgoSweep::kChunk - 1) / EgoSweep::kChunk;
-  for (int k = 0; k < ego_chunks; ++k) {
-    sweep_.chunk_bounds[static_cast<size_t>(k)] =
-        Inflated(sweep_.chunk_bounds[static_cast<size_t>(k)], radius_);
-  }
   const double* ex = sweep_.x.data();
   const double* ey = sweep_.y.data();
   const double* ec = sweep_.c.data();
@@ -278,7 +268,7 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     if (!eb.Overlaps(pred_->swept_bounds(n))) continue;
     const PredictedPose* q = pred_->poses_of(n);
-    const Aabb* nbc = nb_chunks_.data() + static_cast<size_t>(n) * static_cast<size_t>(chunks_);
+    const Aabb* nbc = pred_->chunk_bounds(n);
     const double r = radius_ + pred_->radius_m(n), r2 = r * r;
     BoxPair bp{1.0, 0.0, 0.5 * pred_->length_m(n), 0.5 * pred_->width_m(n),
                1.0, 0.0, 0.5 * len_,               0.5 * wid_};
@@ -286,7 +276,7 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
       if (i % EgoSweep::kChunk == 0 || i == first) {
         // Skip the rest of this chunk when its bounds do not meet the neighbour's.
         const int k = i / EgoSweep::kChunk;
-        if (!sweep_.chunk_bounds[static_cast<size_t>(k)].Overlaps(nbc[k])) {
+        if (!sweep_.chunk_bounds[static_cast<size_t>(k)].OverlapsWithin(nbc[k], r)) {
           i = (k + 1) * EgoSweep::kChunk - 1;
           continue;
         }

@@ -83,7 +83,7 @@ struct EgoShape {
 // with a series for the small step angle (|error| < 1e-14 over a horizon);
 // a heading step above kMaxSeriesStepRad falls back to std::cos / std::sin.
 struct EgoSweep {
-  static constexpr int kChunk = 8;  // samples per culling chunk
+  static constexpr int kChunk = kChunkSamples;  // samples per culling chunk
   std::vector<double> x, y, c, s;
   std::vector<Aabb> chunk_bounds;  // centres of samples [k kChunk, (k+1) kChunk) from `first` on
   int n = 0;
@@ -118,7 +118,7 @@ struct CollisionHit {
 // Tests rollouts against a prediction. Per trajectory: neighbours whose swept
 // bounds cannot meet the ego's swept bounds are culled first (AABB test), then
 // per chunk of EgoSweep::kChunk samples the same test on the chunk's bounds
-// (the neighbour's chunk bounds are computed once in Prepare), then per sample
+// (the neighbour's chunk bounds come with the prediction), then per sample
 // a bounding-circle test, and only then the exact test (BoxesOverlap, the
 // separating-axis form of "p_en inside O_en"). Every cull is conservative, so
 // the result equals the plain per-sample Minkowski test.
@@ -145,10 +145,6 @@ class CollisionChecker {
   EgoShape ego_;
   CollisionConfig config_;
   double len_ = 0.0, wid_ = 0.0, radius_ = 0.0;  // inflated ego box
-  // Per neighbour and chunk: bounds of the predicted centres grown by
-  // radius_m(n) (neighbour-major, chunks_ per neighbour).
-  std::vector<Aabb> nb_chunks_;
-  int chunks_ = 0;
   mutable EgoSweep sweep_;  // scratch (a checker is not shared between threads)
 };
 

@@ -95,9 +95,18 @@ double ProximityCost(const CostContext& cx, const EgoSweep& sw, const Aabb& ego_
         std::min(cutoff, std::log(std::max(c_type / cx.weights.prox_epsilon, 1.0)));
     const double reach = ego_radius + pred.radius_m(n) + type_cutoff, reach2 = reach * reach;
     const PredictedPose* q = pred.poses_of(n);
+    const Aabb* nbc = pred.chunk_bounds(n);
     BoxPair bp{1.0, 0.0, 0.5 * pred.length_m(n), 0.5 * pred.width_m(n),
                1.0, 0.0, 0.5 * cx.ego.length_m, 0.5 * cx.ego.width_m};
     for (int i = 1; i < sw.n; ++i) {
+      if (i % kChunkSamples == 0 || i == 1) {
+        // No sample of this chunk within reach: skip to the next chunk.
+        const int ck = i / kChunkSamples;
+        if (!sw.chunk_bounds[static_cast<size_t>(ck)].OverlapsWithin(nbc[ck], reach)) {
+          i = (ck + 1) * kChunkSamples - 1;
+          continue;
+        }
+      }
       const size_t k = static_cast<size_t>(i);
       const double dx = sw.x[k] - q[i].x_m, dy = sw.y[k] - q[i].y_m;
       if (dx * dx + dy * dy > reach2) continue;

@@ -18,10 +18,15 @@
 //   c_prox  = sum_n C_type(T_n) exp(-d_n(i)), where d_n(i) is the Euclidean
 //             distance between the ego and neighbour boxes (not between their
 //             centres: for long vehicles the centre distance says little about the
-//             gap), from the Minkowski polygon of controller/control_obstacle.h.
+//             gap), equal to the distance from p_en to the Minkowski polygon of
+//             controller/control_obstacle.h and computed as the smallest
+//             corner-to-box distance (BoxDistance, no polygon is built).
 //             Pairs whose bounding circles are farther apart than
 //             min(prox_cutoff_m, ln(C_type / prox_epsilon)) are skipped: their term
-//             is below prox_epsilon (0.05) per sample.
+//             is below prox_epsilon (0.05) per sample. The circle test is reached
+//             only for neighbours whose per-chunk bounds (8 samples,
+//             NeighborPrediction::chunk_bounds) come within that reach of the
+//             ego's chunk bounds, a conservative cull that changes no term.
 //   c_road  = w_offroad per sample whose footprint leaves the road (the outer edge
 //             of the outermost lane next to the current one, less road_edge_tolerance_m)
 //             -- not in the paper, whose lanes always had neighbours or curbs: without

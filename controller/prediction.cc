@@ -62,6 +62,8 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
   dt_s_ = dt_s;
   poses_.resize(neighbors.size() * static_cast<size_t>(num_samples_));
   dims_.resize(neighbors.size());
+  num_chunks_ = (num_samples_ + kChunkSamples - 1) / kChunkSamples;
+  chunks_.resize(neighbors.size() * static_cast<size_t>(num_chunks_));
   for (int n = 0; n < num_neighbors_; ++n) {
     const Neighbor& nb = neighbors[static_cast<size_t>(n)];
     CheckNeighbor(nb);
@@ -84,6 +86,11 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
       out[i].sin_h = std::sin(out[i].heading_rad);
     }
     d.swept = SweptBounds(out, num_samples_, d.radius_m);
+    Aabb* ch = chunks_.data() + static_cast<size_t>(n) * static_cast<size_t>(num_chunks_);
+    for (int k = 0; k < num_chunks_; ++k) {
+      const int i0 = k * kChunkSamples, i1 = std::min(num_samples_, i0 + kChunkSamples);
+      ch[k] = SweptBounds(out + i0, i1 - i0, 0.0);
+    }
   }
 }
 

@@ -41,7 +41,15 @@ struct Aabb {
   bool Overlaps(const Aabb& o) const {
     return min_x <= o.max_x && o.min_x <= max_x && min_y <= o.max_y && o.min_y <= max_y;
   }
+  // Overlaps(o grown by m on every side).
+  bool OverlapsWithin(const Aabb& o, double m) const {
+    return min_x <= o.max_x + m && o.min_x - m <= max_x && min_y <= o.max_y + m &&
+           o.min_y - m <= max_y;
+  }
 };
+
+// Samples per culling chunk: chunk k holds samples [k kChunkSamples, (k+1) kChunkSamples).
+inline constexpr int kChunkSamples = 8;
 
 struct PredictionConfig {
   // Successor search depth when a lane-following neighbour runs off its lane.
@@ -74,6 +82,12 @@ class NeighborPrediction {
   // Bounds of the footprint centres over the horizon grown by radius_m.
   const Aabb& swept_bounds(int n) const { return dims_[static_cast<size_t>(n)].swept; }
   bool follows_lane(int n) const { return dims_[static_cast<size_t>(n)].on_lane; }
+  // Bounds of neighbour n's footprint centres per chunk of kChunkSamples
+  // samples (not grown), num_chunks() of them.
+  int num_chunks() const { return num_chunks_; }
+  const Aabb* chunk_bounds(int n) const {
+    return chunks_.data() + static_cast<size_t>(n) * static_cast<size_t>(num_chunks_);
+  }
   // Oriented footprint of neighbour n at sample i.
   OrientedBox Box(int n, int i) const;
 
@@ -95,6 +109,8 @@ class NeighborPrediction {
   double dt_s_ = 0.1;
   std::vector<PredictedPose> poses_;
   std::vector<Dims> dims_;
+  int num_chunks_ = 0;
+  std::vector<Aabb> chunks_;
   std::vector<LaneId> seq_;  // scratch lane sequence for lane following
 };
 
