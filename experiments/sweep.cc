@@ -1,0 +1,742 @@
+#include "experiments/sweep.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "bridge/net_reader.h"
+#include "bridge/run_output.h"
+#include "dynamics/vehicle_params.h"
+#include "experiments/cli_registry.h"
+#include "experiments/demand.h"
+#include "experiments/process_pool.h"
+#include "experiments/scenario.h"
+#include "experiments/suite_report.h"
+
+namespace autonovi::experiments {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// ------------------------------------------------------------ the grid --
+
+std::string DensityPoint::Label() const {
+  std::string s = fmt::format("d{:g}", vehicles_per_km_lane);
+  if (pedestrians_per_hour > 0) s += fmt::format("-p{:g}", pedestrians_per_hour);
+  if (cyclists_per_hour > 0) s += fmt::format("-c{:g}", cyclists_per_hour);
+  return s;
+}
+
+std::vector<DensityPoint> MakeDensityPoints(const std::vector<double>& veh, const std::vector<double>& peds,
+                                            const std::vector<double>& bikes) {
+  auto pick = [&](const std::vector<double>& v, size_t i, const char* what) {
+    if (v.empty()) return 0.0;
+    if (v.size() == 1) return v[0];
+    if (v.size() != veh.size()) {
+      throw UserError(fmt::format("{}: give one value or one per density ({} values for {} densities)", what,
+                                  v.size(), veh.size()));
+    }
+    return v[i];
+  };
+  std::vector<DensityPoint> out;
+  for (size_t i = 0; i < veh.size(); ++i) {
+    out.push_back({veh[i], pick(peds, i, "pedestrians per hour"), pick(bikes, i, "cyclists per hour")});
+  }
+  return out;
+}
+
+namespace {
+
+template <typename T>
+std::vector<T> ListOf(const json& j, const std::string& where) {
+  if (j.is_array()) return j.get<std::vector<T>>();
+  if constexpr (std::is_same_v<T, std::string>) {
+    if (j.is_string()) {
+      std::vector<std::string> out;
+      std::stringstream ss(j.get<std::string>());
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        if (!item.empty()) out.push_back(item);
+      }
+      return out;
+    }
+  }
+  if (j.is_number() || j.is_string()) return {j.get<T>()};
+  throw std::runtime_error(where + ": expected a list");
+}
+
+}  // namespace
+
+SweepSpec ReadSweepFile(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(fmt::format("{}: cannot open the sweep file", path));
+  json j;
+  try {
+    j = json::parse(f);
+  } catch (const json::exception& e) {
+    throw std::runtime_error(fmt::format("{}: not valid JSON: {}", path, e.what()));
+  }
+  static const std::set<std::string> kKeys = {"scenario", "vehicles", "densities", "pedestrians_per_hour",
+                                              "cyclists_per_hour", "seeds", "driver", "end_s",
+                                              "replace_routes", "jobs", "out", "plots"};
+  SweepSpec s;
+  std::vector<double> veh, peds, bikes;
+  std::vector<DensityPoint> explicit_points;
+  try {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string where = fmt::format("{}: {}", path, it.key());
+      if (!kKeys.count(it.key())) throw std::runtime_error(where + ": unknown key");
+      const json& v = it.value();
+      if (it.key() == "scenario") s.scenario = v.get<std::string>();
+      if (it.key() == "vehicles") s.vehicles = ListOf<std::string>(v, where);
+      if (it.key() == "seeds") s.seeds = ListOf<int>(v, where);
+      if (it.key() == "driver") s.driver = v.get<std::string>();
+      if (it.key() == "end_s") s.end_s = v.get<double>();
+      if (it.key() == "replace_routes") s.replace_routes = v.get<bool>();
+      if (it.key() == "jobs") s.jobs = v.get<int>();
+      if (it.key() == "out") s.out = v.get<std::string>();
+      if (it.key() == "plots") s.plots = v.get<bool>();
+      if (it.key() == "pedestrians_per_hour") peds = ListOf<double>(v, where);
+      if (it.key() == "cyclists_per_hour") bikes = ListOf<double>(v, where);
+      if (it.key() == "densities") {
+        for (const json& d : v.is_array() ? v : json::array({v})) {
+          if (d.is_number()) {
+            veh.push_back(d.get<double>());
+          } else if (d.is_object()) {
+            explicit_points.push_back({d.value("vehicles_per_km_lane", 0.0), d.value("pedestrians_per_hour", 0.0),
+                                       d.value("cyclists_per_hour", 0.0)});
+          } else {
+            throw std::runtime_error(where + ": each density is a number or an object");
+          }
+        }
+      }
+    }
+  } catch (const json::exception& e) {
+    throw std::runtime_error(fmt::format("{}: {}", path, e.what()));
+  }
+  s.densities = MakeDensityPoints(veh, peds, bikes);
+  s.densities.insert(s.densities.end(), explicit_points.begin(), explicit_points.end());
+  return s;
+}
+
+// ------------------------------------------------------ preparing runs --
+
+namespace {
+
+struct PlannedRun {
+  SweepRunResult r;
+  json params;  // what makes the run: compared on resume
+};
+
+std::string AbsoluteData(const std::string& p, const std::string& scenario_file) {
+  if (p.empty() || fs::path(p).is_absolute()) return p;
+  const fs::path in_data = fs::path(DataDir()) / p;
+  if (fs::exists(in_data)) return fs::absolute(in_data).lexically_normal().string();
+  const fs::path beside = fs::path(scenario_file).parent_path() / p;
+  if (fs::exists(beside)) return fs::absolute(beside).lexically_normal().string();
+  return p;  // the loader will report it
+}
+
+// Rewrites the file paths of one scenario document level to absolute ones and
+// adds (or substitutes) the demand file.
+void RewriteLevel(json& level, const std::string& source, const std::string& demand, bool replace, bool top) {
+  if (level.contains("network") && level["network"].is_string()) {
+    level["network"] = AbsoluteData(level["network"].get<std::string>(), source);
+  }
+  for (const char* key : {"route_files", "additional_files"}) {
+    if (!level.contains(key) || !level[key].is_array()) continue;
+    for (auto& p : level[key]) {
+      if (p.is_string()) p = AbsoluteData(p.get<std::string>(), source);
+    }
+  }
+  if (replace) {
+    if (top || level.contains("route_files")) level["route_files"] = json::array({demand});
+  } else if (top || level.contains("route_files")) {
+    if (!level.contains("route_files") || !level["route_files"].is_array()) level["route_files"] = json::array();
+    level["route_files"].push_back(demand);
+  }
+}
+
+// RUN_DIR/<name>.json: the scenario document with the generated demand.
+std::string WriteRunScenario(const Scenario& sc, const std::string& run_dir, const std::string& demand, bool replace) {
+  std::ifstream f(sc.source_file);
+  if (!f) throw std::runtime_error(fmt::format("{}: cannot read the scenario file", sc.source_file));
+  json doc = json::parse(f);
+  RewriteLevel(doc, sc.source_file, demand, replace, true);
+  if (doc.contains("variants") && doc["variants"].is_array()) {
+    for (auto& v : doc["variants"]) RewriteLevel(v, sc.source_file, demand, replace, false);
+  }
+  const std::string path = (fs::path(run_dir) / (sc.name + ".json")).string();
+  bridge::WriteJsonFile(path, doc);
+  return path;
+}
+
+DemandSpec DemandFor(const Scenario& sc, const SweepSpec& spec, const DensityPoint& d, int seed) {
+  DemandSpec ds;
+  ds.vehicles_per_km_lane = d.vehicles_per_km_lane;
+  ds.pedestrians_per_hour = d.pedestrians_per_hour;
+  ds.cyclists_per_hour = d.cyclists_per_hour;
+  ds.begin_s = 0.0;
+  ds.end_s = spec.end_s.value_or(sc.end_time_s);
+  ds.seed = static_cast<unsigned long>(seed) * 1000003UL + 17UL;
+  ds.keep_clear.push_back(EgoKeepClear(fmt::format("{}_{}", sc.ego.edge, sc.ego.lane), sc.ego.pos_m, sc.ego.speed_mps));
+  return ds;
+}
+
+json RunParams(const SweepSpec& spec, const Scenario& sc, const std::string& vehicle, const DensityPoint& d, int seed) {
+  json p{{"scenario", sc.FullName()},
+         {"vehicle", vehicle},
+         {"driver", spec.driver},
+         {"seed", seed},
+         {"vehicles_per_km_lane", d.vehicles_per_km_lane},
+         {"pedestrians_per_hour", d.pedestrians_per_hour},
+         {"cyclists_per_hour", d.cyclists_per_hour},
+         {"replace_routes", spec.replace_routes},
+         {"end_s", spec.end_s.value_or(sc.end_time_s)}};
+  return p;
+}
+
+// Finished earlier with the same parameters.
+bool AlreadyDone(const PlannedRun& p) {
+  if (!RunFinished(p.r.run_dir)) return false;
+  std::ifstream f(fs::path(p.r.run_dir) / "sweep_run.json");
+  if (!f) return true;  // pre-existing result without bookkeeping: trust it
+  try {
+    return json::parse(f).value("params", json()) == p.params;
+  } catch (const json::exception&) {
+    return false;
+  }
+}
+
+// Writes demand, scenario and bookkeeping; returns the child's command line.
+std::vector<std::string> Prepare(const PlannedRun& p, const Scenario& sc, const RoadMap& map,
+                                 const SweepSpec& spec, const std::string& exe) {
+  const fs::path dir(p.r.run_dir);
+  fs::create_directories(dir);
+  for (const char* stale : {"status.json", "metrics.json"}) fs::remove(dir / stale);
+  const std::string demand = fs::absolute(dir / "demand.rou.xml").string();
+  const DemandSummary ds = WriteDemand(map, DemandFor(sc, spec, p.r.density, p.r.seed), demand);
+  const std::string scenario_file = WriteRunScenario(sc, dir.string(), demand, spec.replace_routes);
+  bridge::WriteJsonFile((dir / "sweep_run.json").string(),
+                        json{{"params", p.params},
+                             {"demand", {{"initial_vehicles", ds.initial_vehicles},
+                                         {"flow_vehicles", ds.flow_vehicles},
+                                         {"pedestrians", ds.pedestrians},
+                                         {"cyclists", ds.cyclists},
+                                         {"drivable_lane_km", ds.drivable_lane_km},
+                                         {"entry_lanes", ds.entry_lanes},
+                                         {"warnings", ds.warnings}}}});
+  std::vector<std::string> cmd = {exe, "sweep-child", dir.string(), "--", spec.run_executable.empty() ? exe : spec.run_executable,
+                                  "run", scenario_file + (sc.variant.empty() ? "" : ":" + sc.variant),
+                                  "--vehicle", p.r.vehicle, "--seed", std::to_string(p.r.seed),
+                                  "--driver", spec.driver, "--out", dir.string()};
+  if (spec.end_s) cmd.insert(cmd.end(), {"--end", fmt::format("{}", *spec.end_s)});
+  return cmd;
+}
+
+std::vector<PlannedRun> Plan(const SweepSpec& spec, const Scenario& sc) {
+  std::vector<PlannedRun> runs;
+  for (const auto& v : spec.vehicles) {
+    for (const auto& d : spec.densities) {
+      for (int seed : spec.seeds) {
+        PlannedRun p;
+        p.r.vehicle = v;
+        p.r.density = d;
+        p.r.seed = seed;
+        p.r.id = fmt::format("{}-{}-{}-s{}", sc.RunId(), v, d.Label(), seed);
+        p.r.run_dir = (fs::path(spec.out) / "runs" / p.r.id).string();
+        p.params = RunParams(spec, sc, v, d, seed);
+        runs.push_back(std::move(p));
+      }
+    }
+  }
+  return runs;
+}
+
+void Validate(const SweepSpec& spec) {
+  if (spec.scenario.empty()) throw UserError("no scenario given (--scenario)");
+  if (spec.vehicles.empty() || spec.densities.empty() || spec.seeds.empty()) {
+    throw UserError("empty grid: give at least one vehicle, density and seed");
+  }
+  for (const auto& v : spec.vehicles) {
+    try {
+      dynamics::VehicleByName(v);
+    } catch (const std::invalid_argument& e) {
+      throw UserError(e.what());
+    }
+  }
+  for (const auto& d : spec.densities) {
+    for (double x : {d.vehicles_per_km_lane, d.pedestrians_per_hour, d.cyclists_per_hour}) {
+      if (!std::isfinite(x) || x < 0) throw UserError(fmt::format("density {} must be finite and >= 0", d.Label()));
+    }
+  }
+  if (spec.driver != "autonovi" && spec.driver != "sumo") {
+    throw UserError(fmt::format("unknown driver '{}' (valid: autonovi, sumo)", spec.driver));
+  }
+  if (spec.end_s && !(*spec.end_s > 0)) throw UserError("--end must be positive");
+}
+
+// ------------------------------------------------------------ locking --
+
+std::string LockPath(const std::string& run_dir) { return (fs::path(run_dir) / ".sweep.lock").string(); }
+
+// True when a process holds the run directory's lock right now.
+bool Locked(const std::string& run_dir) {
+  const int fd = open(LockPath(run_dir).c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool locked = flock(fd, LOCK_EX | LOCK_NB) != 0;
+  close(fd);
+  return locked;
+}
+
+// ------------------------------------------------------------ progress --
+
+std::string Duration(double s) {
+  if (!std::isfinite(s)) return "?";
+  const long t = std::lround(s);
+  if (t >= 3600) return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
+  if (t >= 60) return fmt::format("{}m{:02d}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+
+class Progress {
+ public:
+  Progress(size_t total, bool tty) : total_(total), tty_(tty), t0_(std::chrono::steady_clock::now()) {}
+  void Done(const SweepRunResult& r, double wall_s) {
+    ++done_;
+    if (r.state != "done") ++failed_;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double eta = done_ > 0 ? el / static_cast<double>(done_) * static_cast<double>(total_ - done_) : NAN;
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int fill = total_ == 0 ? kWidth : static_cast<int>(kWidth * done_ / total_);
+      if (r.state != "done") fmt::print("\r\033[K{} {}: {}\n", r.state == "busy" ? "BUSY" : "FAILED", r.id, r.error);
+      fmt::print("\r\033[K[{}{}] {}/{} done, {} failed, ETA {}", std::string(static_cast<size_t>(fill), '#'),
+                 std::string(static_cast<size_t>(kWidth - fill), '.'), done_, total_, failed_, Duration(eta));
+      if (done_ == total_) fmt::print("\n");
+    } else {
+      fmt::print("[{}/{}] {}: {} ({:.1f} s){}; {} failed, ETA {}\n", done_, total_, r.id,
+                 r.state == "done" ? "ok" : r.state == "busy" ? "BUSY" : "FAILED", wall_s,
+                 r.error.empty() ? "" : ": " + r.error, failed_, Duration(eta));
+    }
+    std::fflush(stdout);
+  }
+
+ private:
+  size_t total_, done_ = 0, failed_ = 0;
+  bool tty_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+// Last non-empty lines of a child's log, joined with " | ".
+std::string LogTail(const std::string& path, int lines = 3) {
+  std::ifstream f(path);
+  std::vector<std::string> all;
+  for (std::string l; std::getline(f, l);) {
+    while (!l.empty() && (l.back() == '\r' || l.back() == ' ')) l.pop_back();
+    const size_t cr = l.rfind('\r');
+    if (cr != std::string::npos) l = l.substr(cr + 1);  // progress lines
+    if (!l.empty()) all.push_back(l);
+  }
+  std::string out;
+  for (size_t i = all.size() > static_cast<size_t>(lines) ? all.size() - static_cast<size_t>(lines) : 0; i < all.size(); ++i) {
+    out += (out.empty() ? "" : " | ") + all[i];
+  }
+  return out.empty() ? "(empty log)" : out;
+}
+
+// Why a run failed: status.json's error, else the tail of its log.
+std::string FailureReason(const std::string& run_dir, const ChildResult& c) {
+  std::string why;
+  try {
+    std::ifstream f(fs::path(run_dir) / "status.json");
+    if (f) {
+      const json s = json::parse(f);
+      if (s.contains("error")) why = s["error"].get<std::string>();
+    }
+  } catch (const std::exception&) {
+  }
+  const std::string how = c.signal != 0 ? fmt::format("killed by signal {}", c.signal)
+                                        : fmt::format("exit code {}", c.exit_code);
+  if (why.empty()) why = LogTail((fs::path(run_dir) / "stdout.log").string());
+  return fmt::format("{} ({})", why, how);
+}
+
+}  // namespace
+
+// ------------------------------------------------------------ RunSweep --
+
+SweepOutcome RunSweep(const SweepSpec& spec) {
+  Validate(spec);
+  Scenario sc;
+  try {
+    sc = LoadScenario(spec.scenario, DataDir());
+  } catch (const ScenarioError& e) {
+    throw UserError(e.what());
+  }
+  const RoadMap map = bridge::ReadNet(sc.network);
+  std::vector<PlannedRun> plan = Plan(spec, sc);
+  fs::create_directories(fs::path(spec.out) / "runs");
+  const std::string exe = SelfExecutable();
+  SweepOutcome out;
+  std::vector<ChildJob> jobs;
+  std::vector<size_t> job_run;
+  for (size_t i = 0; i < plan.size(); ++i) {
+    PlannedRun& p = plan[i];
+    if (AlreadyDone(p)) {
+      p.r.state = "skipped";
+      ++out.skipped;
+    } else if (Locked(p.r.run_dir)) {
+      p.r.state = "busy";
+      p.r.error = "run directory locked by a process of an earlier sweep that is still running";
+      ++out.busy;
+    } else {
+      jobs.push_back({Prepare(p, sc, map, spec, exe), (fs::path(p.r.run_dir) / "stdout.log").string()});
+      job_run.push_back(i);
+    }
+  }
+  const int n = spec.jobs > 0 ? spec.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  fmt::print("sweep {}: {} runs ({} vehicles x {} densities x {} seeds): {} finished earlier, {} busy, {} to run, "
+             "{} at a time -> {}\n",
+             sc.FullName(), plan.size(), spec.vehicles.size(), spec.densities.size(), spec.seeds.size(), out.skipped,
+             out.busy, jobs.size(), n, spec.out);
+  std::fflush(stdout);
+  Progress progress(jobs.size(), isatty(STDOUT_FILENO) != 0);
+  RunChildren(jobs, n, [&](size_t k, const ChildResult& c) {
+    SweepRunResult& r = plan[job_run[k]].r;
+    if (c.exit_code == kRunBusyExitCode) {
+      r.state = "busy";
+      r.error = "run directory locked by another process";
+    } else if (c.exit_code == 0 && RunFinished(r.run_dir)) {
+      r.state = "done";
+    } else {
+      r.state = "failed";
+      r.error = c.exit_code == 0 ? "exited 0 without status.json \"done\" and metrics.json"
+                                 : FailureReason(r.run_dir, c);
+    }
+    progress.Done(r, c.wall_s);
+  });
+  out.done = out.failed = out.busy = 0;
+  for (const auto& p : plan) {
+    out.runs.push_back(p.r);
+    out.done += p.r.state == "done";
+    out.failed += p.r.state == "failed";
+    out.busy += p.r.state == "busy";
+  }
+  std::tie(out.csv_path, out.summary_path) = WriteSweepResults(spec.out, out.runs);
+  if (spec.plots) {
+    // Debian's interpreter: it has python3-matplotlib (a PATH python3 may not).
+    const char* py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    const std::string cmd = fmt::format("{} '{}/scripts/plot_timing.py' '{}' > '{}/plots.log' 2>&1", py, DataDir(),
+                                        out.csv_path, spec.out);
+    if (std::system(cmd.c_str()) != 0) fmt::print("sweep: plotting failed, see {}/plots.log\n", spec.out);
+  }
+  return out;
+}
+
+// --------------------------------------------------------- SweepChild --
+
+int SweepChild(const std::string& run_dir, const std::vector<std::string>& command) {
+  if (command.empty()) throw UserError("sweep-child: no command after --");
+  fs::create_directories(run_dir);
+  // No O_CLOEXEC: the lock must survive the exec and live as long as the run.
+  const int fd = open(LockPath(run_dir).c_str(), O_RDWR | O_CREAT, 0644);
+  if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot open: {}", LockPath(run_dir), std::strerror(errno)));
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    fmt::print(stderr, "{}: in use by another process (a run of an earlier sweep?)\n", run_dir);
+    return kRunBusyExitCode;
+  }
+  std::vector<char*> argv;
+  std::vector<std::string> args = command;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(argv[0], argv.data());
+  throw std::runtime_error(fmt::format("cannot execute {}: {}", command[0], std::strerror(errno)));
+}
+
+// ------------------------------------------------------------- results --
+
+namespace {
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t k = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size()))) ;
+  return v[std::min(v.size() - 1, k == 0 ? 0 : k - 1)];  // nearest rank
+}
+
+std::vector<std::string> SplitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) out.push_back(c);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+}  // namespace
+
+PlannerStats ReadPlannerStats(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(fmt::format("{}: missing", path));
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) lines.push_back(l);
+  if (!text.empty() && text.back() != '\n' && !lines.empty()) lines.pop_back();  // incomplete last row
+  if (lines.empty()) throw std::runtime_error(fmt::format("{}: empty (no header)", path));
+  const auto header = SplitComma(lines[0]);
+  std::map<std::string, size_t> col;
+  for (size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  for (const char* need : {"neighbors", "candidates", "collision_checked", "costed", "collision_ms", "cost_ms", "total_ms"}) {
+    if (!col.count(need)) throw std::runtime_error(fmt::format("{}:1: no column '{}'", path, need));
+  }
+  std::vector<double> total, neighbors;
+  double coll_ms = 0, coll_n = 0, cost_ms = 0, cost_n = 0, cand = 0, costed = 0;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const auto c = SplitComma(lines[i]);
+    if (c.size() != header.size()) throw std::runtime_error(fmt::format("{}:{}: {} fields, header has {}", path, i + 1, c.size(), header.size()));
+    auto num = [&](const char* name) { return std::strtod(c[col[name]].c_str(), nullptr); };
+    total.push_back(num("total_ms"));
+    neighbors.push_back(num("neighbors"));
+    coll_ms += num("collision_ms");
+    coll_n += num("collision_checked");
+    cost_ms += num("cost_ms");
+    cost_n += num("costed");
+    cand += num("candidates");
+    costed += num("costed");
+  }
+  PlannerStats s;
+  s.updates = static_cast<int>(total.size());
+  if (total.empty()) return s;
+  const double n = static_cast<double>(total.size());
+  s.total_ms_p50 = Percentile(total, 0.50);
+  s.total_ms_p99 = Percentile(total, 0.99);
+  s.total_ms_max = *std::max_element(total.begin(), total.end());
+  for (double t : total) s.total_ms_mean += t / n;
+  s.collision_ms_per_trajectory = coll_n > 0 ? coll_ms / coll_n : NAN;
+  s.cost_ms_per_candidate = cost_n > 0 ? cost_ms / cost_n : NAN;
+  for (double x : neighbors) s.neighbors_mean += x / n;
+  s.neighbors_max = *std::max_element(neighbors.begin(), neighbors.end());
+  s.candidates_mean = cand / n;
+  s.costed_mean = costed / n;
+  s.collision_checked_mean = coll_n / n;
+  return s;
+}
+
+namespace {
+
+// Every scalar leaf of a JSON object, keys joined with '.'.
+void Flatten(const json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>* out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    const json& v = it.value();
+    if (v.is_object()) {
+      Flatten(v, key, out);
+    } else if (v.is_boolean()) {
+      out->emplace_back(key, v.get<bool>() ? "1" : "0");
+    } else if (v.is_number_integer()) {
+      out->emplace_back(key, std::to_string(v.get<long long>()));
+    } else if (v.is_number()) {
+      out->emplace_back(key, fmt::format("{:.6g}", v.get<double>()));
+    } else if (v.is_null()) {
+      out->emplace_back(key, "");
+    } else if (v.is_string()) {
+      out->emplace_back(key, v.get<std::string>());
+    }  // arrays are not columns
+  }
+}
+
+std::string Num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : ""; }
+
+struct RunRow {
+  const SweepRunResult* run;
+  std::optional<PlannerStats> stats;
+  json demand;
+  json metrics;
+};
+
+RunRow Collect(const SweepRunResult& r) {
+  RunRow row{&r, std::nullopt, json::object(), json::object()};
+  const fs::path dir(r.run_dir);
+  try {
+    std::ifstream f(dir / "sweep_run.json");
+    if (f) row.demand = json::parse(f).value("demand", json::object());
+  } catch (const std::exception&) {
+  }
+  if (r.state == "done" || r.state == "skipped") {
+    std::string err;
+    row.metrics = ReadRunMetrics(r.run_dir, &err);
+    if (fs::exists(dir / "planner.csv")) {
+      try {
+        row.stats = ReadPlannerStats((dir / "planner.csv").string());
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  return row;
+}
+
+const char* kStatColumns[] = {"planner_updates", "total_ms_p50", "total_ms_p99", "total_ms_mean", "total_ms_max",
+                              "collision_ms_per_trajectory", "cost_ms_per_candidate", "neighbors_mean",
+                              "neighbors_max", "candidates_mean", "costed_mean", "collision_checked_mean"};
+
+std::vector<std::string> StatCells(const std::optional<PlannerStats>& s) {
+  if (!s) return std::vector<std::string>(std::size(kStatColumns));
+  return {std::to_string(s->updates), Num(s->total_ms_p50), Num(s->total_ms_p99), Num(s->total_ms_mean),
+          Num(s->total_ms_max), Num(s->collision_ms_per_trajectory), Num(s->cost_ms_per_candidate),
+          Num(s->neighbors_mean), Num(s->neighbors_max), Num(s->candidates_mean), Num(s->costed_mean),
+          Num(s->collision_checked_mean)};
+}
+
+std::string Csv(const std::string& s) { return bridge::CsvField(s); }
+
+void WriteCsv(const fs::path& path, const std::vector<RunRow>& rows) {
+  std::vector<std::string> metric_keys;
+  std::vector<std::map<std::string, std::string>> metric_cells(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    std::vector<std::pair<std::string, std::string>> flat;
+    Flatten(rows[i].metrics, "", &flat);
+    for (auto& [k, v] : flat) {
+      if (std::find(metric_keys.begin(), metric_keys.end(), k) == metric_keys.end()) metric_keys.push_back(k);
+      metric_cells[i][k] = v;
+    }
+  }
+  const std::string tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+    f << "run_id,vehicle,vehicles_per_km_lane,pedestrians_per_hour,cyclists_per_hour,seed,state,error,run_dir,"
+         "demand_initial_vehicles,demand_flow_vehicles,demand_pedestrians,demand_cyclists";
+    for (const char* c : kStatColumns) f << "," << c;
+    for (const auto& k : metric_keys) f << "," << Csv("m." + k);
+    f << "\n";
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const SweepRunResult& r = *rows[i].run;
+      const json& d = rows[i].demand;
+      f << Csv(r.id) << "," << r.vehicle << "," << Num(r.density.vehicles_per_km_lane) << ","
+        << Num(r.density.pedestrians_per_hour) << "," << Num(r.density.cyclists_per_hour) << "," << r.seed << ","
+        << r.state << "," << Csv(r.error) << "," << Csv(r.run_dir);
+      for (const char* k : {"initial_vehicles", "flow_vehicles", "pedestrians", "cyclists"}) {
+        f << "," << (d.contains(k) ? std::to_string(d[k].get<long>()) : "");
+      }
+      for (const auto& c : StatCells(rows[i].stats)) f << "," << c;
+      for (const auto& k : metric_keys) {
+        auto it = metric_cells[i].find(k);
+        f << "," << (it == metric_cells[i].end() ? "" : Csv(it->second));
+      }
+      f << "\n";
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+double MeanOf(const std::vector<double>& v) {
+  double s = 0;
+  int n = 0;
+  for (double x : v) {
+    if (std::isfinite(x)) {
+      s += x;
+      ++n;
+    }
+  }
+  return n > 0 ? s / n : NAN;
+}
+
+std::string Cell(double v, const char* fmtstr = "{:.3g}") {
+  return std::isfinite(v) ? fmt::format(fmt::runtime(fmtstr), v) : "-";
+}
+
+void WriteSummary(const fs::path& path, const std::vector<RunRow>& rows) {
+  // Group by vehicle and density point, in grid order.
+  std::vector<std::pair<std::string, std::string>> order;
+  std::map<std::pair<std::string, std::string>, std::vector<const RunRow*>> groups;
+  for (const RunRow& row : rows) {
+    const auto key = std::make_pair(row.run->vehicle, row.run->density.Label());
+    if (!groups.count(key)) order.push_back(key);
+    groups[key].push_back(&row);
+  }
+  std::ostringstream f;
+  int failed = 0;
+  for (const RunRow& row : rows) failed += row.run->state == "failed" || row.run->state == "busy";
+  f << "# Density sweep\n\n" << rows.size() << " runs, " << failed << " failed or busy. Per vehicle and density, "
+    << "averaged over seeds; planner times are per planning update (planner.csv).\n\n";
+  f << "| vehicle | veh/km/lane | peds/h | cyclists/h | runs | failed | completed | collisions | mean neighbors "
+       "| mean candidates | total p50 ms | total p99 ms | collision ms/trajectory | cost ms/candidate |\n";
+  f << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& key : order) {
+    const auto& g = groups[key];
+    const DensityPoint& d = g.front()->run->density;
+    int nfail = 0, completed = 0, ok = 0;
+    long collisions = 0;
+    std::vector<double> nb, cand, p50, p99, coll, cost;
+    for (const RunRow* r : g) {
+      if (r->run->state != "done" && r->run->state != "skipped") {
+        ++nfail;
+        continue;
+      }
+      ++ok;
+      completed += r->metrics.value("completed", false) ? 1 : 0;
+      if (r->metrics.contains("collisions") && r->metrics["collisions"].is_number()) {
+        collisions += r->metrics["collisions"].get<long>();
+      }
+      if (!r->stats) continue;
+      nb.push_back(r->stats->neighbors_mean);
+      cand.push_back(r->stats->candidates_mean);
+      p50.push_back(r->stats->total_ms_p50);
+      p99.push_back(r->stats->total_ms_p99);
+      coll.push_back(r->stats->collision_ms_per_trajectory);
+      cost.push_back(r->stats->cost_ms_per_candidate);
+    }
+    f << fmt::format("| {} | {:g} | {:g} | {:g} | {} | {} | {}/{} | {} | {} | {} | {} | {} | {} | {} |\n", key.first,
+                     d.vehicles_per_km_lane, d.pedestrians_per_hour, d.cyclists_per_hour, g.size(), nfail, completed,
+                     ok, collisions, Cell(MeanOf(nb)), Cell(MeanOf(cand)), Cell(MeanOf(p50)), Cell(MeanOf(p99)),
+                     Cell(MeanOf(coll), "{:.4f}"), Cell(MeanOf(cost), "{:.4f}"));
+  }
+  if (failed > 0) {
+    f << "\n## Failed runs\n\n";
+    for (const RunRow& row : rows) {
+      if (row.run->state == "failed" || row.run->state == "busy") {
+        f << "- `" << row.run->id << "` (" << row.run->state << "): " << row.run->error << " — `" << row.run->run_dir
+          << "`\n";
+      }
+    }
+  }
+  const std::string tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
+    out << f.str();
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+std::pair<std::string, std::string> WriteSweepResults(const std::string& out_dir,
+                                                      const std::vector<SweepRunResult>& runs) {
+  std::vector<RunRow> rows;
+  rows.reserve(runs.size());
+  for (const auto& r : runs) rows.push_back(Collect(r));
+  const fs::path csv = fs::path(out_dir) / "sweep.csv", md = fs::path(out_dir) / "summary.md";
+  WriteCsv(csv, rows);
+  WriteSummary(md, rows);
+  return {csv.string(), md.string()};
+}
+
+}  // namespace autonovi::experiments
