@@ -77,10 +77,12 @@ int RunDemo(const DemoOptions& o) {
   s.AddEgo(ego);
   const long calls0 = s.api_calls();
   size_t max_neighbors = 0;
-  for (int k = 1; k < o.steps; ++k) {
-    const double travelled = o.speed_mps * k * cfg.step_s;
-    s.SetEgoPose(PoseAt(map, seq, s0, travelled, o.speed_mps));
-    s.Step();
+  for (int k = 1; k <= o.steps; ++k) {
+    if (k > 1) {  // AddEgo made the first step
+      const double travelled = o.speed_mps * (k - 1) * cfg.step_s;
+      s.SetEgoPose(PoseAt(map, seq, s0, travelled, o.speed_mps));
+      s.Step();
+    }
     const WorldSnapshot& w = s.Sense();
     max_neighbors = std::max(max_neighbors, w.neighbors.size());
     bridge::EgoLogRow row;
@@ -99,7 +101,7 @@ int RunDemo(const DemoOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   fmt::print("demo: {} steps, t={:.2f} s simulated in {:.2f} s wall ({}), {:.1f} SUMO calls/step, "
              "up to {} neighbours, {} ego contacts (audit)\noutputs in {}\n",
-             steps, t_end, wall, o.backend, calls_per_step, max_neighbors, contacts, o.out);
+             steps, t_end, wall, ToString(s.config().backend), calls_per_step, max_neighbors, contacts, o.out);
   return 0;
 }
 
