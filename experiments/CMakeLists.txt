@@ -5,6 +5,10 @@ add_library(autonovi_experiments
   events.cc
   metrics.cc
   demand.cc
+  sweep.cc
+  runner.cc
+  process_pool.cc
+  suite_report.cc
 )
 target_include_directories(autonovi_experiments PUBLIC ${AUTONOVI_SOURCE_ROOT})
 target_link_libraries(autonovi_experiments
@@ -19,6 +23,9 @@ add_executable(autonovi
   main.cc
   cmd_profile.cc
   cmd_replay.cc
+  cmd_sweep.cc
   cmd_demo.cc
+  cmd_run.cc
+  cmd_suite.cc
 )
 target_link_libraries(autonovi PRIVATE autonovi_experiments)

@@ -62,6 +62,7 @@ struct Scenario {
   std::string description;  // scenario description, then the variant's
   std::string source_file;  // the JSON file it came from
   std::string network;      // absolute paths from here on
+  std::string sumocfg;      // a user's .sumocfg (autonovi run --sumocfg), "" for shipped scenarios
   std::vector<std::string> route_files;
   std::vector<std::string> additional_files;
   std::vector<std::string> sumo_options;

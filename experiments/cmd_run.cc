@@ -1,0 +1,98 @@
+// `autonovi run`: one scenario variant, one vehicle, one driver.
+//
+//   autonovi run SCENARIO --vehicle hatchback|sports|suv [--seed N] [--out DIR]
+//                [--driver autonovi|sumo] [--gui]
+//   autonovi run --sumocfg FILE.sumocfg --from EDGE --to EDGE [--depart T] ...
+#include <filesystem>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "dynamics/vehicle_params.h"
+#include "experiments/cli_registry.h"
+#include "experiments/runner.h"
+#include "experiments/scenario.h"
+
+namespace autonovi::experiments {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string vehicle = "hatchback";
+  int seed = 42;
+  std::string out;
+  std::string driver = "autonovi";
+  bool gui = false;
+  std::string backend = "libsumo";
+  std::string sumocfg, from, to;
+  double depart_s = 0.0;
+  double end_s = -1.0;
+  int control_substeps = 5;
+};
+
+int Run(const RunArgs& a) {
+  Scenario sc;
+  if (!a.sumocfg.empty()) {
+    if (!a.scenario.empty()) throw UserError("give either SCENARIO or --sumocfg, not both");
+    if (a.from.empty() || a.to.empty()) throw UserError("--sumocfg needs --from EDGE and --to EDGE");
+    sc = ScenarioFromSumocfg(a.sumocfg, a.from, a.to, a.depart_s, a.end_s > 0 ? a.end_s : 3600.0);
+  } else {
+    if (a.scenario.empty()) {
+      throw UserError(fmt::format("no scenario given (valid: {})", fmt::join(ScenarioNames(DataDir()), ", ")));
+    }
+    try {
+      sc = LoadScenario(a.scenario, DataDir());
+    } catch (const ScenarioError& e) {
+      throw UserError(e.what());
+    }
+  }
+  try {
+    dynamics::VehicleByName(a.vehicle);
+  } catch (const std::invalid_argument& e) {
+    throw UserError(e.what());
+  }
+  RunOptions o;
+  o.vehicle = a.vehicle;
+  o.seed = a.seed;
+  o.driver = ParseDriver(a.driver);
+  o.gui = a.gui;
+  o.backend = a.gui ? "libtraci" : a.backend;
+  o.control_substeps = a.control_substeps;
+  if (a.end_s > 0) o.end_time_s = a.end_s;
+  o.out_dir = !a.out.empty() ? a.out
+                             : fmt::format("out/{}-{}-{}-s{}", sc.RunId(), a.vehicle, a.driver, a.seed);
+  const RunOutcome r = RunScenario(sc, o);
+  const RunMetrics& m = r.metrics;
+  fmt::print("{} {} {} seed {}: {} in {:.1f} s sim ({:.1f} s wall), {:.0f} m, collisions {}, "
+             "min gap vehicle {}, planner p50 {} ms -> {}\n",
+             sc.FullName(), a.vehicle, a.driver, a.seed, m.completed ? "completed" : "NOT completed",
+             m.travel_time_s, r.wall_s, m.distance_m, m.collisions,
+             m.min_gap_vehicle_m ? fmt::format("{:.2f} m", *m.min_gap_vehicle_m) : "-",
+             m.planner_ms ? fmt::format("{:.3f}", m.planner_ms->p50) : "-", r.run_dir);
+  return 0;
+}
+
+const CommandRegistrar kRegistrar(
+    "run", "Run one scenario variant with one ego vehicle (writes a run directory)",
+    [](CLI::App& app) -> CommandAction {
+      auto a = std::make_shared<RunArgs>();
+      app.add_option("scenario", a->scenario, "Scenario name (e.g. bicycle, car_entering:30mph_both) or .json file");
+      app.add_option("--vehicle", a->vehicle, "Ego vehicle: hatchback, sports, suv")->capture_default_str();
+      app.add_option("--seed", a->seed, "SUMO random seed")->capture_default_str();
+      app.add_option("--out", a->out, "Run directory (default out/<scenario>-<vehicle>-<driver>-s<seed>)");
+      app.add_option("--driver", a->driver, "Who drives the ego: autonovi or sumo (SUMO's own models)")
+          ->capture_default_str();
+      app.add_flag("--gui", a->gui, "Show the run in sumo-gui (libtraci)");
+      app.add_option("--backend", a->backend, "libsumo (in-process) or libtraci")->capture_default_str();
+      app.add_option("--sumocfg", a->sumocfg, "Drive the ego in your own SUMO configuration");
+      app.add_option("--from", a->from, "With --sumocfg: the ego's departure edge");
+      app.add_option("--to", a->to, "With --sumocfg: the ego's destination edge");
+      app.add_option("--depart", a->depart_s, "With --sumocfg: departure time (s)")->capture_default_str();
+      app.add_option("--end", a->end_s, "End time (s); default: the scenario's");
+      app.add_option("--control-substeps", a->control_substeps, "PID/physics updates per SUMO step")
+          ->capture_default_str();
+      return [a] { return Run(*a); };
+    });
+
+}  // namespace
+}  // namespace autonovi::experiments

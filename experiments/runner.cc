@@ -1,0 +1,488 @@
+#include "experiments/runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <tinyxml2.h>
+
+#include "bridge/net_reader.h"
+#include "bridge/session.h"
+#include "controller/planner.h"
+#include "dynamics/physics_model.h"
+#include "dynamics/pid.h"
+#include "dynamics/profile.h"
+#include "dynamics/vehicle_params.h"
+#include "experiments/cli_registry.h"
+#include "experiments/events.h"
+
+namespace autonovi::experiments {
+
+namespace fs = std::filesystem;
+
+Driver ParseDriver(const std::string& s) {
+  if (s == "autonovi") return Driver::kAutonovi;
+  if (s == "sumo") return Driver::kSumo;
+  throw std::invalid_argument(fmt::format("unknown driver '{}' (valid: autonovi, sumo)", s));
+}
+
+const char* ToString(Driver d) { return d == Driver::kAutonovi ? "autonovi" : "sumo"; }
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// status.json, replaced atomically (write to a temporary file, then rename).
+void WriteStatus(const std::string& dir, const std::string& state, const std::string& error = "") {
+  nlohmann::json j{{"state", state}};
+  if (!error.empty()) j["error"] = error;
+  const fs::path tmp = fs::path(dir) / "status.json.tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+    f << j.dump(2) << "\n";
+  }
+  fs::rename(tmp, fs::path(dir) / "status.json");
+}
+
+// Per-update planner counts and timings: the data of the paper's timing plots.
+class PlannerCsv {
+ public:
+  explicit PlannerCsv(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {
+    if (f_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}", path));
+    std::fputs(
+        "time_s,neighbors,candidates,feasible,collision_checked,collision_free,costed,"
+        "guide_ms,prediction_ms,sampling_ms,collision_ms,cost_ms,total_ms,behavior,"
+        "target_speed_mps,target_steer_rad,horizon_used_s,emergency\n",
+        f_);
+  }
+  ~PlannerCsv() {
+    if (f_ != nullptr) std::fclose(f_);
+  }
+  PlannerCsv(const PlannerCsv&) = delete;
+  PlannerCsv& operator=(const PlannerCsv&) = delete;
+  void Write(double t, const PlanResult& r) {
+    const PlanTiming& m = r.timing;
+    std::fprintf(f_, "%.3f,%d,%d,%d,%d,%d,%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%s,%.4f,%.5f,%.2f,%d\n",
+                 t, m.neighbors, m.candidates, m.feasible, m.collision_checked, m.collision_free,
+                 m.costed, m.guide_ms, m.prediction_ms, m.sampling_ms, m.collision_ms, m.cost_ms,
+                 m.total_ms, ToString(r.behavior), r.target_speed_mps, r.target_steer_rad,
+                 r.horizon_used_s, r.emergency ? 1 : 0);
+    std::fflush(f_);
+  }
+
+ private:
+  std::FILE* f_;
+};
+
+// Per-update drawing data for the replay: the guiding arc and the chosen
+// trajectory as "x y;x y;..." cells (world metres).
+class OverlayCsv {
+ public:
+  explicit OverlayCsv(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {
+    if (f_ == nullptr) throw std::runtime_error(fmt::format("cannot write {}", path));
+    std::fputs("time_s,behavior,guide_points,trajectory_points\n", f_);
+  }
+  ~OverlayCsv() {
+    if (f_ != nullptr) std::fclose(f_);
+  }
+  OverlayCsv(const OverlayCsv&) = delete;
+  OverlayCsv& operator=(const OverlayCsv&) = delete;
+  void Write(double t, const PlanResult& r) {
+    std::fprintf(f_, "%.3f,%s,", t, ToString(r.behavior));
+    const GuidingArc& arc = r.guide_arc;
+    constexpr int kArcPoints = 12;
+    for (int i = 0; i <= kArcPoints; ++i) {
+      const Vec2 p = arc.PointAt(arc.length_m * i / kArcPoints);
+      std::fprintf(f_, "%s%.2f %.2f", i == 0 ? "" : ";", p.x(), p.y());
+    }
+    std::fputc(',', f_);
+    for (size_t i = 0; i < r.trajectory.size(); ++i) {
+      std::fprintf(f_, "%s%.2f %.2f", i == 0 ? "" : ";", r.trajectory[i].x_m, r.trajectory[i].y_m);
+    }
+    std::fputc('\n', f_);
+    std::fflush(f_);
+  }
+
+ private:
+  std::FILE* f_;
+};
+
+RouteGoal ToRouteGoal(const RoadMap& map, const Goal& g, const std::string& file) {
+  if (g.point) return RouteGoal::AtPoint(*g.point);
+  const EdgeId e = map.FindEdge(g.edge);
+  if (e == kNone) throw UserError(fmt::format("{}: goal edge '{}' is not in the network", file, g.edge));
+  return RouteGoal::AtEdge(e);
+}
+
+bool GoalReached(const RoadMap& map, const Goal& g, const WorldSnapshot& w) {
+  if (g.point) return (w.ego.box.center - *g.point).norm() <= g.radius_m;
+  if (w.ego.lane == kNone) return false;
+  const Lane& lane = map.lane(w.ego.lane);
+  return !lane.internal && map.edge(lane.edge).id == g.edge;
+}
+
+std::vector<std::string> EdgeIds(const RoadMap& map, const RoutePlan& plan) {
+  std::vector<std::string> ids;
+  ids.reserve(plan.edges.size());
+  for (EdgeId e : plan.edges) ids.push_back(map.edge(e).id);
+  return ids;
+}
+
+StepSample MakeSample(const WorldSnapshot& w, const RoadMap& map,
+                      const std::vector<bridge::SumoCollision>& sumo_hits, const std::string& ego_id) {
+  StepSample s = SampleFromSnapshot(w, map);
+  for (const auto& c : sumo_hits) {
+    if (c.collider == ego_id) s.sumo_collision_ids.push_back(c.victim);
+    if (c.victim == ego_id) s.sumo_collision_ids.push_back(c.collider);
+  }
+  return s;
+}
+
+// Where the ego starts: box centre and heading on its departure lane.
+struct StartPose {
+  LaneId lane = kNone;
+  Vec2 center = Vec2::Zero();
+  double heading_rad = 0.0;
+};
+
+StartPose EgoStartPose(const RoadMap& map, const Scenario& sc, double length_m) {
+  const std::string lane_id = fmt::format("{}_{}", sc.ego.edge, sc.ego.lane);
+  StartPose p;
+  p.lane = map.FindLane(lane_id);
+  if (p.lane == kNone) {
+    throw UserError(fmt::format("{}: ego start lane '{}' is not in the network {}", sc.source_file,
+                                lane_id, sc.network));
+  }
+  const double len = map.lane_length(p.lane);
+  const double s = std::clamp(sc.ego.pos_m - 0.5 * length_m, 0.0, len);
+  p.center = map.PointOnLane(p.lane, s);
+  p.heading_rad = map.HeadingOnLane(p.lane, s);
+  return p;
+}
+
+// Everything of one run that the two drivers share.
+struct RunContext {
+  const Scenario& sc;
+  const RunOptions& opt;
+  const dynamics::VehicleParams& vehicle;
+  RoadMap map;
+  std::unique_ptr<bridge::Session> session;
+  std::unique_ptr<EventScheduler> events;
+  MetricsAccumulator metrics;
+  size_t next_goal = 0;
+  int replans = 0;
+
+  RunContext(const Scenario& s, const RunOptions& o, const dynamics::VehicleParams& v)
+      : sc(s), opt(o), vehicle(v), metrics(RunInfo{s.FullName(), v.name, ToString(o.driver),
+                                                   static_cast<unsigned>(o.seed)}) {}
+};
+
+bridge::SessionConfig MakeSessionConfig(const RunContext& cx) {
+  bridge::SessionConfig c;
+  c.backend = bridge::ParseBackend(cx.opt.backend);
+  c.gui = cx.opt.gui;
+  c.sumocfg = cx.sc.sumocfg;
+  c.net_file = cx.sc.network;
+  c.route_files = cx.sc.route_files;
+  c.additional_files = cx.sc.additional_files;
+  c.step_s = cx.sc.step_length_s;
+  c.seed = cx.opt.seed;
+  c.run_dir = cx.opt.out_dir;
+  c.road_mu = cx.sc.mu;
+  c.ssm_for_ego = true;
+  c.extra_args = cx.sc.sumo_options;
+  c.ego_log_extra_columns = {"target_speed_mps", "target_steer_rad", "u_t", "u_phi", "rule",
+                             "emergency", "goal_index"};
+  c.run_info = {{"scenario", cx.sc.FullName()},
+                {"scenario_file", cx.sc.source_file},
+                {"vehicle", cx.vehicle.name},
+                {"driver", ToString(cx.opt.driver)},
+                {"seed", cx.opt.seed},
+                {"mu", cx.sc.mu},
+                {"end_time_s", cx.opt.end_time_s.value_or(cx.sc.end_time_s)}};
+  return c;
+}
+
+// Executes the actions of events that fired this step and applies scripted motions.
+void RunEvents(RunContext& cx) {
+  if (!cx.events) return;
+  bridge::Session& s = *cx.session;
+  const WorldSnapshot& w = s.Sense();
+  auto lookup = [&](const std::string& id) -> std::optional<ActorPose> {
+    for (const Neighbor& n : w.neighbors) {
+      if (n.id == id) return ActorPose{n.box.center, n.box.heading_rad};
+    }
+    if (auto st = s.ActorState(id)) return ActorPose{st->center, st->heading_rad};
+    return std::nullopt;
+  };
+  for (const FiredEvent& f : cx.events->Update(w.time_s, w.ego.box.center, lookup)) {
+    const EventSpec& e = *f.spec;
+    switch (e.type) {
+      case EventType::kStopVehicle: s.SetVehicleSpeed(e.actor, 0.0, e.stop.decel_mps2); break;
+      case EventType::kSetSpeed:
+        s.SetVehicleSpeed(e.actor, e.set_speed.speed_mps, e.set_speed.accel_mps2);
+        break;
+      case EventType::kInsertVehicle: {
+        bridge::TrafficVehicleSpec v;
+        v.id = e.actor;
+        v.route = e.insert.route;
+        v.type_id = e.insert.vtype;
+        v.depart_lane = e.insert.lane;
+        v.depart_pos_m = e.insert.pos_m;
+        v.depart_speed_mps = e.insert.speed_mps;
+        if (e.insert.hold) v.hold_speed_mps = 0.0;
+        s.AddVehicle(v);
+        break;
+      }
+      case EventType::kMoveVehicle:
+      case EventType::kJaywalk: break;  // applied through ScriptedPoses below
+    }
+  }
+  for (const ScriptedPose& p : cx.events->ScriptedPoses(w.time_s + w.step_s)) {
+    s.MoveActor(p.actor, p.position, p.heading_rad, p.speed_mps, p.type == EventType::kJaywalk);
+  }
+}
+
+// Goal bookkeeping after a step; returns true when every goal is reached.
+bool AdvanceGoals(RunContext& cx, Planner* planner, PlannerState* state) {
+  const WorldSnapshot& w = cx.session->Sense();
+  while (cx.next_goal < cx.sc.goals.size() && GoalReached(cx.map, cx.sc.goals[cx.next_goal], w)) {
+    ++cx.next_goal;
+    if (cx.next_goal == cx.sc.goals.size()) {
+      cx.metrics.MarkCompleted(w.time_s);
+      return true;
+    }
+    if (planner != nullptr) {
+      const RouteGoal g = ToRouteGoal(cx.map, cx.sc.goals[cx.next_goal], cx.sc.source_file);
+      if (!planner->SetGoal(w, g, *state)) {
+        throw UserError(fmt::format("{}: goal {} is unreachable from the ego's position",
+                                    cx.sc.source_file, cx.next_goal));
+      }
+      cx.session->SetRoute(EdgeIds(cx.map, *state->route.plan));
+    }
+  }
+  return false;
+}
+
+void RunAutonovi(RunContext& cx, double end_time_s) {
+  bridge::Session& s = *cx.session;
+  const dynamics::DynamicsProfile profile =
+      dynamics::ProfileFor(cx.vehicle.name, cx.sc.mu, DataDir() + "/dynamics/profiles");
+  PlannerConfig pc;
+  pc.box_ahead_of_com_m = cx.vehicle.box_center_ahead_of_com_m;
+  if (cx.sc.ego.desired_speed_mps) pc.cruise_speed_mps = *cx.sc.ego.desired_speed_mps;
+  Planner planner(cx.map, profile, pc);
+  PlannerState state;
+
+  const StartPose start = EgoStartPose(cx.map, cx.sc, cx.vehicle.length_m);
+  const RouteGoal first_goal = ToRouteGoal(cx.map, cx.sc.goals.front(), cx.sc.source_file);
+  LanePosition start_pos = cx.map.Project(start.lane, start.center);
+  const std::optional<RoutePlan> route = planner.router().Plan(start_pos, first_goal);
+  if (!route) {
+    throw UserError(fmt::format("{}: the first goal is unreachable from ego start edge '{}'",
+                                cx.sc.source_file, cx.sc.ego.edge));
+  }
+  bridge::EgoSpec ego;
+  ego.vehicle = cx.vehicle;
+  ego.route = EdgeIds(cx.map, *route);
+  ego.center = start.center;
+  ego.heading_rad = start.heading_rad;
+  ego.speed_mps = cx.sc.ego.speed_mps;
+  s.AddEgo(ego);
+  if (!planner.SetGoal(s.Sense(), first_goal, state)) {
+    throw UserError(fmt::format("{}: the first goal is unreachable", cx.sc.source_file));
+  }
+
+  dynamics::PhysicsModel physics(cx.vehicle, cx.sc.mu);
+  dynamics::KinematicState k0;
+  const Vec2 com = start.center - HeadingVector(start.heading_rad) * cx.vehicle.box_center_ahead_of_com_m;
+  k0.x_m = com.x();
+  k0.y_m = com.y();
+  k0.heading_rad = start.heading_rad;
+  k0.speed_mps = cx.sc.ego.speed_mps;
+  physics.Reset(k0);
+  const dynamics::SpeedController speed_ctl(cx.vehicle, profile);
+  const dynamics::SteeringController steer_ctl(cx.vehicle);
+  dynamics::PidState speed_pid, steer_pid;
+  PlannerCsv planner_csv((fs::path(cx.opt.out_dir) / "planner.csv").string());
+  OverlayCsv overlay_csv((fs::path(cx.opt.out_dir) / "plan_overlay.csv").string());
+
+  PlanResult plan;
+  std::vector<EdgeId> sumo_route = route->edges;
+  const double dt = cx.sc.step_length_s;
+  const int n_sub = std::max(1, cx.opt.control_substeps);
+  while (s.time_s() < end_time_s - 1e-9) {
+    const WorldSnapshot& w = s.Sense();
+    const auto t0 = Clock::now();
+    planner.Plan(w, physics.Kinematic(), state, cx.opt.trace_planner, &plan);
+    const double planner_ms = MsSince(t0);
+    planner_csv.Write(w.time_s, plan);
+    overlay_csv.Write(w.time_s, plan);
+    if (state.route.plan && state.route.plan->edges != sumo_route) {
+      sumo_route = state.route.plan->edges;
+      s.SetRoute(EdgeIds(cx.map, *state.route.plan));
+    }
+    double u_t = 0.0, u_phi = 0.0;
+    for (int i = 0; i < n_sub; ++i) {
+      const double h = dt / n_sub;
+      u_t = speed_ctl.Update(plan.target_speed_mps, physics.speed_mps(), h, speed_pid);
+      u_phi = steer_ctl.Update(plan.target_steer_rad, physics.state().steer_rad, h, steer_pid);
+      physics.Step(u_t, u_phi, h);
+    }
+    bridge::EgoPose pose;
+    pose.center = Vec2(physics.box_center_x_m(), physics.box_center_y_m());
+    pose.heading_rad = physics.state().heading_rad;
+    pose.speed_mps = physics.speed_mps();
+    pose.accel_mps2 = physics.state().ax_mps2;
+    s.SetEgoPose(pose);
+    RunEvents(cx);
+    s.Step();
+    bridge::EgoLogRow row;
+    row.steering_rad = physics.state().steer_rad;
+    row.behavior = ToString(plan.behavior);
+    row.planner_ms = planner_ms;
+    row.extra = {fmt::format("{:.4f}", plan.target_speed_mps), fmt::format("{:.5f}", plan.target_steer_rad),
+                 fmt::format("{:.4f}", u_t), fmt::format("{:.4f}", u_phi), ToString(plan.rule),
+                 plan.emergency ? "1" : "0", std::to_string(cx.next_goal)};
+    s.LogEgo(row);
+    StepSample sample = MakeSample(s.Sense(), cx.map, s.sumo_collisions(), "ego");
+    sample.planner_ms = planner_ms;
+    cx.metrics.Add(sample);
+    if (AdvanceGoals(cx, &planner, &state)) break;
+  }
+  cx.replans = state.route.replans;
+}
+
+void RunSumoDriver(RunContext& cx, double end_time_s) {
+  bridge::Session& s = *cx.session;
+  const StartPose start = EgoStartPose(cx.map, cx.sc, cx.vehicle.length_m);
+  Router router(cx.map);
+  // The baseline drives to every goal in turn along the same A* routes.
+  std::vector<std::string> route;
+  LanePosition from = cx.map.Project(start.lane, start.center);
+  for (const Goal& g : cx.sc.goals) {
+    const std::optional<RoutePlan> leg = router.Plan(from, ToRouteGoal(cx.map, g, cx.sc.source_file));
+    if (!leg) throw UserError(fmt::format("{}: a goal is unreachable", cx.sc.source_file));
+    std::vector<std::string> ids = EdgeIds(cx.map, *leg);
+    if (!route.empty() && !ids.empty() && ids.front() == route.back()) ids.erase(ids.begin());
+    route.insert(route.end(), ids.begin(), ids.end());
+    const LaneId last = cx.map.edge(leg->edges.back()).lanes.front();
+    from = LanePosition{last, leg->goal_s_m, 0.0, 0.0};
+  }
+  bridge::EgoSpec ego;
+  ego.vehicle = cx.vehicle;
+  ego.route = route;
+  ego.center = start.center;
+  ego.heading_rad = start.heading_rad;
+  ego.speed_mps = cx.sc.ego.speed_mps;
+  ego.sumo_driven = true;
+  if (cx.sc.ego.desired_speed_mps) ego.max_speed_mps = *cx.sc.ego.desired_speed_mps;
+  s.AddEgo(ego);
+  while (s.time_s() < end_time_s - 1e-9) {
+    RunEvents(cx);
+    s.Step();
+    bridge::EgoLogRow row;
+    row.behavior = "sumo";
+    row.extra = {"", "", "", "", "", "0", std::to_string(cx.next_goal)};
+    s.LogEgo(row);
+    cx.metrics.Add(MakeSample(s.Sense(), cx.map, s.sumo_collisions(), "ego"));
+    if (AdvanceGoals(cx, nullptr, nullptr)) break;
+  }
+}
+
+}  // namespace
+
+RunOutcome RunScenario(const Scenario& sc, const RunOptions& opt) {
+  if (opt.out_dir.empty()) throw std::invalid_argument("RunScenario: out_dir is required");
+  if (sc.goals.empty()) throw UserError(fmt::format("{}: the scenario has no goals", sc.source_file));
+  const dynamics::VehicleParams& vehicle = dynamics::VehicleByName(opt.vehicle);
+  const auto wall0 = Clock::now();
+  fs::create_directories(opt.out_dir);
+  WriteStatus(opt.out_dir, "running");
+  RunContext cx(sc, opt, vehicle);
+  try {
+    cx.map = bridge::ReadNet(sc.network);
+    cx.session = std::make_unique<bridge::Session>(MakeSessionConfig(cx), &cx.map);
+    if (!sc.events.empty()) cx.events = std::make_unique<EventScheduler>(sc.events);
+    // Background traffic runs alone until the ego departs.
+    while (cx.session->time_s() + 1e-9 < sc.ego.depart_s) cx.session->Step();
+    const double end_time_s = opt.end_time_s.value_or(sc.end_time_s);
+    if (opt.driver == Driver::kAutonovi) {
+      RunAutonovi(cx, end_time_s);
+    } else {
+      RunSumoDriver(cx, end_time_s);
+    }
+    cx.session->Close();
+  } catch (const std::exception& e) {
+    if (cx.session) {
+      try {
+        cx.session->Close();
+      } catch (...) {
+      }
+    }
+    WriteStatus(opt.out_dir, "failed", e.what());
+    throw;
+  }
+  const fs::path ssm = fs::path(opt.out_dir) / "ssm.xml";
+  if (fs::exists(ssm)) {
+    try {
+      if (auto t = ParseSsmMinTtc(ssm.string(), "ego")) cx.metrics.SetSsmMinTtc(t->ttc_s);
+    } catch (const std::exception&) {
+      // An empty or partial ssm.xml (no conflicts) leaves the cross-check empty.
+    }
+  }
+  RunOutcome out;
+  out.metrics = cx.metrics.Result();
+  out.run_dir = opt.out_dir;
+  out.completed = out.metrics.completed;
+  out.replans = cx.replans;
+  out.wall_s = MsSince(wall0) / 1000.0;
+  WriteTraceCsv((fs::path(opt.out_dir) / "trace.csv").string(), cx.metrics.trace());
+  WriteMetricsJson((fs::path(opt.out_dir) / "metrics.json").string(), out.metrics);
+  WriteStatus(opt.out_dir, "done");
+  return out;
+}
+
+Scenario ScenarioFromSumocfg(const std::string& sumocfg, const std::string& from_edge,
+                             const std::string& to_edge, double depart_s, double end_time_s) {
+  tinyxml2::XMLDocument doc;
+  if (!fs::exists(sumocfg)) throw UserError(fmt::format("{}: no such file", sumocfg));
+  if (doc.LoadFile(sumocfg.c_str()) != tinyxml2::XML_SUCCESS) {
+    throw UserError(fmt::format("{}:{}: malformed XML: {}", sumocfg, doc.ErrorLineNum(), doc.ErrorStr()));
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  const tinyxml2::XMLElement* input = root != nullptr ? root->FirstChildElement("input") : nullptr;
+  const tinyxml2::XMLElement* net = input != nullptr ? input->FirstChildElement("net-file") : nullptr;
+  const char* value = net != nullptr ? net->Attribute("value") : nullptr;
+  if (value == nullptr) {
+    throw UserError(fmt::format("{}: no <input><net-file value=.../></input> in the configuration", sumocfg));
+  }
+  const fs::path base = fs::absolute(sumocfg).parent_path();
+  Scenario sc;
+  sc.name = fs::path(sumocfg).stem().string();
+  sc.source_file = sumocfg;
+  sc.sumocfg = fs::absolute(sumocfg).string();
+  sc.network = (base / value).lexically_normal().string();
+  if (!fs::exists(sc.network)) {
+    throw UserError(fmt::format("{}: net-file '{}' does not exist", sumocfg, sc.network));
+  }
+  sc.end_time_s = end_time_s;
+  sc.ego.edge = from_edge;
+  sc.ego.depart_s = depart_s;
+  Goal g;
+  g.edge = to_edge;
+  sc.goals.push_back(g);
+  return sc;
+}
+
+}  // namespace autonovi::experiments

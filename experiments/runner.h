@@ -1,0 +1,64 @@
+// The closed loop of one run (DESIGN.md, "What runs, each simulation step"):
+//
+//   SUMO step -> bridge snapshot -> planner (v', phi') -> speed and steering PIDs
+//   -> the ego's own physics model -> bridge places the SUMO ego at the
+//   integrated pose -> audit, metrics, logs.
+//
+// With Driver::kSumo the same scenario, route, traffic and seed run with the
+// ego driven by SUMO's own car-following and lane-change models (the
+// baseline); the same metrics are computed from what SUMO reports.
+//
+// Run directory (RunOptions::out_dir): everything the bridge writes
+// (config.json, ego_log.csv, fcd.xml, collisions, sumo.log, ssm.xml), plus
+//   metrics.json   the run's metrics (experiments/metrics.h), written last
+//   trace.csv      per-step metrics trace (speed, accelerations, gaps, TTC)
+//   planner.csv    per-update planner counts and stage timings (autonovi driver)
+//   status.json    {"state": "running" | "done" | "failed", "error": ...},
+//                  rewritten atomically when the state changes
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/metrics.h"
+#include "experiments/scenario.h"
+
+namespace autonovi::experiments {
+
+enum class Driver { kAutonovi, kSumo };
+// "autonovi" / "sumo"; throws std::invalid_argument otherwise.
+Driver ParseDriver(const std::string& s);
+const char* ToString(Driver d);
+
+struct RunOptions {
+  std::string vehicle = "hatchback";
+  int seed = 42;
+  Driver driver = Driver::kAutonovi;
+  std::string out_dir;           // required
+  bool gui = false;              // sumo-gui over libtraci (needs a display)
+  std::string backend = "libsumo";
+  std::optional<double> end_time_s;  // overrides the scenario's
+  bool trace_planner = false;    // keep the full planner trace of the last update
+  bool quiet = false;            // no progress line on stderr
+  int control_substeps = 5;      // PID + physics updates per SUMO step
+};
+
+struct RunOutcome {
+  RunMetrics metrics;
+  std::string run_dir;
+  bool completed = false;
+  int replans = 0;
+  double wall_s = 0.0;
+};
+
+// Runs one scenario variant. Throws on bad input (unknown vehicle, unreachable
+// goal, SUMO failing); status.json then says "failed" with the message.
+RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options);
+
+// A scenario built from a user's own SUMO configuration: the ego departs on
+// `from_edge` at `depart_s` and drives to the end of `to_edge`.
+Scenario ScenarioFromSumocfg(const std::string& sumocfg, const std::string& from_edge,
+                             const std::string& to_edge, double depart_s, double end_time_s);
+
+}  // namespace autonovi::experiments

@@ -1,0 +1,189 @@
+#include "experiments/suite_report.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "experiments/cli_registry.h"
+
+namespace autonovi::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json ReadJson(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) throw std::runtime_error(fmt::format("{}: cannot open", p.string()));
+  return nlohmann::json::parse(f);
+}
+
+// Columns of results.csv and of the report: (json pointer, header, format).
+struct Column {
+  const char* pointer;
+  const char* header;
+};
+const Column kColumns[] = {
+    {"/completed", "completed"},
+    {"/travel_time_s", "travel_time_s"},
+    {"/distance_m", "distance_m"},
+    {"/collisions", "collisions"},
+    {"/sumo_collisions", "sumo_collisions"},
+    {"/min_gap_m/vehicle", "min_gap_vehicle_m"},
+    {"/min_gap_m/pedestrian", "min_gap_pedestrian_m"},
+    {"/min_gap_m/cyclist", "min_gap_cyclist_m"},
+    {"/min_ttc_s", "min_ttc_s"},
+    {"/ssm_min_ttc_s", "ssm_min_ttc_s"},
+    {"/red_light_violations", "red_light_violations"},
+    {"/stop_sign_violations", "stop_sign_violations"},
+    {"/lane_changes", "lane_changes"},
+    {"/max_abs_accel_mps2", "max_abs_accel_mps2"},
+    {"/max_abs_lat_accel_mps2", "max_abs_lat_accel_mps2"},
+    {"/max_abs_jerk_mps3", "max_abs_jerk_mps3"},
+    {"/max_speed_mps", "max_speed_mps"},
+    {"/planner_ms/p50", "planner_p50_ms"},
+    {"/planner_ms/p99", "planner_p99_ms"},
+    {"/planner_ms/max", "planner_max_ms"},
+    {"/steps", "steps"},
+};
+
+std::string Cell(const nlohmann::json& m, const char* pointer) {
+  const nlohmann::json::json_pointer p(pointer);
+  if (!m.contains(p) || m.at(p).is_null()) return "";
+  const auto& v = m.at(p);
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_number_integer()) return std::to_string(v.get<long>());
+  if (v.is_number()) return fmt::format("{:.3g}", v.get<double>());
+  return v.dump();
+}
+
+}  // namespace
+
+bool RunFinished(const std::string& run_dir) {
+  try {
+    const nlohmann::json s = ReadJson(fs::path(run_dir) / "status.json");
+    if (s.value("state", "") != "done") return false;
+    ReadJson(fs::path(run_dir) / "metrics.json");
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+nlohmann::json ReadRunMetrics(const std::string& run_dir, std::string* error) {
+  try {
+    return ReadJson(fs::path(run_dir) / "metrics.json");
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    try {
+      const nlohmann::json s = ReadJson(fs::path(run_dir) / "status.json");
+      if (s.contains("error")) why = s["error"].get<std::string>();
+    } catch (const std::exception&) {
+    }
+    if (error != nullptr) *error = why;
+    return nlohmann::json::object();
+  }
+}
+
+SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<SuiteRun>& runs, bool plots) {
+  SuiteSummary sum;
+  sum.runs = static_cast<int>(runs.size());
+  std::vector<nlohmann::json> metrics(runs.size());
+  std::vector<std::string> errors(runs.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    metrics[i] = ReadRunMetrics(runs[i].run_dir, &errors[i]);
+    if (metrics[i].empty()) ++sum.failed;
+    if (runs[i].driver == "autonovi" && metrics[i].contains("collisions")) {
+      sum.collisions += metrics[i]["collisions"].get<int>();
+    }
+  }
+  // results.csv: one row per run.
+  {
+    const fs::path p = fs::path(out_dir) / "results.csv";
+    std::ofstream f(p);
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}", p.string()));
+    f << "scenario,vehicle,driver,seed,run_dir,error";
+    for (const Column& c : kColumns) f << "," << c.header;
+    f << "\n";
+    for (size_t i = 0; i < runs.size(); ++i) {
+      std::string err = errors[i];
+      for (char& ch : err) {
+        if (ch == ',' || ch == '\n') ch = ';';
+      }
+      f << runs[i].scenario << "," << runs[i].vehicle << "," << runs[i].driver << "," << runs[i].seed
+        << "," << runs[i].run_dir << "," << err;
+      for (const Column& c : kColumns) f << "," << Cell(metrics[i], c.pointer);
+      f << "\n";
+    }
+  }
+  std::string plot_note;
+  if (plots) {
+    const std::string cmd = fmt::format("python3 '{}/scripts/plot_runs.py' '{}' > '{}/plots.log' 2>&1",
+                                        DataDir(), out_dir, out_dir);
+    if (std::system(cmd.c_str()) != 0) plot_note = "Plotting failed: see plots.log.\n\n";
+  }
+  // report.md: per scenario and vehicle, the two drivers side by side.
+  const fs::path p = fs::path(out_dir) / "report.md";
+  std::ofstream f(p);
+  if (!f) throw std::runtime_error(fmt::format("cannot write {}", p.string()));
+  f << "# AutonoVi-SUMO benchmark suite\n\n";
+  f << fmt::format("{} runs, {} failed, {} geometric collisions in AutonoVi runs.\n\n", sum.runs,
+                   sum.failed, sum.collisions);
+  f << plot_note;
+  const char* shown[] = {"/completed", "/travel_time_s", "/collisions", "/min_gap_m/vehicle",
+                         "/min_gap_m/pedestrian", "/min_gap_m/cyclist", "/min_ttc_s",
+                         "/red_light_violations", "/stop_sign_violations", "/lane_changes",
+                         "/max_abs_accel_mps2", "/max_abs_lat_accel_mps2", "/max_abs_jerk_mps3",
+                         "/max_speed_mps", "/planner_ms/p50"};
+  f << "Each cell is `AutonoVi | SUMO driver`.\n\n| scenario | vehicle |";
+  for (const char* s : shown) {
+    for (const Column& c : kColumns) {
+      if (std::string(c.pointer) == s) f << " " << c.header << " |";
+    }
+  }
+  f << "\n|---|---|";
+  for (size_t i = 0; i < std::size(shown); ++i) f << "---|";
+  f << "\n";
+  std::map<std::pair<std::string, std::string>, std::map<std::string, size_t>> rows;
+  std::vector<std::pair<std::string, std::string>> order;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const auto key = std::make_pair(runs[i].scenario, runs[i].vehicle);
+    if (!rows.count(key)) order.push_back(key);
+    rows[key][runs[i].driver] = i;
+  }
+  for (const auto& key : order) {
+    f << "| " << key.first << " | " << key.second << " |";
+    const auto& by = rows[key];
+    for (const char* s : shown) {
+      auto cell = [&](const std::string& d) {
+        auto it = by.find(d);
+        if (it == by.end()) return std::string("");
+        if (metrics[it->second].empty()) return std::string("FAILED");
+        return Cell(metrics[it->second], s);
+      };
+      f << " " << cell("autonovi") << " \\| " << cell("sumo") << " |";
+    }
+    f << "\n";
+  }
+  bool any_error = false;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (errors[i].empty()) continue;
+    if (!any_error) f << "\n## Failed runs\n\n";
+    any_error = true;
+    f << "- " << runs[i].scenario << " " << runs[i].vehicle << " " << runs[i].driver << ": " << errors[i]
+      << " (`" << runs[i].run_dir << "`)\n";
+  }
+  if (plots && plot_note.empty()) {
+    f << "\n## Plots\n\n";
+    for (const char* png : {"speed_profiles.png", "ego_paths.png", "gaps.png"}) {
+      if (fs::exists(fs::path(out_dir) / png)) f << "![" << png << "](" << png << ")\n\n";
+    }
+  }
+  return sum;
+}
+
+}  // namespace autonovi::experiments

@@ -1,0 +1,39 @@
+// Suite bookkeeping and report: which runs finished, results.csv and the
+// Markdown report with AutonoVi and SUMO's driver side by side.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace autonovi::experiments {
+
+struct SuiteRun {
+  std::string scenario;  // full name
+  std::string vehicle;
+  std::string driver;
+  int seed = 42;
+  std::string run_dir;
+};
+
+// True when the run directory holds status.json {"state": "done"} and a
+// readable metrics.json.
+bool RunFinished(const std::string& run_dir);
+
+// metrics.json of a run, or nullopt-like empty object when missing/broken
+// (then `error` says why: the status.json error or the parse failure).
+nlohmann::json ReadRunMetrics(const std::string& run_dir, std::string* error);
+
+struct SuiteSummary {
+  int runs = 0;
+  int failed = 0;      // no metrics.json
+  int collisions = 0;  // summed over AutonoVi runs
+};
+
+// Writes OUT/results.csv and OUT/report.md; with plots, runs
+// scripts/plot_runs.py OUT to draw the PNGs (a plotting failure is reported
+// in the Markdown, not fatal).
+SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<SuiteRun>& runs, bool plots);
+
+}  // namespace autonovi::experiments
