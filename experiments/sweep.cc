@@ -242,8 +242,7 @@ std::vector<std::string> Prepare(const PlannedRun& p, const Scenario& sc, const 
                                          {"drivable_lane_km", ds.drivable_lane_km},
                                          {"entry_lanes", ds.entry_lanes},
                                          {"warnings", ds.warnings}}}});
-  std::vector<std::string> cmd = {exe, "sweep-child", dir.string(), "--", spec.run_executable.empty() ? exe : spec.run_executable,
-                                  "run", scenario_file + (sc.variant.empty() ? "" : ":" + sc.variant),
+  std::vector<std::string> cmd = {exe, "sweep-child", dir.string(), "--", exe, "run", scenario_file + (sc.variant.empty() ? "" : ":" + sc.variant),
                                   "--vehicle", p.r.vehicle, "--seed", std::to_string(p.r.seed),
                                   "--driver", spec.driver, "--out", dir.string()};
   if (spec.end_s) cmd.insert(cmd.end(), {"--end", fmt::format("{}", *spec.end_s)});
@@ -393,7 +392,8 @@ SweepOutcome RunSweep(const SweepSpec& spec) {
   const RoadMap map = bridge::ReadNet(sc.network);
   std::vector<PlannedRun> plan = Plan(spec, sc);
   fs::create_directories(fs::path(spec.out) / "runs");
-  const std::string exe = SelfExecutable();
+  // The child is `<autonovi> sweep-child DIR -- <autonovi> run ...`.
+  const std::string exe = spec.run_executable.empty() ? SelfExecutable() : spec.run_executable;
   SweepOutcome out;
   std::vector<ChildJob> jobs;
   std::vector<size_t> job_run;

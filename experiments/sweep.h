@@ -52,7 +52,7 @@ struct SweepSpec {
   bool replace_routes = false;                // drop the scenario's own route files
   int jobs = 0;                               // <= 0: number of cores
   std::string out = "out/sweep";
-  std::string run_executable;                 // "" -> this executable
+  std::string run_executable;                 // the autonovi binary; "" -> this executable
   bool plots = false;                         // run scripts/plot_timing.py afterwards
 };
 

@@ -7,3 +7,6 @@ autonovi_add_test(metrics_test SOURCES metrics_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 120)
 autonovi_add_test(plot_runs_test SOURCES plot_runs_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 180)
+# Density demand and sweeps (issue 6): against the real SUMO / autonovi binary.
+autonovi_add_test(demand_test SOURCES demand_test.cc
+  LIBS autonovi_experiments LABELS experiments sumo TIMEOUT 120)
