@@ -348,6 +348,9 @@ void Session::AddEgo(const EgoSpec& spec) {
   SetEgoPose(EgoPose{spec.center, spec.heading_rad, spec.speed_mps, 0.0});
   m.place_ego = true;  // the first step places even a SUMO-driven ego
   Step();
+  // A placed vehicle's speed is SUMO's displacement estimate (0 right after
+  // insertion); hand the initial speed to SUMO's driver in baseline mode.
+  if (spec.sumo_driven) m.sumo->SetPreviousSpeed(spec.id, spec.speed_mps, 0.0);
 }
 
 void Session::AddVehicle(const TrafficVehicleSpec& s) {

@@ -339,6 +339,36 @@ TEST_P(SessionBackends, BadInputFileFailsClearly) {
   }
 }
 
+// Baseline mode: SUMO drives the ego after placing it; scripted-event hooks
+// (SetVehicleSpeed, MoveActor for a jaywalking pedestrian) act as documented.
+TEST_P(SessionBackends, SumoDrivenEgoAndScriptedActors) {
+  const RoadMap map = ReadNet(kDemoNet);
+  Session s(DemoConfig(GetParam(), /*traffic=*/false), &map);
+  s.AddPedestrian("jay", {"W_C"}, 150.0, 240.0);
+  EgoSpec e = EgoOn(map, "W_C_1", 50.0, {"W_C", "C_E"}, 5.0);
+  e.sumo_driven = true;
+  e.max_speed_mps = 8.0;
+  s.AddEgo(e);
+  const double x0 = s.Sense().ego.box.center.x();
+  EXPECT_NEAR(x0, e.center.x(), 0.01);
+  for (int k = 0; k < 40; ++k) s.Step();  // 2 s, no SetEgoPose needed
+  EXPECT_GT(s.Sense().ego.box.center.x(), x0 + 8.0);
+  EXPECT_GT(s.Sense().ego.speed_mps, 5.0);
+  // The pedestrian jaywalks: placed on the ego's lane 20 m ahead, facing north.
+  const Vec2 ego_c = s.Sense().ego.box.center;
+  const Vec2 on_road(ego_c.x() + 20.0, -4.8);
+  s.MoveActor("jay", on_road, kPi / 2, 1.0, /*is_person=*/true);
+  s.Step();
+  const Neighbor* j = Find(s.Sense(), "jay");
+  ASSERT_NE(j, nullptr);
+  EXPECT_EQ(j->type, NeighborType::kPedestrian);
+  EXPECT_LT((j->box.center - on_road).norm(), 0.5);
+  // Stopping the ego at 4 m/s^2.
+  s.SetVehicleSpeed("ego", 0.0, 4.0);
+  for (int k = 0; k < 60; ++k) s.Step();
+  EXPECT_NEAR(s.Sense().ego.speed_mps, 0.0, 1e-6);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, SessionBackends,
                          ::testing::Values(Backend::kLibsumo, Backend::kLibtraci),
                          [](const auto& p) { return std::string(ToString(p.param)); });
