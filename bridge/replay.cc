@@ -741,7 +741,8 @@ class Player {
     return next_behavior_ == 0 ? "" : rec_.behaviors[next_behavior_ - 1].second;
   }
 
-  void Shape(const char* id, const std::vector<Vec2>& pts, const libsumo::TraCIColor& c, double width, bool* exists) {
+  void Shape(const char* id, const std::vector<Vec2>& pts, const libsumo::TraCIColor& c, double width, int layer,
+             bool* exists) {
     if (pts.size() < 2) {
       if (*exists) libtraci::Polygon::remove(id);
       *exists = false;
@@ -750,15 +751,15 @@ class Player {
     if (*exists) {
       libtraci::Polygon::setShape(id, ToShape(pts));
     } else {
-      libtraci::Polygon::add(id, ToShape(pts), c, false, id, 100, width);
+      libtraci::Polygon::add(id, ToShape(pts), c, false, id, layer, width);
       *exists = true;
     }
   }
 
   void Overlay(const FcdFrame& f) {
     const OverlayFrame* ov = OverlayAt(f.time_s);
-    Shape(kGuidePoly, ov ? ov->guide : std::vector<Vec2>{}, Rgb(0, 200, 255), 0.35, &guide_);
-    Shape(kTrajPoly, ov ? ov->trajectory : std::vector<Vec2>{}, Rgb(0, 170, 0), 0.45, &traj_);
+    Shape(kGuidePoly, ov ? ov->guide : std::vector<Vec2>{}, Rgb(0, 200, 255), 0.35, 100, &guide_);
+    Shape(kTrajPoly, ov ? ov->trajectory : std::vector<Vec2>{}, Rgb(0, 170, 0), 0.25, 101, &traj_);  // drawn over the arc
     const std::string behavior = BehaviorAt(f.time_s, ov);
     const FcdActor* ego = nullptr;
     for (const auto& a : f.actors) {

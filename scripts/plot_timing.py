@@ -7,7 +7,8 @@ Usage:
 
 Reads the sweep CSV (written by `autonovi sweep`, one row per run) and, for
 every finished run, its planner.csv (one row per planning update, logged by
-the planner in the co-simulation). Writes, next to the CSV unless --out:
+the planner in the co-simulation; each run's first update, which pays one-time
+set-up costs, is left out unless --keep-first). Writes, next to the CSV unless --out:
 
     collision_per_trajectory.png  collision-avoidance time of one trajectory
                                   (collision_ms / collision_checked) vs the
@@ -73,7 +74,7 @@ def read_planner(path):
     return {k: np.asarray(v) for k, v in cols.items()}
 
 
-def load(csv_path):
+def load(csv_path, keep_first=False):
     csv_dir = os.path.dirname(os.path.abspath(csv_path))
     runs, updates = [], {k: [] for k in ("neighbors", "candidates", "collision_checked", "costed",
                                           "collision_ms", "cost_ms", "total_ms", "density")}
@@ -85,6 +86,8 @@ def load(csv_path):
             if d is None:
                 continue
             p = read_planner(os.path.join(d, "planner.csv"))
+            if not keep_first:  # the first update of a run pays one-time set-up costs
+                p = {k: v[1:] for k, v in p.items()}
             if len(p["total_ms"]) == 0:
                 continue
             dens = float(row.get("vehicles_per_km_lane") or 0)
@@ -122,6 +125,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("sweep", help="sweep.csv or the sweep's output directory")
     ap.add_argument("--out", help="directory for the PNGs (default: next to the CSV)")
+    ap.add_argument("--keep-first", action="store_true",
+                    help="keep each run's first planning update (dropped by default: cold start)")
     args = ap.parse_args()
     csv_path = args.sweep
     if os.path.isdir(csv_path):
@@ -130,7 +135,7 @@ def main():
         sys.exit(f"plot_timing: {csv_path}: no such sweep CSV")
     out = args.out or os.path.dirname(os.path.abspath(csv_path))
     os.makedirs(out, exist_ok=True)
-    runs, u = load(csv_path)
+    runs, u = load(csv_path, args.keep_first)
     if u is None:
         sys.exit(f"plot_timing: {csv_path}: no finished run with a planner.csv (AutonoVi driver)")
     fits = {}
