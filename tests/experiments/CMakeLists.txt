@@ -10,3 +10,7 @@ autonovi_add_test(plot_runs_test SOURCES plot_runs_test.cc
 # Density demand and sweeps (issue 6): against the real SUMO / autonovi binary.
 autonovi_add_test(demand_test SOURCES demand_test.cc
   LIBS autonovi_experiments LABELS experiments sumo TIMEOUT 120)
+autonovi_add_test(sweep_test SOURCES sweep_test.cc
+  LIBS autonovi_experiments LABELS experiments sumo TIMEOUT 300)
+target_compile_definitions(sweep_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
+add_dependencies(sweep_test autonovi)
