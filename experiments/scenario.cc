@@ -68,6 +68,13 @@ double NumberIn(const json& obj, const std::string& key, const Ctx& c, double de
   return v;
 }
 
+// A lane index: a whole number in [0, 32].
+int LaneIndex(const json& obj, const Ctx& c) {
+  const double v = NumberIn(obj, "lane", c, 0.0, 0.0, 32.0);
+  if (v != std::floor(v)) c.Key("lane").Fail("expected a whole lane index");
+  return static_cast<int>(v);
+}
+
 std::string String(const json& j, const Ctx& c) {
   if (!j.is_string()) c.Fail("expected a string, got " + TypeName(j));
   return j.get<std::string>();
@@ -164,7 +171,7 @@ void ParseInsert(const json& j, const Ctx& c, EventSpec& e) {
   Require(j, "route", c);
   p.route = StringList(j, "route", c);
   if (p.route.empty()) c.Key("route").Fail("needs at least one edge");
-  p.lane = static_cast<int>(NumberIn(j, "lane", c, 0.0, 0.0, 32.0));
+  p.lane = LaneIndex(j, c);
   p.pos_m = NumberIn(j, "pos_m", c, 0.0, 0.0, 1e5);
   p.speed_mps = NumberIn(j, "speed_mps", c, 0.0, 0.0, 100.0);
   if (j.contains("hold")) {
@@ -238,7 +245,7 @@ EgoStart ParseEgo(const json& j, const Ctx& c) {
   CheckKeys(j, c, {"edge", "lane", "pos_m", "speed_mps", "depart_s", "desired_speed_mps"});
   EgoStart e;
   e.edge = String(Require(j, "edge", c), c.Key("edge"));
-  e.lane = static_cast<int>(NumberIn(j, "lane", c, 0.0, 0.0, 32.0));
+  e.lane = LaneIndex(j, c);
   e.pos_m = NumberIn(j, "pos_m", c, 0.0, 0.0, 1e5);
   e.speed_mps = NumberIn(j, "speed_mps", c, 0.0, 0.0, 100.0);
   e.depart_s = NumberIn(j, "depart_s", c, 0.0, 0.0, 1e6);
