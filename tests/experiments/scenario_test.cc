@@ -217,7 +217,7 @@ TEST_F(BrokenFileTest, TypeAndRangeErrorsNameThePath) {
   EXPECT_THAT(ErrorOf("f", Doc("f", "", "[{\"type\": \"set_speed\", \"actor\": \"p\", \"speed_mps\": 3, \"trigger\": {\"time_s\": 1, \"ego_distance_m\": 4}}]")),
               HasSubstr("f.json: events[0].trigger: needs exactly one of 'time_s' or 'ego_distance_m'"));
   std::string frac = Doc("h", "");
-  frac.replace(frac.find("\"lane\": 1"), 10, "\"lane\": 1.5");
+  frac.replace(frac.find("\"lane\": 1"), 9, "\"lane\": 1.5");
   EXPECT_THAT(ErrorOf("h", frac), HasSubstr("h.json: ego.lane: expected a whole lane index"));
   EXPECT_THAT(ErrorOf("g", Doc("wrong", "")), HasSubstr("g.json: name: 'wrong' differs from the file name 'g'"));
 }
