@@ -110,7 +110,10 @@ std::vector<std::string> SumoArgs(const SessionConfig& c) {
   if (c.fcd_output) a.insert(a.end(), {"--fcd-output", (run / "fcd.xml").string()});
   if (c.ssm_for_ego) {
     a.insert(a.end(), {"--device.ssm.file", (run / "ssm.xml").string(), "--device.ssm.measures",
-                       "TTC DRAC PET", "--device.ssm.range", "50"});
+                       "TTC DRAC PET", "--device.ssm.range", "50",
+                       // Log conflicts up to TTC 10 s (SUMO's default logs only
+                       // TTC < 3 s), DRAC > 3 m/s^2, PET < 2 s.
+                       "--device.ssm.thresholds", "10 3 2"});
   }
   a.insert(a.end(), {"--log", (run / "sumo.log").string(), "--no-step-log", "true",
                      "--duration-log.disable", "true"});

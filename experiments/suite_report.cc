@@ -122,7 +122,7 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
   }
   std::string plot_note;
   if (plots) {
-    const std::string cmd = fmt::format("python3 '{}/scripts/plot_runs.py' '{}' > '{}/plots.log' 2>&1",
+    const std::string cmd = fmt::format("/usr/bin/python3 '{}/scripts/plot_runs.py' '{}' > '{}/plots.log' 2>&1",
                                         DataDir(), out_dir, out_dir);
     if (std::system(cmd.c_str()) != 0) plot_note = "Plotting failed: see plots.log.\n\n";
   }
@@ -181,6 +181,9 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
     f << "\n## Plots\n\n";
     for (const char* png : {"speed_profiles.png", "ego_paths.png", "gaps.png"}) {
       if (fs::exists(fs::path(out_dir) / png)) f << "![" << png << "](" << png << ")\n\n";
+    }
+    if (fs::exists(fs::path(out_dir) / "plots" / "plots.md")) {
+      f << "Per-scenario plots: [plots/plots.md](plots/plots.md)\n";
     }
   }
   return sum;
