@@ -110,6 +110,60 @@ void Planner::AddStopLine(const TrafficRuleResult& rules) {
   neighbors_.push_back(nb);
 }
 
+void Planner::TrackNeighbors(double time_s, const Vec2& ego_p, PlannerState& state) {
+  const TrackingConfig& tc = config_.tracking;
+  auto find = [&](const std::string& id) -> NeighborTrack* {
+    for (NeighborTrack& t : state.tracks) {
+      if (t.id == id) return &t;
+    }
+    return nullptr;
+  };
+  const size_t observed = neighbors_.size();
+  for (size_t k = 0; k < observed; ++k) {
+    Neighbor& nb = neighbors_[k];
+    const NeighborTrack* t = find(nb.id);
+    if (!tc.measure_velocity || t == nullptr) continue;
+    const double dt = time_s - t->time_s;
+    if (!(dt > 1e-6) || dt > tc.max_track_gap_s) continue;
+    const Vec2 v_fd = (nb.box.center - t->last.box.center) / dt;
+    const double mismatch = (v_fd - nb.velocity).norm();
+    if (mismatch <= tc.velocity_mismatch_mps || mismatch > tc.teleport_mps) continue;
+    nb.velocity = v_fd;
+    nb.speed_mps = v_fd.norm();
+    nb.accel_mps2 = 0.0;
+    nb.lane = kNone;  // not moving with its lane: predicted free
+  }
+  // Ghosts: recently seen, now missing, close to the ego.
+  for (const NeighborTrack& t : state.tracks) {
+    const double age = time_s - t.time_s;
+    if (!(age > 1e-6) || age > tc.ghost_keep_s) continue;
+    bool present = false;
+    for (size_t k = 0; k < observed && !present; ++k) present = neighbors_[k].id == t.id;
+    if (present) continue;
+    Neighbor g = t.last;
+    g.box.center = g.box.center + age * g.velocity;
+    g.lane = kNone;
+    if ((g.box.center - ego_p).norm() > tc.ghost_range_m) continue;
+    neighbors_.push_back(g);
+  }
+  // Update: observed neighbours get a fresh track; ghosts keep their old one.
+  for (size_t k = 0; k < observed; ++k) {
+    NeighborTrack* t = find(neighbors_[k].id);
+    if (t == nullptr) {
+      state.tracks.push_back(NeighborTrack{});
+      t = &state.tracks.back();
+      t->id = neighbors_[k].id;
+    }
+    t->time_s = time_s;
+    t->last = neighbors_[k];
+  }
+  state.tracks.erase(std::remove_if(state.tracks.begin(), state.tracks.end(),
+                                    [&](const NeighborTrack& t) {
+                                      return time_s - t.time_s > tc.ghost_keep_s;
+                                    }),
+                     state.tracks.end());
+}
+
 PlanResult Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
                          PlannerState& state, bool want_trace) {
   PlanResult r;
@@ -207,6 +261,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
 
   // --- stage 5: prediction ---------------------------------------------------
   neighbors_ = snapshot.neighbors;
+  TrackNeighbors(snapshot.time_s, p, state);
   AddStopLine(rules);
   prediction_.Predict(map_, neighbors_, dt, k_, config_.prediction);
   const CostWeights weights = config_.cost.Scaled(params.weights);

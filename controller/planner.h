@@ -37,6 +37,33 @@
 
 namespace autonovi {
 
+// Neighbour tracking across updates (the planner's side of "Sensing and
+// Perception"): the velocity of a neighbour is measured by differencing its
+// box centre between consecutive snapshots,
+//     v_fd = (c_t - c_{t-dt}) / dt,
+// and replaces the reported one (speed along the heading) when they differ by
+// more than velocity_mismatch_mps: a pedestrian or vehicle moved by a script
+// (SUMO moveToXY) reports speed 0 or a heading that is not its direction of
+// motion. Such a neighbour is then predicted free (constant velocity and turn
+// rate), not along its lane. A difference above teleport_mps is a jump (a
+// SUMO lane change, a re-insertion), not motion, and is ignored. A neighbour
+// that drops out of the snapshot for at most ghost_keep_s is kept, moved on at
+// its last velocity (a sensing gap must not blank out a close obstacle).
+struct TrackingConfig {
+  bool measure_velocity = true;
+  double velocity_mismatch_mps = 0.5;
+  double teleport_mps = 20.0;
+  double max_track_gap_s = 0.5;   // older tracks give no velocity
+  double ghost_keep_s = 0.6;
+  double ghost_range_m = 80.0;    // only ghosts this close to the ego
+};
+
+struct NeighborTrack {
+  std::string id;
+  double time_s = 0.0;            // last seen
+  Neighbor last;                  // as last used by the planner (velocity possibly measured)
+};
+
 struct PlannerConfig {
   double horizon_s = 3.0;           // tau
   double sample_dt_s = 0.1;         // sample spacing of rollouts and predictions
@@ -55,6 +82,7 @@ struct PlannerConfig {
   double stop_line_obstacle_depth_m = 0.5;
   double emergency_speed_step_mps = 0.25;  // search grid for the hardest feasible brake
   GuidingPathConfig guide;          // horizon / dt are overwritten from the fields above
+  TrackingConfig tracking;
   PredictionConfig prediction;
   CollisionConfig collision;
   SamplingConfig sampling;
@@ -77,6 +105,7 @@ struct PlannerState {
   bool no_feasible_candidate = false;  // last step ended in the emergency command
   bool path_clear = false;          // last step's guide check (traffic-rule input)
   long updates = 0;
+  std::vector<NeighborTrack> tracks;  // neighbours of the last updates (TrackingConfig)
 };
 
 enum class CandidateFate : std::uint8_t {
@@ -180,6 +209,7 @@ class Planner {
   LaneId LocateEgo(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego) const;
   void FollowLane(LaneId lane, double s_m, double ahead_m, std::vector<LaneId>* seq) const;
   void AddStopLine(const TrafficRuleResult& rules);
+  void TrackNeighbors(double time_s, const Vec2& ego_p, PlannerState& state);
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
   void Emergency(const dynamics::KinematicState& ego, PlanResult* out);
   void FillTrace(const WorldSnapshot& snapshot, int chosen, int used_samples, PlanResult* out);

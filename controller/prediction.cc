@@ -17,6 +17,23 @@ double TravelledDistance(double speed_mps, double accel_mps2, double t_s) {
   return v * t_s + 0.5 * accel_mps2 * t_s * t_s;
 }
 
+bool FollowsLane(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config) {
+  if (nb.type == NeighborType::kPedestrian) return false;
+  if (nb.lane < 0 || static_cast<size_t>(nb.lane) >= map.lanes().size()) return false;
+  const Lane& lane = map.lane(nb.lane);
+  if (lane.center.empty()) return false;
+  const PolylineProjection pr = lane.center.Project(nb.box.center);
+  if (std::fabs(WrapAngle(nb.box.heading_rad - pr.heading_rad)) > config.max_lane_heading_error_rad)
+    return false;
+  // Beyond an end of the centre line the projection clamps: the remaining
+  // distance is the longitudinal overshoot (the box centre of a vehicle whose
+  // front just entered the lane lies up to half its length before the start).
+  const double lat = std::fabs(pr.lateral_m);
+  const double over = std::sqrt(std::max(0.0, pr.distance_m * pr.distance_m - lat * lat));
+  return lat <= 0.5 * lane.width_m + config.lane_tolerance_m &&
+         over <= 0.5 * nb.box.length_m + config.lane_tolerance_m;
+}
+
 namespace {
 
 void CheckNeighbor(const Neighbor& nb) {
@@ -73,13 +90,11 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
     d.radius_m = 0.5 * std::hypot(nb.box.length_m, nb.box.width_m);
     d.type = nb.type;
     PredictedPose* out = poses_.data() + static_cast<size_t>(n * num_samples_);
-    const bool lane_ok = nb.lane >= 0 && static_cast<size_t>(nb.lane) < map.lanes().size() &&
-                         !map.lane(nb.lane).center.empty();
-    d.on_lane = lane_ok && nb.type != NeighborType::kPedestrian;
+    d.on_lane = FollowsLane(map, nb, config);
     if (d.on_lane) {
       PredictOnLane(map, nb, config, out);
     } else {
-      PredictFree(nb, out);
+      PredictFree(nb, config, out);
     }
     for (int i = 0; i < num_samples_; ++i) {
       out[i].cos_h = std::cos(out[i].heading_rad);
@@ -125,10 +140,11 @@ void NeighborPrediction::PredictOnLane(const RoadMap& map, const Neighbor& nb,
   seq_.push_back(nb.lane);
   const PolylineProjection pr = map.lane(nb.lane).center.Project(nb.box.center);
   const double speed = std::max(0.0, nb.speed_mps);
-  // Offset of the box heading from the lane heading, kept over the horizon.
   size_t j = 0;
   double s_base = 0.0;  // arc length of seq_[j]'s start along the sequence
   int extensions = 0;
+  Vec2 ref0 = Vec2::Zero();
+  double h0 = 0.0;
   for (int i = 0; i < num_samples_; ++i) {
     const double t = i * dt_s_;
     const double s = pr.s_m + TravelledDistance(speed, nb.accel_mps2, t);
@@ -143,23 +159,25 @@ void NeighborPrediction::PredictOnLane(const RoadMap& map, const Neighbor& nb,
     }
     const Polyline& c = map.lane(seq_[j]).center;
     const double local = s - s_base;
-    const Vec2 base = c.PointAt(local, /*extrapolate=*/true);
     const double h = c.HeadingAt(local);
     const Vec2 left(-std::sin(h), std::cos(h));
-    const Vec2 p = base + pr.lateral_m * left;
+    const Vec2 q = c.PointAt(local, /*extrapolate=*/true) + pr.lateral_m * left;
+    if (i == 0) {
+      ref0 = q;
+      h0 = h;
+    }
+    // The observed pose carried rigidly along the lane (sample 0: the observation).
+    const Vec2 p = nb.box.center + (q - ref0);
     PredictedPose& o = out[i];
     o.x_m = p.x();
     o.y_m = p.y();
-    o.heading_rad = h;
+    o.heading_rad = nb.box.heading_rad + WrapAngle(h - h0);
     o.speed_mps = std::max(0.0, speed + nb.accel_mps2 * t);
   }
-  // Sample 0 is the observation itself.
-  out[0].x_m = nb.box.center.x();
-  out[0].y_m = nb.box.center.y();
-  out[0].heading_rad = nb.box.heading_rad;
 }
 
-void NeighborPrediction::PredictFree(const Neighbor& nb, PredictedPose* out) const {
+void NeighborPrediction::PredictFree(const Neighbor& nb, const PredictionConfig& config,
+                                     PredictedPose* out) const {
   const double vel_norm = nb.velocity.norm();
   const double speed = vel_norm > 1e-6 ? vel_norm : std::max(0.0, nb.speed_mps);
   const double motion_heading =
@@ -168,21 +186,23 @@ void NeighborPrediction::PredictFree(const Neighbor& nb, PredictedPose* out) con
   // Pedestrians: straight line, constant velocity.
   const double accel = pedestrian ? 0.0 : nb.accel_mps2;
   const double omega = pedestrian ? 0.0 : nb.yaw_rate_radps;
+  const double max_turn = std::max(0.0, config.max_free_turn_rad);
   double x = nb.box.center.x(), y = nb.box.center.y();
-  double v = speed, psi = motion_heading;
+  double v = speed, turned = 0.0;  // heading change so far, |turned| <= max_turn
   out[0] = PredictedPose{x, y, nb.box.heading_rad, v, 1.0, 0.0};
   constexpr int kSub = 4;  // midpoint substeps per sample interval
   const double h = dt_s_ / kSub;
   for (int i = 1; i < num_samples_; ++i) {
     for (int k = 0; k < kSub; ++k) {
+      const double next = std::clamp(turned + omega * h, -max_turn, max_turn);
       const double v_mid = std::max(0.0, v + 0.5 * accel * h);
-      const double psi_mid = psi + 0.5 * omega * h;
+      const double psi_mid = motion_heading + 0.5 * (turned + next);
       x += v_mid * h * std::cos(psi_mid);
       y += v_mid * h * std::sin(psi_mid);
       v = std::max(0.0, v + accel * h);
-      psi += omega * h;
+      turned = next;
     }
-    out[i] = PredictedPose{x, y, nb.box.heading_rad + omega * i * dt_s_, v, 1.0, 0.0};
+    out[i] = PredictedPose{x, y, nb.box.heading_rad + turned, v, 1.0, 0.0};
   }
 }
 

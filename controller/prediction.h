@@ -2,15 +2,27 @@
 // every neighbour at the planner's sample times t_i = i * dt, i = 0..K, over
 // the horizon tau = K * dt.
 //
-//   * a vehicle or cyclist on a lane (Neighbor::lane != kNone) follows that
-//     lane's centre line (through successor lanes, preferring the straight
-//     connection) at its current speed and acceleration:
+//   * a vehicle or cyclist on a lane (Neighbor::lane != kNone) whose box lies
+//     on that lane and is aligned with it (|heading - lane heading| <=
+//     max_lane_heading_error_rad) follows the lane's centre line (through
+//     successor lanes, preferring the straight connection) at its current
+//     speed and acceleration:
 //         s(t) = s_0 + v t + a t^2 / 2, speed clamped >= 0 (it stops, it never
-//     reverses); its current lateral offset from the centre line is kept;
+//     reverses); the observed pose is carried along the lane rigidly:
+//         p(t) = p_obs + (c(s(t)) + l n(s(t))) - (c(s_0) + l n(s_0)),
+//         theta(t) = theta_obs + h(s(t)) - h(s_0)
+//     (c the centre line, n its left normal, h its heading, l the observed
+//     lateral offset), so a stopped vehicle keeps exactly its observed pose
+//     (e.g. one standing at an angle across the lane);
+//   * a vehicle on a lane but across it or off its shape (a car pulling out of
+//     a driveway, a vehicle moved across lanes by a script) is predicted free
+//     (below), as is a vehicle without a lane;
 //   * a pedestrian moves in a straight line at constant velocity;
 //   * any other neighbour moves with its current velocity direction, turn rate
-//     thetadot and acceleration vdot (speed clamped >= 0), integrated exactly
-//     per sample interval for constant turn rate.
+//     thetadot and acceleration vdot (speed clamped >= 0), integrated per
+//     sample interval (midpoint substeps); the accumulated turn is bounded by
+//     +-max_free_turn_rad (a yaw rate observed while pulling out does not go
+//     on into a full circle).
 //
 // Output is stored contiguously (neighbour-major) so the collision check and
 // the cost walk it linearly; Predict() reuses its buffers (no allocation after
@@ -54,6 +66,13 @@ inline constexpr int kChunkSamples = 8;
 struct PredictionConfig {
   // Successor search depth when a lane-following neighbour runs off its lane.
   int max_successor_lanes = 6;
+  // Lane following only when the box heading is within this of the lane's.
+  double max_lane_heading_error_rad = 0.35;
+  // ... and its centre projects onto the lane (not before its start or past
+  // its end by more than this) within half the lane width plus this laterally.
+  double lane_tolerance_m = 0.5;
+  // Bound on the heading change of a free-moving neighbour over the horizon.
+  double max_free_turn_rad = 1.5707963267948966;  // a right angle
 };
 
 class NeighborPrediction {
@@ -100,7 +119,7 @@ class NeighborPrediction {
   };
   void PredictOnLane(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config,
                      PredictedPose* out);
-  void PredictFree(const Neighbor& nb, PredictedPose* out) const;
+  void PredictFree(const Neighbor& nb, const PredictionConfig& config, PredictedPose* out) const;
   // Extends seq_ with successors of its last lane (straight connection first).
   bool ExtendSequence(const RoadMap& map);
 
@@ -113,6 +132,9 @@ class NeighborPrediction {
   std::vector<Aabb> chunks_;
   std::vector<LaneId> seq_;  // scratch lane sequence for lane following
 };
+
+// Whether neighbour nb is predicted along its lane (see the header comment).
+bool FollowsLane(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config);
 
 // Arc length travelled after t seconds from speed v and acceleration a, with
 // the speed clamped at zero (no reversing): v t + a t^2 / 2, or v^2 / (2|a|)
