@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -138,7 +139,48 @@ void CheckTrack(const RoadMap& map, const LaneTrack& t, const char* what) {
   }
 }
 
+// Signed curvature of the circle through a, b, c (0 when degenerate).
+double ThreePointCurvature(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double den = (b - a).norm() * (c - b).norm() * (c - a).norm();
+  return den > 1e-9 ? 2.0 * Cross(b - a, c - a) / den : 0.0;
+}
+
 }  // namespace
+
+double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double speed_mps,
+                         const dynamics::DynamicsProfile& profile, const GuidingPathConfig& config,
+                         double* min_radius_m) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (min_radius_m != nullptr) *min_radius_m = kInf;
+  const double b = config.preview_decel_mps2;
+  const double step = config.preview_step_m;
+  if (!config.curve_preview || !(b > 0.0) || !(step > 0.0)) return kInf;
+  const double v = std::max(0.0, speed_mps);
+  const double reach = std::min(config.preview_max_distance_m,
+                                v * config.horizon_s + v * v / (2.0 * b) + config.preview_margin_m);
+  const int m = std::max(1, static_cast<int>(std::lround(config.preview_chord_m / step)));
+  const int n = static_cast<int>(std::ceil(reach / step));
+  double best = kInf, tightest = kInf;
+  // Points P_j at j * step; curvature at P_j from P_{j-m}, P_j, P_{j+m}.
+  Vec2 ring[64];
+  const int ring_n = 2 * m + 1;
+  if (ring_n > 64) return kInf;
+  for (int j = 0; j <= n + 2 * m; ++j) {
+    ring[j % ring_n] = map.PointAlong(*track.lanes, track.s0_m, j * step).point;
+    if (j < 2 * m) continue;
+    const int c = j - m;  // centre sample
+    const double kappa = std::abs(ThreePointCurvature(ring[(j - 2 * m) % ring_n], ring[c % ring_n],
+                                                      ring[j % ring_n]));
+    if (kappa < 1e-6) continue;
+    const double r = 1.0 / kappa;
+    tightest = std::min(tightest, r);
+    const double vc = profile.MaxSpeedForRadius(r);
+    const double d = std::max(0.0, c * step - config.preview_reach_m);
+    best = std::min(best, std::sqrt(vc * vc + 2.0 * b * d));
+  }
+  if (min_radius_m != nullptr) *min_radius_m = tightest;
+  return best;
+}
 
 void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
                         const dynamics::DynamicsProfile& profile,
@@ -168,10 +210,18 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
   out->arc = GuidingArcFor(in.position, in.heading_rad, out->waypoints[static_cast<size_t>(k / 2 - 1)],
                            out->waypoints.back(), config.straight_radius_m);
   out->speed_limit_mps = map.lane(in.departure.lanes->front()).speed_limit_mps;
-  out->steer_curvature_1pm = TangentCircleCurvature(in.position, in.heading_rad, out->arc.mid);
-  const double kappa = std::max(std::abs(out->arc.curvature_1pm), std::abs(out->steer_curvature_1pm));
+  // Steering point q: the waypoint at steer_lookahead_s (>= min_steer_lookahead_m ahead).
+  const double t_look = std::max(config.steer_lookahead_s, config.min_steer_lookahead_m / v_ref);
+  const int jq = std::clamp(static_cast<int>(std::lround(t_look / config.waypoint_dt_s)), 1, k / 2);
+  out->steer_curvature_1pm =
+      TangentCircleCurvature(in.position, in.heading_rad, out->waypoints[static_cast<size_t>(jq - 1)]);
+  const double kappa = std::abs(out->arc.curvature_1pm);
   out->curve_speed_mps =
       kappa > 1e-12 ? profile.MaxSpeedForRadius(1.0 / kappa) : profile.max_speed_mps;
+  const LaneTrack& ahead = changing ? in.destination : in.departure;
+  out->preview_speed_mps = CurvePreviewSpeed(map, ahead, in.speed_mps, profile, config,
+                                             &out->preview_min_radius_m);
+  out->curve_speed_mps = std::min(out->curve_speed_mps, out->preview_speed_mps);
   out->rule_speed_cap_mps = in.rule_speed_cap_mps;
   out->target_speed_mps =
       std::max(0.0, std::min({out->speed_limit_mps, out->curve_speed_mps, in.rule_speed_cap_mps,

@@ -28,8 +28,28 @@
 //     kappa_steer = 2 y / (x^2 + y^2),  (x, y) = w_{k/2} in the ego frame,
 // which is the guiding arc itself whenever the ego is aligned with it (on the
 // centre line, on a curve of constant radius) and steers back onto it otherwise.
+// The steering look-ahead point q is the (blended) path point at
+// steer_lookahead_s of travel at v_ref (at least min_steer_lookahead_m ahead),
+// kappa_steer the tangent circle through it; the default (0.8 s) is shorter than
+// w_{k/2}: a long look-ahead cuts the inside of tight curves (pure pursuit's
+// corner cutting grows with the look-ahead squared over the radius) and, on
+// S-bends, aims across the inflection. With steer_lookahead_s >= tau / 2 it is
+// w_{k/2}, the paper's arc point.
 // Speed: v' = min(lane speed limit, sqrt(mu r g) with r the smaller of the
-// guiding-arc and steering radii (profile.MaxSpeedForRadius), traffic-rule cap).
+// guiding-arc and steering radii (profile.MaxSpeedForRadius), the curve
+// preview cap, traffic-rule cap).
+// Curve preview (an extension of the paper's "current road curvature"): the
+// arc through p, w_{k/2}, w_k averages the curvature over the horizon (flat
+// across an S-bend's inflection, blind to a curve that starts beyond w_k), so
+// the centre line ahead is also sampled every preview_step_m up to
+// preview_distance_m = v tau + v^2 / (2 b) + preview_margin_m, its curvature
+// kappa(d) taken from the circle through the centre-line points at d - h, d,
+// d + h (h = preview_chord_m), and
+//     v_preview = min_d sqrt(v_c(d)^2 + 2 b max(0, d - d_0)),
+// v_c(d) = MaxSpeedForRadius(1 / |kappa(d)|) (each vehicle's own lateral limit),
+// b = preview_decel_mps2 (comfortable braking), d_0 = preview_reach_m: so the ego
+// brakes before a curve to reach it at the curve's safe speed and never exceeds
+// it inside.
 #pragma once
 
 #include <array>
@@ -48,6 +68,15 @@ struct GuidingPathConfig {
   double min_lookahead_speed_mps = 4.0;  // v_ref floor (look-ahead >= 12 m at tau = 3 s)
   double lane_change_ramp_fraction = 1.0;  // a_j reaches 1 at j = k * this
   double straight_radius_m = 1e5;       // radius above which the arc is a straight line
+  double steer_lookahead_s = 0.8;       // steering point q (see above)
+  double min_steer_lookahead_m = 4.0;
+  bool curve_preview = true;            // the curve preview cap (see above)
+  double preview_decel_mps2 = 2.5;      // b
+  double preview_step_m = 1.0;
+  double preview_chord_m = 4.0;         // h
+  double preview_margin_m = 10.0;
+  double preview_max_distance_m = 250.0;
+  double preview_reach_m = 0.0;         // d_0: curvature this close already counts fully
 };
 
 // Circle arc from `start` through `mid` to `end` (the guiding arc).
@@ -101,7 +130,9 @@ struct GuidingPath {
   double lane_change_progress = 0.0;  // a_0 (0 when not changing lanes)
   double speed_limit_mps = 0.0;       // of the current lane
   double steer_curvature_1pm = 0.0;   // kappa_steer (see above)
-  double curve_speed_mps = 0.0;       // sqrt(mu r g) from the profile
+  double curve_speed_mps = 0.0;       // sqrt(mu r g) from the profile (arc, steering, preview)
+  double preview_speed_mps = 0.0;     // v_preview (+inf when disabled or straight ahead)
+  double preview_min_radius_m = 0.0;  // tightest centre-line radius in the preview (+inf: none)
   double rule_speed_cap_mps = 0.0;
   double target_speed_mps = 0.0;      // v'
   double target_steer_rad = 0.0;      // phi'
@@ -112,6 +143,12 @@ struct GuidingPath {
 void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
                         const dynamics::DynamicsProfile& profile,
                         const GuidingPathConfig& config, GuidingPath* out);
+
+// v_preview of the header along `track` (the centre line ahead of s0_m) for a
+// vehicle at speed_mps; `min_radius_m` (optional) receives the tightest radius.
+double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double speed_mps,
+                         const dynamics::DynamicsProfile& profile, const GuidingPathConfig& config,
+                         double* min_radius_m = nullptr);
 
 // Curvature of the circle through p tangent to heading_rad and through q
 // (2 y / (x^2 + y^2) in the frame of p; 0 when q == p).

@@ -10,6 +10,7 @@ namespace autonovi {
 namespace {
 
 using testing::MakeCurvedRoad;
+using testing::MakeFourWay;
 using testing::MakeStraightRoad;
 using testing::TestProfile;
 
@@ -126,8 +127,85 @@ TEST(ComputeGuidingPath, OffCentreSteersBackTowardsTheCentreLine) {
   // The three-point arc turns left (CCW) here, but the ego must steer right.
   EXPECT_GT(gp.arc.curvature_1pm, 0.0);
   EXPECT_LT(gp.target_steer_rad, 0.0);
-  // kappa = 2 y / d^2 with w_15 = (35, 4.8): y = -1, d^2 = 15^2 + 1.
+  // kappa = 2 y / d^2 through the steering point w_8 (0.8 s at 10 m/s) = (28, 4.8):
+  // y = -1, d^2 = 8^2 + 1.
+  EXPECT_NEAR(gp.steer_curvature_1pm, -2.0 / 65.0, 1e-12);
+  // With the look-ahead at tau / 2 it is the paper's w_{k/2} = w_15 = (35, 4.8).
+  GuidingPathConfig paper;
+  paper.steer_lookahead_s = 1.5;
+  ComputeGuidingPath(map, in, TestProfile(), paper, &gp);
   EXPECT_NEAR(gp.steer_curvature_1pm, -2.0 / 226.0, 1e-12);
+}
+
+namespace {
+
+// W_in lane 0 -> right turn -> S_out lane 0 of the four-way test map.
+std::vector<LaneId> RightTurnSequence(const RoadMap& map) {
+  const LaneId from = map.FindLane("W_in_0"), to = map.FindLane("S_out_0");
+  std::vector<LaneId> seq{from};
+  for (LaneId v : map.ViaChain(map.FindConnection(from, to))) seq.push_back(v);
+  seq.push_back(to);
+  return seq;
+}
+
+}  // namespace
+
+TEST(CurvePreview, StraightRoadHasNoCap) {
+  const RoadMap map = MakeStraightRoad(3, 400.0, 30.0);
+  std::vector<LaneId> seq{map.FindLane("in_1")};
+  double r = 0.0;
+  const double v = CurvePreviewSpeed(map, LaneTrack{&seq, 10.0}, 25.0, TestProfile(), {}, &r);
+  EXPECT_TRUE(std::isinf(v));
+  EXPECT_TRUE(std::isinf(r));
+}
+
+TEST(CurvePreview, BrakesAheadOfATurnAndMatchesTheTurnAtIt) {
+  const RoadMap map = MakeFourWay(JunctionType::kPriority, 2, 100.0);
+  const std::vector<LaneId> seq = RightTurnSequence(map);
+  const auto prof = TestProfile();
+  const GuidingPathConfig cfg;
+  const double len = map.lane_length(seq.front());
+  // 40 m before the junction at 14 m/s: the turn is within the preview.
+  double r_min = 0.0;
+  const double v_far = CurvePreviewSpeed(map, LaneTrack{&seq, len - 40.0}, 14.0, prof, cfg, &r_min);
+  ASSERT_TRUE(std::isfinite(r_min));
+  EXPECT_LT(r_min, 20.0);  // a right-turn arc of the 10 m junction box
+  const double vc = prof.MaxSpeedForRadius(r_min);
+  // The cap is the curve speed plus what braking at b over the distance gives:
+  // above the curve speed, at most sqrt(vc^2 + 2 b (40 m + turn length)).
+  EXPECT_GT(v_far, vc);
+  EXPECT_LT(v_far, std::sqrt(vc * vc + 2.0 * cfg.preview_decel_mps2 * 60.0));
+  // Closer: lower; at the junction entry within a little of the curve speed.
+  const double v_near = CurvePreviewSpeed(map, LaneTrack{&seq, len - 10.0}, 8.0, prof, cfg);
+  EXPECT_LT(v_near, v_far);
+  const double v_at = CurvePreviewSpeed(map, LaneTrack{&seq, len}, 6.0, prof, cfg);
+  EXPECT_LT(v_at, vc * 1.3);
+  // The guiding path takes it into v'.
+  GuidingPathInput in;
+  in.departure = LaneTrack{&seq, len - 40.0};
+  in.position = map.PointOnLane(seq.front(), len - 40.0);
+  in.heading_rad = map.HeadingOnLane(seq.front(), len - 40.0);
+  in.speed_mps = 14.0;
+  GuidingPath gp;
+  ComputeGuidingPath(map, in, prof, cfg, &gp);
+  EXPECT_NEAR(gp.preview_speed_mps, v_far, 1e-9);
+  EXPECT_LE(gp.target_speed_mps, v_far + 1e-9);
+  // Disabled: no cap.
+  GuidingPathConfig off = cfg;
+  off.curve_preview = false;
+  EXPECT_TRUE(std::isinf(CurvePreviewSpeed(map, LaneTrack{&seq, len - 40.0}, 14.0, prof, off)));
+}
+
+TEST(CurvePreview, LowerLateralGripGivesALowerCap) {
+  const RoadMap map = MakeFourWay(JunctionType::kPriority, 2, 100.0);
+  const std::vector<LaneId> seq = RightTurnSequence(map);
+  auto grippy = TestProfile();
+  auto tall = grippy;
+  tall.lateral_grip = 0.7 * grippy.lateral_grip;  // e.g. an SUV's rollover-limited grip
+  const double s0 = map.lane_length(seq.front()) - 5.0;
+  const double v_grippy = CurvePreviewSpeed(map, LaneTrack{&seq, s0}, 8.0, grippy, {});
+  const double v_tall = CurvePreviewSpeed(map, LaneTrack{&seq, s0}, 8.0, tall, {});
+  EXPECT_LT(v_tall, v_grippy - 0.3);
 }
 
 TEST(ComputeGuidingPath, LaneChangeBlendsDepartureAndDestination) {
