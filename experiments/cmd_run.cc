@@ -28,6 +28,7 @@ struct RunArgs {
   double depart_s = 0.0;
   double end_s = -1.0;
   int control_substeps = 5;
+  int candidates = 0;
 };
 
 int Run(const RunArgs& a) {
@@ -58,6 +59,8 @@ int Run(const RunArgs& a) {
   o.gui = a.gui;
   o.backend = a.gui ? "libtraci" : a.backend;
   o.control_substeps = a.control_substeps;
+  if (a.candidates < 0) throw UserError("--candidates must be positive");
+  o.candidates = a.candidates;
   if (a.end_s > 0) o.end_time_s = a.end_s;
   o.out_dir = !a.out.empty() ? a.out
                              : fmt::format("out/{}-{}-{}-s{}", sc.RunId(), a.vehicle, a.driver, a.seed);
@@ -89,6 +92,8 @@ const CommandRegistrar kRegistrar(
       app.add_option("--to", a->to, "With --sumocfg: the ego's destination edge");
       app.add_option("--depart", a->depart_s, "With --sumocfg: departure time (s)")->capture_default_str();
       app.add_option("--end", a->end_s, "End time (s); default: the scenario's");
+      app.add_option("--candidates", a->candidates,
+                     "Candidate controls per planning update (default: the planner's, 150)");
       app.add_option("--control-substeps", a->control_substeps, "PID/physics updates per SUMO step")
           ->capture_default_str();
       return [a] { return Run(*a); };

@@ -39,6 +39,7 @@ int Sweep(const SweepArgs& a, const CLI::App& app) {
   if (given("--scenario")) s.scenario = a.spec.scenario;
   if (given("--vehicles")) s.vehicles = a.spec.vehicles;
   if (given("--seeds")) s.seeds = a.spec.seeds;
+  if (given("--candidates")) s.candidates = a.spec.candidates;
   if (given("--jobs")) s.jobs = a.spec.jobs;
   if (given("--out")) s.out = a.spec.out;
   if (given("--driver")) s.driver = a.spec.driver;
@@ -73,6 +74,10 @@ const CommandRegistrar kSweep(
           ->delimiter(',');
       app.add_option("--cyclists-per-hour", a->bikes, "Cyclists per hour (one, or one per density)")->delimiter(',');
       app.add_option("--seeds", a->spec.seeds, "Seeds")->delimiter(',')->capture_default_str();
+      app.add_option("--candidates", a->spec.candidates,
+                     "Candidate controls per update (0: planner default); a list sweeps them")
+          ->delimiter(',')
+          ->capture_default_str();
       app.add_option("--jobs", a->spec.jobs, "Runs in parallel (default: number of cores)");
       app.add_option("--out", a->spec.out, "Output directory")->capture_default_str();
       app.add_option("--end", a->end_s, "End time of every run (s); default: the scenario's");

@@ -208,6 +208,7 @@ bridge::SessionConfig MakeSessionConfig(const RunContext& cx) {
                 {"vehicle", cx.vehicle.name},
                 {"driver", ToString(cx.opt.driver)},
                 {"seed", cx.opt.seed},
+                {"candidates", cx.opt.candidates},
                 {"mu", cx.sc.mu},
                 {"end_time_s", cx.opt.end_time_s.value_or(cx.sc.end_time_s)}};
   return c;
@@ -281,6 +282,7 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
   PlannerConfig pc;
   pc.box_ahead_of_com_m = cx.vehicle.box_center_ahead_of_com_m;
   if (cx.sc.ego.desired_speed_mps) pc.cruise_speed_mps = *cx.sc.ego.desired_speed_mps;
+  if (cx.opt.candidates > 0) pc.sampling.candidate_count = cx.opt.candidates;
   Planner planner(cx.map, profile, pc);
   PlannerState state;
 

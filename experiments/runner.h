@@ -42,6 +42,7 @@ struct RunOptions {
   bool trace_planner = false;    // keep the full planner trace of the last update
   bool quiet = false;            // no progress line on stderr
   int control_substeps = 5;      // PID + physics updates per SUMO step
+  int candidates = 0;            // candidate controls C per update; <= 0: the planner's default
 };
 
 struct RunOutcome {

@@ -93,7 +93,7 @@ SweepSpec ReadSweepFile(const std::string& path) {
     throw std::runtime_error(fmt::format("{}: not valid JSON: {}", path, e.what()));
   }
   static const std::set<std::string> kKeys = {"scenario", "vehicles", "densities", "pedestrians_per_hour",
-                                              "cyclists_per_hour", "seeds", "driver", "end_s",
+                                              "cyclists_per_hour", "seeds", "candidates", "driver", "end_s",
                                               "replace_routes", "jobs", "out", "plots"};
   SweepSpec s;
   std::vector<double> veh, peds, bikes;
@@ -106,6 +106,7 @@ SweepSpec ReadSweepFile(const std::string& path) {
       if (it.key() == "scenario") s.scenario = v.get<std::string>();
       if (it.key() == "vehicles") s.vehicles = ListOf<std::string>(v, where);
       if (it.key() == "seeds") s.seeds = ListOf<int>(v, where);
+      if (it.key() == "candidates") s.candidates = ListOf<int>(v, where);
       if (it.key() == "driver") s.driver = v.get<std::string>();
       if (it.key() == "end_s") s.end_s = v.get<double>();
       if (it.key() == "replace_routes") s.replace_routes = v.get<bool>();
@@ -199,8 +200,10 @@ DemandSpec DemandFor(const Scenario& sc, const SweepSpec& spec, const DensityPoi
   return ds;
 }
 
-json RunParams(const SweepSpec& spec, const Scenario& sc, const std::string& vehicle, const DensityPoint& d, int seed) {
+json RunParams(const SweepSpec& spec, const Scenario& sc, const std::string& vehicle, const DensityPoint& d, int seed,
+               int candidates) {
   json p{{"scenario", sc.FullName()},
+         {"candidates", candidates},
          {"vehicle", vehicle},
          {"driver", spec.driver},
          {"seed", seed},
@@ -246,6 +249,7 @@ std::vector<std::string> Prepare(const PlannedRun& p, const Scenario& sc, const 
                                   "--vehicle", p.r.vehicle, "--seed", std::to_string(p.r.seed),
                                   "--driver", spec.driver, "--out", dir.string()};
   if (spec.end_s) cmd.insert(cmd.end(), {"--end", fmt::format("{}", *spec.end_s)});
+  if (p.r.candidates > 0) cmd.insert(cmd.end(), {"--candidates", std::to_string(p.r.candidates)});
   return cmd;
 }
 
@@ -254,14 +258,18 @@ std::vector<PlannedRun> Plan(const SweepSpec& spec, const Scenario& sc) {
   for (const auto& v : spec.vehicles) {
     for (const auto& d : spec.densities) {
       for (int seed : spec.seeds) {
-        PlannedRun p;
-        p.r.vehicle = v;
-        p.r.density = d;
-        p.r.seed = seed;
-        p.r.id = fmt::format("{}-{}-{}-s{}", sc.RunId(), v, d.Label(), seed);
-        p.r.run_dir = (fs::path(spec.out) / "runs" / p.r.id).string();
-        p.params = RunParams(spec, sc, v, d, seed);
-        runs.push_back(std::move(p));
+        for (int c : spec.candidates) {
+          PlannedRun p;
+          p.r.vehicle = v;
+          p.r.density = d;
+          p.r.seed = seed;
+          p.r.candidates = c;
+          p.r.id = fmt::format("{}-{}-{}-s{}", sc.RunId(), v, d.Label(), seed);
+          if (c > 0) p.r.id += fmt::format("-c{}", c);
+          p.r.run_dir = (fs::path(spec.out) / "runs" / p.r.id).string();
+          p.params = RunParams(spec, sc, v, d, seed, c);
+          runs.push_back(std::move(p));
+        }
       }
     }
   }
@@ -289,6 +297,10 @@ void Validate(const SweepSpec& spec) {
     throw UserError(fmt::format("unknown driver '{}' (valid: autonovi, sumo)", spec.driver));
   }
   if (spec.end_s && !(*spec.end_s > 0)) throw UserError("--end must be positive");
+  if (spec.candidates.empty()) throw UserError("empty grid: give at least one candidate count");
+  for (int c : spec.candidates) {
+    if (c < 0) throw UserError(fmt::format("candidate count {} must be >= 0 (0: default)", c));
+  }
 }
 
 // ------------------------------------------------------------ locking --
@@ -621,7 +633,8 @@ void WriteCsv(const fs::path& path, const std::vector<RunRow>& rows) {
   {
     std::ofstream f(tmp);
     if (!f) throw std::runtime_error(fmt::format("cannot write {}", path.string()));
-    f << "run_id,vehicle,vehicles_per_km_lane,pedestrians_per_hour,cyclists_per_hour,seed,state,error,run_dir,"
+    f << "run_id,vehicle,vehicles_per_km_lane,pedestrians_per_hour,cyclists_per_hour,seed,candidates,state,error,"
+         "run_dir,"
          "demand_initial_vehicles,demand_flow_vehicles,demand_pedestrians,demand_cyclists";
     for (const char* c : kStatColumns) f << "," << c;
     for (const auto& k : metric_keys) f << "," << Csv("m." + k);
@@ -630,7 +643,7 @@ void WriteCsv(const fs::path& path, const std::vector<RunRow>& rows) {
       const SweepRunResult& r = *rows[i].run;
       const json& d = rows[i].demand;
       f << Csv(r.id) << "," << r.vehicle << "," << Num(r.density.vehicles_per_km_lane) << ","
-        << Num(r.density.pedestrians_per_hour) << "," << Num(r.density.cyclists_per_hour) << "," << r.seed << ","
+        << Num(r.density.pedestrians_per_hour) << "," << Num(r.density.cyclists_per_hour) << "," << r.seed << "," << r.candidates << ","
         << r.state << "," << Csv(r.error) << "," << Csv(r.run_dir);
       for (const char* k : {"initial_vehicles", "flow_vehicles", "pedestrians", "cyclists"}) {
         f << "," << (d.contains(k) ? std::to_string(d[k].get<long>()) : "");

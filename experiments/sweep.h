@@ -47,6 +47,9 @@ struct SweepSpec {
   std::vector<std::string> vehicles = {"hatchback"};
   std::vector<DensityPoint> densities;
   std::vector<int> seeds = {1};
+  // Candidate controls per planning update (the x axis of the paper's cost
+  // timing plot); 0 = the planner's default.
+  std::vector<int> candidates = {0};
   std::string driver = "autonovi";
   std::optional<double> end_s;                // overrides the scenario's end time
   bool replace_routes = false;                // drop the scenario's own route files
@@ -60,7 +63,7 @@ struct SweepSpec {
 // "vehicles", "densities" (numbers = vehicles/km/lane, or objects with
 // "vehicles_per_km_lane", "pedestrians_per_hour", "cyclists_per_hour"),
 // "pedestrians_per_hour" / "cyclists_per_hour" (one value, or one per
-// density), "seeds", "driver", "end_s", "replace_routes", "jobs", "out",
+// density), "seeds", "candidates", "driver", "end_s", "replace_routes", "jobs", "out",
 // "plots". Throws std::runtime_error "<file>: <key>: <problem>".
 SweepSpec ReadSweepFile(const std::string& path);
 
@@ -75,6 +78,7 @@ struct SweepRunResult {
   std::string vehicle;
   DensityPoint density;
   int seed = 0;
+  int candidates = 0;  // 0: the planner's default
   std::string run_dir;
   std::string state;   // "done", "skipped" (finished earlier), "failed", "busy"
   std::string error;   // for failed / busy

@@ -66,6 +66,31 @@ const SweepRunResult& Find(const SweepOutcome& o, const std::string& label) {
   throw std::runtime_error("no run " + label);
 }
 
+// The candidate count is a sweep dimension (the x axis of the paper's cost
+// timing plot): each run's planner really samples that many candidates.
+TEST(Sweep, CandidateCountsReachThePlanner) {
+  const fs::path out = TmpDir("candidates");
+  SweepSpec spec = TinySpec(out, {2});
+  spec.candidates = {40, 300};
+  const SweepOutcome o = RunSweep(spec);
+  ASSERT_EQ(o.runs.size(), 2u);
+  for (const auto& r : o.runs) {
+    ASSERT_EQ(r.state, "done") << r.error;
+    std::ifstream f(fs::path(r.run_dir) / "planner.csv");
+    std::string header, row;
+    ASSERT_TRUE(std::getline(f, header));
+    ASSERT_TRUE(std::getline(f, row));
+    // Column 3 (candidates) of the first update.
+    std::stringstream ss(row);
+    std::string cell;
+    for (int i = 0; i < 3; ++i) std::getline(ss, cell, ',');
+    const int sampled = std::stoi(cell);
+    EXPECT_LE(sampled, r.candidates) << r.id;
+    EXPECT_GE(sampled, r.candidates * 8 / 10) << r.id;
+  }
+  EXPECT_THAT(Slurp(out / "sweep.csv"), HasSubstr(",1,300,done,"));
+}
+
 TEST(Sweep, ResumeSkipsFinishedRedoesInterruptedAndListsFailures) {
   const fs::path out = TmpDir("resume");
   // d2: finished by an earlier sweep (must not be touched).
@@ -94,8 +119,8 @@ TEST(Sweep, ResumeSkipsFinishedRedoesInterruptedAndListsFailures) {
 
   // The aggregate lists every run; the summary names the failure.
   const std::string csv = Slurp(o.csv_path);
-  EXPECT_THAT(csv, HasSubstr("highway-empty-hatchback-d3-s1,hatchback,3,0,0,1,done,"));
-  EXPECT_THAT(csv, HasSubstr("highway-empty-hatchback-d4-s1,hatchback,4,0,0,1,failed,"));
+  EXPECT_THAT(csv, HasSubstr("highway-empty-hatchback-d3-s1,hatchback,3,0,0,1,0,done,"));
+  EXPECT_THAT(csv, HasSubstr("highway-empty-hatchback-d4-s1,hatchback,4,0,0,1,0,failed,"));
   EXPECT_THAT(csv, HasSubstr("total_ms_p99"));
   const std::string md = Slurp(o.summary_path);
   EXPECT_THAT(md, HasSubstr("## Failed runs"));
