@@ -14,3 +14,7 @@ autonovi_add_test(sweep_test SOURCES sweep_test.cc
   LIBS autonovi_experiments LABELS experiments sumo TIMEOUT 300)
 target_compile_definitions(sweep_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(sweep_test autonovi)
+# Collision-avoidance properties of issue 5 (bicycle, jaywalk, sudden stop, car
+# entering) for all three vehicles against the real SUMO, one run per test.
+autonovi_add_test(scenario_safety_test SOURCES scenario_safety_test.cc
+  LIBS autonovi_experiments tinyxml2::tinyxml2 LABELS scenario sumo TIMEOUT 120)

@@ -1,0 +1,287 @@
+// Scenario property tests of issue 5 (collision avoidance): the closed loop
+// (experiments::RunScenario, real SUMO through libsumo) for the bicycle,
+// jaywalk, highway sudden-stop and car-entering variants, every one with each
+// of the three ego vehicles. One TEST per variant x vehicle, so gtest
+// discovery runs each simulation in its own process (one libsumo per process).
+//
+// The checks read the run directory the runner writes: metrics.json (through
+// RunOutcome::metrics), trace.csv (per-step ego state, box-to-box gaps by
+// type, lane) and fcd.xml (the other actors' positions; SUMO reports the front
+// bumper, the tests only need coarse positions).
+#include <gtest/gtest.h>
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiments/cli_registry.h"
+#include "experiments/runner.h"
+#include "experiments/scenario.h"
+
+namespace autonovi::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A CSV file as columns of strings, by header name.
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int Col(const std::string& name) const {
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return static_cast<int>(i);
+    }
+    ADD_FAILURE() << "no column " << name;
+    return -1;
+  }
+  // Numeric value (NaN when empty).
+  double Num(size_t row, int col) const {
+    const std::string& s = rows[row][static_cast<size_t>(col)];
+    return s.empty() ? std::nan("") : std::strtod(s.c_str(), nullptr);  // stod rejects denormals
+  }
+  const std::string& Str(size_t row, int col) const { return rows[row][static_cast<size_t>(col)]; }
+};
+
+std::vector<std::string> SplitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+Csv ReadCsv(const fs::path& path) {
+  Csv c;
+  std::ifstream f(path);
+  EXPECT_TRUE(f.good()) << path;
+  std::string line;
+  if (std::getline(f, line)) c.header = SplitComma(line);
+  while (std::getline(f, line)) {
+    std::vector<std::string> r = SplitComma(line);
+    r.resize(c.header.size());
+    c.rows.push_back(std::move(r));
+  }
+  return c;
+}
+
+// Positions of one actor over time from fcd.xml (front bumper, world m).
+struct ActorSample {
+  double t = 0.0, x = 0.0, y = 0.0, speed = 0.0;
+};
+std::vector<ActorSample> ActorTrack(const fs::path& fcd, const std::string& id) {
+  std::vector<ActorSample> out;
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(fcd.string().c_str()) != tinyxml2::XML_SUCCESS) {
+    ADD_FAILURE() << "cannot read " << fcd;
+    return out;
+  }
+  for (const auto* ts = doc.RootElement()->FirstChildElement("timestep"); ts != nullptr;
+       ts = ts->NextSiblingElement("timestep")) {
+    for (const char* kind : {"vehicle", "person"}) {
+      for (const auto* v = ts->FirstChildElement(kind); v != nullptr; v = v->NextSiblingElement(kind)) {
+        if (id != v->Attribute("id")) continue;
+        out.push_back({ts->DoubleAttribute("time"), v->DoubleAttribute("x"), v->DoubleAttribute("y"),
+                       v->DoubleAttribute("speed")});
+      }
+    }
+  }
+  return out;
+}
+
+// The actor's sample closest in time to t (the track must not be empty).
+ActorSample At(const std::vector<ActorSample>& track, double t) {
+  ActorSample best = track.front();
+  for (const ActorSample& s : track) {
+    if (std::fabs(s.t - t) < std::fabs(best.t - t)) best = s;
+  }
+  return best;
+}
+
+struct Run {
+  RunOutcome out;
+  fs::path dir;
+  Csv trace;
+};
+
+Run RunVariant(const std::string& scenario, const std::string& vehicle, double end_s) {
+  Run r;
+  std::string tag = scenario + "-" + vehicle;
+  std::replace(tag.begin(), tag.end(), ':', '_');
+  r.dir = fs::path(::testing::TempDir()) / "scenario_safety" / tag;
+  fs::remove_all(r.dir);
+  const Scenario sc = LoadScenario(scenario, DataDir());
+  RunOptions opt;
+  opt.vehicle = vehicle;
+  opt.out_dir = r.dir.string();
+  opt.end_time_s = end_s;
+  opt.quiet = true;
+  r.out = RunScenario(sc, opt);
+  r.trace = ReadCsv(r.dir / "trace.csv");
+  return r;
+}
+
+// Smallest value of a gap column (inf when never observed).
+double MinOf(const Csv& c, const std::string& col) {
+  const int k = c.Col(col);
+  double m = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < c.rows.size(); ++i) {
+    const double v = c.Num(i, k);
+    if (!std::isnan(v)) m = std::min(m, v);
+  }
+  return m;
+}
+
+void ExpectNoCollision(const Run& r) {
+  EXPECT_EQ(r.out.metrics.collisions, 0) << r.dir;
+  EXPECT_EQ(r.out.metrics.sumo_collisions, 0) << r.dir;
+}
+
+// ---- Bicycle ------------------------------------------------------------------
+// The cyclist rides in e0_0 / e1_0 (y = -4.8); the next lane is index 1.
+constexpr double kBicycleEndS = 30.0;
+
+bool InNextLane(const std::string& lane_id) {
+  return lane_id.size() > 2 && lane_id.compare(lane_id.size() - 2, 2, "_1") == 0;
+}
+
+// Passes with >= 1.5 m of clearance, or in the next lane (never closer than 1 m).
+void ExpectSafePass(const Run& r) {
+  ExpectNoCollision(r);
+  const Csv& c = r.trace;
+  const int gap = c.Col("gap_cyclist_m"), lane = c.Col("lane_id"), x = c.Col("x_m");
+  for (size_t i = 0; i < c.rows.size(); ++i) {
+    const double g = c.Num(i, gap);
+    if (std::isnan(g) || g >= 1.5) continue;
+    EXPECT_TRUE(InNextLane(c.Str(i, lane)))
+        << "t=" << c.Str(i, 0) << ": " << g << " m from the cyclist in lane " << c.Str(i, lane);
+    EXPECT_GE(g, 1.0) << "t=" << c.Str(i, 0);
+  }
+  const std::vector<ActorSample> bike = ActorTrack(r.dir / "fcd.xml", "bike0");
+  ASSERT_FALSE(bike.empty());
+  const double t_end = c.Num(c.rows.size() - 1, 0);
+  EXPECT_GT(c.Num(c.rows.size() - 1, x), At(bike, t_end).x + 5.0) << "the ego did not pass the cyclist";
+}
+
+void BicycleFree(const std::string& vehicle) {
+  const Run r = RunVariant("bicycle:free", vehicle, kBicycleEndS);
+  ExpectSafePass(r);
+}
+
+// With adj0 beside the cyclist: the ego slows behind it and enters the next
+// lane only once adj0 is clear of the ego (>= 2 m box gap, no vehicle closer
+// than 1 m at any time).
+void BicycleAdjacent(const std::string& vehicle) {
+  const Run r = RunVariant("bicycle:adjacent", vehicle, kBicycleEndS);
+  ExpectSafePass(r);
+  const Csv& c = r.trace;
+  const int lane = c.Col("lane_id"), v = c.Col("speed_mps"), gv = c.Col("gap_vehicle_m");
+  size_t first = c.rows.size();
+  for (size_t i = 0; i < c.rows.size() && first == c.rows.size(); ++i) {
+    if (InNextLane(c.Str(i, lane))) first = i;
+  }
+  ASSERT_LT(first, c.rows.size()) << "never moved over";
+  double v_min = c.Num(0, v);
+  for (size_t i = 0; i < first; ++i) v_min = std::min(v_min, c.Num(i, v));
+  EXPECT_LT(v_min, 8.0) << "did not slow below the adjacent car's speed before moving over";
+  EXPECT_GE(c.Num(first, gv), 2.0) << "moved over at t=" << c.Str(first, 0) << " next to a car";
+  EXPECT_GE(MinOf(c, "gap_vehicle_m"), 1.0);
+}
+
+// ---- Jaywalker ------------------------------------------------------------------
+// The ego drives in e0_1 (y in [-6.4, -3.2]); "jay" walks north along x = 180.
+void JaywalkNear(const std::string& vehicle) {
+  const Run r = RunVariant("jaywalk:near", vehicle, 30.0);
+  ExpectNoCollision(r);
+  EXPECT_GE(MinOf(r.trace, "gap_pedestrian_m"), 2.0) << "did not stop short with 2 m to spare";
+  const Csv& c = r.trace;
+  const int v = c.Col("speed_mps");
+  size_t stop = c.rows.size();
+  for (size_t i = 0; i < c.rows.size() && stop == c.rows.size(); ++i) {
+    if (c.Num(i, v) < 0.3) stop = i;
+  }
+  ASSERT_LT(stop, c.rows.size()) << "never stopped for the pedestrian";
+  size_t go = c.rows.size();
+  for (size_t i = stop; i < c.rows.size() && go == c.rows.size(); ++i) {
+    if (c.Num(i, v) > 1.0) go = i;
+  }
+  ASSERT_LT(go, c.rows.size()) << "never moved off again";
+  const std::vector<ActorSample> jay = ActorTrack(r.dir / "fcd.xml", "jay");
+  ASSERT_FALSE(jay.empty());
+  EXPECT_GT(At(jay, c.Num(go, 0)).y, -3.2) << "moved off at t=" << c.Str(go, 0)
+                                           << " with the pedestrian still in the ego's lane";
+  EXPECT_TRUE(r.out.completed);
+}
+
+void JaywalkFar(const std::string& vehicle) {
+  const Run r = RunVariant("jaywalk:far", vehicle, 30.0);
+  ExpectNoCollision(r);
+  EXPECT_GE(MinOf(r.trace, "gap_pedestrian_m"), 2.0);
+  EXPECT_TRUE(r.out.completed);
+}
+
+// ---- Sudden stop --------------------------------------------------------------------
+// From 27 m/s the lead brakes at 8 m/s^2 at t = 10 s; a gap of 1 m stays.
+void SuddenStop(const std::string& variant, const std::string& vehicle) {
+  const Run r = RunVariant("highway:" + variant, vehicle, 25.0);
+  ExpectNoCollision(r);
+  EXPECT_GE(r.trace.Num(0, r.trace.Col("speed_mps")), 25.0) << "not from highway speed";
+  EXPECT_GE(MinOf(r.trace, "gap_vehicle_m"), 1.0);
+}
+
+// ---- Car entering ------------------------------------------------------------------------
+// The blocker stops across the right lane (one lane) or both lanes near x = 306.
+// One lane blocked: the ego brakes and steers into the free lane and passes.
+// Both blocked: it stops short.
+void CarEntering(const std::string& variant, const std::string& vehicle) {
+  const Run r = RunVariant("car_entering:" + variant, vehicle, 20.0);
+  ExpectNoCollision(r);
+  EXPECT_GE(MinOf(r.trace, "gap_vehicle_m"), 0.5);
+  const Csv& c = r.trace;
+  const int x = c.Col("x_m"), y = c.Col("y_m"), v = c.Col("speed_mps");
+  const size_t last = c.rows.size() - 1;
+  const double v0 = c.Num(0, v), y0 = c.Num(0, y);
+  double v_min = v0, dy_max = 0.0;
+  for (size_t i = 0; i < c.rows.size(); ++i) {
+    if (c.Num(i, x) > 312.0) break;  // past the blocker
+    v_min = std::min(v_min, c.Num(i, v));
+    dy_max = std::max(dy_max, c.Num(i, y) - y0);
+  }
+  if (variant.find("right") != std::string::npos) {
+    EXPECT_GT(c.Num(last, x), 315.0) << "did not get past the blocker";
+    EXPECT_GE(dy_max, 2.0) << "did not steer into the free lane";
+    EXPECT_LT(v_min, v0 - 0.5) << "did not brake while swerving";
+  } else {
+    EXPECT_LT(c.Num(last, x), 306.0) << "drove through the blocked road";
+    EXPECT_LT(c.Num(last, v), 0.5) << "did not stop";
+  }
+}
+
+#define SAFETY_TESTS(vehicle)                                                            \
+  TEST(BicycleFree, vehicle) { BicycleFree(#vehicle); }                                  \
+  TEST(BicycleAdjacent, vehicle) { BicycleAdjacent(#vehicle); }                          \
+  TEST(JaywalkNear, vehicle) { JaywalkNear(#vehicle); }                                  \
+  TEST(JaywalkFar, vehicle) { JaywalkFar(#vehicle); }                                    \
+  TEST(SuddenStopEmpty, vehicle) { SuddenStop("empty", #vehicle); }                      \
+  TEST(SuddenStopTraffic, vehicle) { SuddenStop("traffic", #vehicle); }                  \
+  TEST(CarEntering10mphRight, vehicle) { CarEntering("10mph_right", #vehicle); }         \
+  TEST(CarEntering10mphBoth, vehicle) { CarEntering("10mph_both", #vehicle); }           \
+  TEST(CarEntering30mphRight, vehicle) { CarEntering("30mph_right", #vehicle); }         \
+  TEST(CarEntering30mphBoth, vehicle) { CarEntering("30mph_both", #vehicle); }           \
+  TEST(CarEntering50mphRight, vehicle) { CarEntering("50mph_right", #vehicle); }         \
+  TEST(CarEntering50mphBoth, vehicle) { CarEntering("50mph_both", #vehicle); }
+
+SAFETY_TESTS(hatchback)
+SAFETY_TESTS(sports)
+SAFETY_TESTS(suv)
+
+}  // namespace
+}  // namespace autonovi::experiments
