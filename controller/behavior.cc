@@ -37,6 +37,12 @@ BehaviorConfig BehaviorConfig::Defaults() {
   c.stopping.longitudinal_sample_scale = 1.5;
   c.stopping.weights.vel = 2.0;
   c.stopping.weights.prog = 0.2;
+  // Wrong-lane stop: like stopping, but crossing into the maneuver's lane is wanted.
+  c.wrong_lane = c.stopping;
+  c.wrong_lane.steer_range_rad = 0.35;
+  c.wrong_lane.lateral_sample_scale = 1.5;
+  c.wrong_lane.weights.lane = 0.25;
+  c.wrong_lane.weights.mdist = 4.0;
   c.waiting.steer_range_rad = 0.1;
   c.waiting.allow_lane_change = false;
   c.waiting.weights.vel = 2.0;
@@ -81,6 +87,8 @@ bool IsLaneChange(BehaviorState s) {
 // the header, in priority order).
 Decision RuleAndRouteState(const BehaviorConfig& c, const BehaviorInputs& in) {
   const bool stopped = std::abs(in.speed_mps) < c.stopped_speed_mps;
+  if (in.must_stop && in.wrong_lane && !in.hold)
+    return {BehaviorState::kStopping, "wrong lane for the next maneuver: stop short, change lanes"};
   if ((in.must_stop || in.hold) && stopped) return {BehaviorState::kWaiting, "held by traffic rules, stopped"};
   if (in.must_stop) return {BehaviorState::kStopping, "stop point ahead"};
   if (in.has_maneuver && (in.in_junction || in.distance_to_maneuver_m <= c.turn_trigger_distance_m)) {
@@ -157,6 +165,7 @@ BehaviorResult StepBehavior(const BehaviorConfig& config, const BehaviorInputs& 
   }
   r.state = memory.state;
   r.params = ParamsFor(config, memory.state);
+  if (memory.state == BehaviorState::kStopping && in.wrong_lane && !in.hold) r.params = config.wrong_lane;
   r.reason = d.reason;
   return r;
 }

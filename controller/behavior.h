@@ -19,6 +19,11 @@
 //                           lane_centered_heading_tol_rad, then re-evaluated (usually
 //                           kLaneFollow). Aborted (re-evaluated) if the ego ends up on a lane
 //                           that is neither origin nor target, or after lane_change_timeout_s.
+//   -> kStopping            the only stop is the wrong-lane stop of the traffic rules
+//                           (inputs.wrong_lane, must_stop without hold), moving or not:
+//                           lane changes stay allowed and the `wrong_lane` parameter set
+//                           is used (cheaper lane crossing, stronger c_mdist), so the ego
+//                           merges into a source lane of its maneuver before the junction.
 //   -> kWaiting             traffic rules hold the ego (must_stop or hold) and
 //                           speed < stopped_speed_mps (red light, stop sign, cross traffic,
 //                           all-way stop queue).
@@ -92,6 +97,7 @@ struct BehaviorConfig {
   BehaviorParams stopping;
   BehaviorParams waiting;
   BehaviorParams emergency;
+  BehaviorParams wrong_lane;    // kStopping for the wrong-lane stop (see the header)
   double turn_trigger_distance_m = 15.0;       // within this of p_m a turn starts
   double lane_centered_tolerance_m = 0.4;      // |lateral| to end a lane change
   double lane_centered_heading_tol_rad = 0.08;  // |heading error| to end a lane change
@@ -99,7 +105,8 @@ struct BehaviorConfig {
   double stopped_speed_mps = 0.1;              // below this the ego counts as stopped
 
   // Defaults per state (turns: steering +-0.12 rad, drift x3, no lane change;
-  // lane change: drift x0.2, lane x0; stopping/waiting: vel x2; emergency: brake).
+  // lane change: drift x0.2, lane x0; stopping/waiting: vel x2; emergency: brake;
+  // wrong lane: as stopping with lane x0.25, mdist x4).
   static BehaviorConfig Defaults();
 };
 
@@ -125,6 +132,9 @@ struct BehaviorInputs {
   // Traffic rules (TrafficRuleResult).
   bool must_stop = false;  // a stop point is active ahead
   bool hold = false;       // rules hold the ego where it is (waiting for clearance)
+  // The stop is the rules' wrong-lane stop (RuleReason::kWrongLane): the ego is on
+  // a lane without a connection onto the route's next edge.
+  bool wrong_lane = false;
   // Optimisation (previous step's chosen candidate).
   LaneChangeDirection lane_change = LaneChangeDirection::kNoChange;
   LaneId lane_change_target = kNone;

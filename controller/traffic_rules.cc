@@ -16,6 +16,7 @@ const char* ToString(RuleReason r) {
     case RuleReason::kStopSign: return "stop_sign";
     case RuleReason::kAllWayStop: return "all_way_stop";
     case RuleReason::kYield: return "yield";
+    case RuleReason::kWrongLane: return "wrong_lane";
   }
   return "none";
 }
@@ -434,6 +435,44 @@ void JunctionRule(Ctx& c, const Approach& a) {
   }
 }
 
+// True when `lane` lies on the from-edge of `connection` but has no connection
+// onto its destination edge (the paper's WrongLane for the next maneuver).
+bool OnWrongLane(const RoadMap& map, LaneId lane, ConnectionId connection) {
+  if (lane == kNone || connection == kNone || map.lane(lane).internal) return false;
+  const Connection& con = map.connection(connection);
+  if (con.from_lane == lane || map.lane(con.from_lane).edge != map.lane(lane).edge) return false;
+  const EdgeId to_edge = map.lane(con.to_lane).edge;
+  for (ConnectionId o : map.lane(lane).outgoing) {
+    if (map.lane(map.connection(o).to_lane).edge == to_edge) return false;
+  }
+  return true;
+}
+
+void WrongLaneRule(Ctx& c) {
+  const LaneId lane = c.snap.ego.lane;
+  if (!c.cfg.wrong_lane_rule || !OnWrongLane(c.map, lane, c.in.connection)) return;
+  const double front_s = c.snap.ego.lane_s_m + 0.5 * c.snap.ego.box.length_m;
+  const double to_end = c.map.StopLineS(lane) - front_s;
+  const double hold = to_end - c.cfg.wrong_lane_merge_room_m;  // to the hold point
+  if (hold - c.cfg.stop_margin_m > c.cfg.wrong_lane_activation_m) return;
+  // Another stop (red, stop sign) active, or short of the hold point: stop there.
+  if (c.out.must_stop || hold - c.cfg.stop_margin_m > c.cfg.stop_zone_m) {
+    if (hold - c.cfg.stop_margin_m < 0.0) {  // past it: the lane end
+      CapToStop(c, lane, to_end, RuleReason::kWrongLane);
+      return;
+    }
+    CapToStop(c, lane, hold, RuleReason::kWrongLane);
+    if (c.out.reason != RuleReason::kWrongLane) return;  // a stricter stop stays
+    c.out.stop_s_m = std::max(0.0, front_s + hold - c.cfg.stop_margin_m);
+    c.out.stop_point = c.map.PointOnLane(lane, std::min(c.out.stop_s_m, c.map.lane_length(lane)));
+    return;
+  }
+  // At or past the hold point with no other stop: creep towards the lane end
+  // (the stop point), merging when a gap opens.
+  CapToStop(c, lane, to_end, RuleReason::kWrongLane);
+  c.out.v_rule_mps = std::min(c.out.v_rule_mps, c.cfg.wrong_lane_creep_speed_mps);
+}
+
 void CheckInputs(const TrafficRuleConfig& cfg, const WorldSnapshot& snap) {
   if (!(cfg.horizon_s > 0.0)) throw std::invalid_argument("traffic_rules: horizon_s must be > 0");
   if (!std::isfinite(snap.ego.speed_mps) || !std::isfinite(snap.time_s))
@@ -454,6 +493,7 @@ TrafficRuleResult ApplyTrafficRules(const RoadMap& map, const TrafficRuleConfig&
   if (snapshot.signal) SignalRule(c);
   const Approach a = FindApproach(map, snapshot, inputs);
   JunctionRule(c, a);
+  WrongLaneRule(c);
   return out;
 }
 

@@ -32,6 +32,18 @@
 //     inputs.path_clear the cap is the red-light stop at the line (waiting
 //     there once stopped). Once clear, or once the ego can no longer stop
 //     comfortably / its front is past the line, it commits and goes.
+//   * wrong lane (not in the paper, which leaves it to c_mdist): when the ego is
+//     on a normal lane of the route's next maneuver's source edge that has no
+//     connection onto the maneuver's destination edge, it must not enter the
+//     junction from there. Within wrong_lane_activation_m of the stop point the
+//     ego slows to a stop wrong_lane_merge_room_m before the end of its lane
+//     (room left to merge into a source lane) as for red; within stop_zone_m of
+//     that point, unless another stop (red, stop sign) is active, it creeps on
+//     towards the lane end (the stop point then) at most at
+//     wrong_lane_creep_speed_mps, so gaps in a moving queue beside it come by.
+//     The planner keeps lane changes allowed while this is the reason
+//     (BehaviorInputs::wrong_lane), so the ego merges as soon as a gap allows
+//     instead of missing the turn and re-routing.
 // Rule state (full-stop flag, all-way queue, arrival times, latches) is kept in
 // TrafficRuleState, passed in and out. Failure contract: non-finite inputs or
 // tau <= 0 throw std::invalid_argument("traffic_rules: ...").
@@ -62,6 +74,10 @@ struct TrafficRuleConfig {
   double arrival_tie_s = 0.05;           // arrivals within this of the ego's count as earlier
   double conflict_time_gap_s = 4.0;      // FoeArrivesWithin default gap
   double lookahead_m = 150.0;            // signals / junctions farther than this are ignored
+  bool wrong_lane_rule = true;           // the wrong-lane stop (see above)
+  double wrong_lane_merge_room_m = 20.0;  // stop this far before the end of a wrong lane
+  double wrong_lane_activation_m = 60.0;  // ...once the stop point is this close
+  double wrong_lane_creep_speed_mps = 3.0;  // past the hold point: creep to the lane end
 };
 
 // Why the cap is what it is.
@@ -74,6 +90,7 @@ enum class RuleReason {
   kStopSign,
   kAllWayStop,
   kYield,
+  kWrongLane,     // on a lane without a connection onto the route's next edge
 };
 const char* ToString(RuleReason r);
 

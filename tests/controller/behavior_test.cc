@@ -170,6 +170,31 @@ TEST_F(BehaviorFsm, RejectsNonFiniteInput) {
   EXPECT_THROW(Step(in), std::invalid_argument);
 }
 
+TEST_F(BehaviorFsm, WrongLaneStopKeepsLaneChangesAllowedEvenWhenStopped) {
+  BehaviorInputs in = Cruise(0.0);
+  in.must_stop = true;
+  in.wrong_lane = true;
+  BehaviorResult r = Step(in);
+  EXPECT_EQ(r.state, BehaviorState::kStopping);
+  EXPECT_TRUE(r.params.allow_lane_change);
+  EXPECT_DOUBLE_EQ(r.params.weights.mdist, config_.wrong_lane.weights.mdist);
+  EXPECT_GT(r.params.weights.mdist, 1.0);
+  EXPECT_LT(r.params.weights.lane, 1.0);
+  in.speed_mps = 0.0;  // stopped: still not kWaiting (which forbids lane changes)
+  r = Step(in);
+  EXPECT_EQ(r.state, BehaviorState::kStopping);
+  EXPECT_TRUE(r.params.allow_lane_change);
+  // A plain stop (red light) stopped: waiting, no lane change.
+  in.wrong_lane = false;
+  r = Step(in);
+  EXPECT_EQ(r.state, BehaviorState::kWaiting);
+  EXPECT_FALSE(r.params.allow_lane_change);
+  // A hold (cross traffic) wins over the wrong-lane exemption.
+  in.wrong_lane = true;
+  in.hold = true;
+  EXPECT_EQ(Step(in).state, BehaviorState::kWaiting);
+}
+
 TEST(CandidateLaneChange, DetectsTheCrossedBoundary) {
   const RoadMap map = testing::MakeStraightRoad(3, 200.0);
   const LaneId l1 = map.FindLane("in_1");  // centre y = 4.8, boundaries at 3.2 and 6.4

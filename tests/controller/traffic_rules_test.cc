@@ -348,6 +348,50 @@ TEST_F(Rules, GreenMinorSignalIsAYield) {
   EXPECT_FALSE(r.must_stop);
 }
 
+TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsToTheLaneEnd) {
+  UseMap(JunctionType::kPriority);
+  // Route: right turn W -> S, only from W_in_0; the ego is on W_in_1.
+  TrafficRuleInputs in;
+  in.connection = map_.FindConnection(map_.FindLane("W_in_0"), map_.FindLane("S_out_0"));
+  auto apply = [&](const WorldSnapshot& w) { return ApplyTrafficRules(map_, cfg_, w, in, state_); };
+  const double len = map_.lane_length(map_.FindLane("W_in_1"));
+  // Far: the hold point is more than wrong_lane_activation_m away.
+  EXPECT_FALSE(apply(Snap("W_in_1", 10.0, 13.0, 0.0)).must_stop);
+  // Within reach: stop wrong_lane_merge_room_m before the end, v' reaches it at tau.
+  WorldSnapshot w = Snap("W_in_1", 50.0, 13.0, 1.0);
+  TrafficRuleResult r = apply(w);
+  const double hold = FrontToLine(w) - cfg_.wrong_lane_merge_room_m - cfg_.stop_margin_m;
+  EXPECT_TRUE(r.must_stop);
+  EXPECT_FALSE(r.hold);
+  EXPECT_EQ(r.reason, RuleReason::kWrongLane);
+  EXPECT_NEAR(r.v_rule_mps, hold / cfg_.horizon_s, 1e-9);
+  EXPECT_NEAR(r.stop_distance_m, hold, 1e-9);
+  EXPECT_NEAR(r.stop_s_m, 50.0 + 0.5 * kEgoLength + hold, 1e-9);
+  EXPECT_EQ(r.stop_lane, map_.FindLane("W_in_1"));
+  // At the hold point with nothing else active: creep on towards the lane end.
+  w = Snap("W_in_1", len - cfg_.wrong_lane_merge_room_m - 0.5 * kEgoLength - 1.5, 0.0, 2.0);
+  r = apply(w);
+  EXPECT_EQ(r.reason, RuleReason::kWrongLane);
+  EXPECT_NEAR(r.v_rule_mps, cfg_.wrong_lane_creep_speed_mps, 1e-9);
+  EXPECT_NEAR(r.stop_s_m, map_.StopLineS(map_.FindLane("W_in_1")) - cfg_.stop_margin_m, 1e-9);
+  // ...but not while a red light holds it: it stays at the hold point.
+  AddSignal(w, SignalState::kRed);
+  r = apply(w);
+  EXPECT_TRUE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kWrongLane);
+  EXPECT_LT(r.v_rule_mps, 0.5);
+  // Near the lane end: the stop point is the lane end, never the junction.
+  w = Snap("W_in_1", len - 6.0, 1.0, 3.0);
+  r = apply(w);
+  EXPECT_TRUE(r.must_stop);
+  EXPECT_LE(r.v_rule_mps, (FrontToLine(w) - cfg_.stop_margin_m) / cfg_.horizon_s + 1e-9);
+  // On a source lane, or with the rule off: nothing.
+  EXPECT_FALSE(apply(Snap("W_in_0", 50.0, 13.0, 4.0)).must_stop);
+  cfg_.wrong_lane_rule = false;
+  EXPECT_FALSE(apply(Snap("W_in_1", 50.0, 13.0, 5.0)).must_stop);
+  EXPECT_STREQ(ToString(RuleReason::kWrongLane), "wrong_lane");
+}
+
 TEST_F(Rules, RejectsBadInput) {
   UseMap(JunctionType::kTrafficLight);
   WorldSnapshot w = Snap("W_in_0", 50.0, 10.0, 0.0);
