@@ -18,3 +18,10 @@ add_dependencies(sweep_test autonovi)
 # entering) for all three vehicles against the real SUMO, one run per test.
 autonovi_add_test(scenario_safety_test SOURCES scenario_safety_test.cc
   LIBS autonovi_experiments tinyxml2::tinyxml2 LABELS scenario sumo TIMEOUT 120)
+# Maneuver properties of issue 5 (dense traffic turn, S-turns, city) for all
+# three vehicles against the real SUMO; the S-turns test runs the autonovi
+# binary as child processes to compare the vehicles.
+autonovi_add_test(scenario_maneuver_test SOURCES scenario_maneuver_test.cc
+  LIBS autonovi_experiments LABELS scenario sumo TIMEOUT 240)
+target_compile_definitions(scenario_maneuver_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
+add_dependencies(scenario_maneuver_test autonovi)

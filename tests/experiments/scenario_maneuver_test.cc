@@ -1,0 +1,183 @@
+// Scenario property tests of issue 5 (maneuvers): the closed loop
+// (experiments::RunScenario, real SUMO through libsumo) for dense traffic
+// approaching a turn, the S-turns and the simulated city, with each of the
+// three ego vehicles.
+//   * dense_turn: the ego makes its turn at the stoplight (all goals reached,
+//     no re-route: RunOutcome::replans == 0, no collision), changes lanes to
+//     progress (it was on the inner lane wc_1 at some time) and turns from the
+//     outer lane wc_0 (the last approach lane before the junction).
+//   * s_turns: every vehicle completes; the SUV's highest speed on the curves
+//     (trace.csv rows on lane s_curves_0) is below the hatchback's and the
+//     sports car's, and the curvature binds (all below the 20 m/s limit). The
+//     three runs are child processes of the autonovi binary (one libsumo
+//     simulation per process), run two at a time.
+//   * city: all goals reached, no red-light or stop-sign violation, no collision.
+// One TEST per scenario x vehicle (gtest discovery: one process each).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiments/cli_registry.h"
+#include "experiments/process_pool.h"
+#include "experiments/runner.h"
+#include "experiments/scenario.h"
+
+namespace autonovi::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int Col(const std::string& name) const {
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return static_cast<int>(i);
+    }
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+};
+
+std::vector<std::string> SplitComma(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+Csv ReadCsv(const fs::path& path) {
+  Csv c;
+  std::ifstream f(path);
+  EXPECT_TRUE(f.good()) << path;
+  std::string line;
+  if (std::getline(f, line)) c.header = SplitComma(line);
+  while (std::getline(f, line)) {
+    std::vector<std::string> r = SplitComma(line);
+    r.resize(c.header.size());
+    c.rows.push_back(std::move(r));
+  }
+  return c;
+}
+
+fs::path RunDir(const std::string& scenario, const std::string& vehicle) {
+  return fs::path(::testing::TempDir()) / "scenario_maneuver" / (scenario + "-" + vehicle);
+}
+
+RunOutcome RunVariant(const std::string& scenario, const std::string& vehicle, const fs::path& dir) {
+  fs::remove_all(dir);
+  const Scenario sc = LoadScenario(scenario, DataDir());
+  RunOptions opt;
+  opt.vehicle = vehicle;
+  opt.out_dir = dir.string();
+  opt.quiet = true;
+  return RunScenario(sc, opt);
+}
+
+// Lanes the ego was on, in order, without repeats (trace.csv lane_id column).
+std::vector<std::string> LaneHistory(const Csv& trace) {
+  const int k = trace.Col("lane_id");
+  std::vector<std::string> lanes;
+  for (const auto& r : trace.rows) {
+    const std::string& l = r[static_cast<size_t>(k)];
+    if (!l.empty() && (lanes.empty() || lanes.back() != l)) lanes.push_back(l);
+  }
+  return lanes;
+}
+
+const std::vector<std::string> kVehicles{"hatchback", "sports", "suv"};
+
+class DenseTurn : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DenseTurn, TurnsAtTheStoplightFromTheOuterLaneWithoutReRoute) {
+  const fs::path dir = RunDir("dense_turn", GetParam());
+  const RunOutcome out = RunVariant("dense_turn", GetParam(), dir);
+  EXPECT_TRUE(out.completed) << "turn not made within the scenario time, see " << dir;
+  EXPECT_EQ(out.replans, 0) << "missed the turn and re-routed";
+  EXPECT_EQ(out.metrics.collisions, 0);
+  const std::vector<std::string> lanes = LaneHistory(ReadCsv(dir / "trace.csv"));
+  // Progress: the ego changed to the inner lane at some point.
+  auto visited = [&](const char* l) { return std::find(lanes.begin(), lanes.end(), l) != lanes.end(); };
+  EXPECT_TRUE(visited("wc_1")) << "never used the inner lane";
+  EXPECT_GE(out.metrics.lane_changes, 1);
+  // The turn itself: the last normal lane before leaving the edge wc is the outer lane.
+  std::string last_wc;
+  for (const std::string& l : lanes) {
+    if (l.rfind("wc_", 0) == 0) last_wc = l;
+  }
+  EXPECT_EQ(last_wc, "wc_0");
+  EXPECT_TRUE(visited("cs_0") || visited("cs_1")) << "never reached the south arm";
+}
+
+INSTANTIATE_TEST_SUITE_P(Vehicles, DenseTurn, ::testing::ValuesIn(kVehicles));
+
+class City : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(City, ReachesAllGoalsObeyingSignalsAndStopSigns) {
+  const fs::path dir = RunDir("city", GetParam());
+  const RunOutcome out = RunVariant("city", GetParam(), dir);
+  EXPECT_TRUE(out.completed) << "not all goals reached, see " << dir;
+  EXPECT_EQ(out.metrics.red_light_violations, 0);
+  EXPECT_EQ(out.metrics.stop_sign_violations, 0);
+  EXPECT_EQ(out.metrics.collisions, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vehicles, City, ::testing::ValuesIn(kVehicles));
+
+// Highest speed on the curved edge and whether the run completed.
+struct CurveRun {
+  bool completed = false;
+  double max_curve_speed_mps = 0.0;
+};
+
+CurveRun ReadCurveRun(const fs::path& dir) {
+  CurveRun r;
+  std::ifstream m(dir / "metrics.json");
+  std::stringstream text;
+  text << m.rdbuf();
+  r.completed = text.str().find("\"completed\": true") != std::string::npos;
+  const Csv trace = ReadCsv(dir / "trace.csv");
+  const int lane = trace.Col("lane_id"), speed = trace.Col("speed_mps");
+  for (const auto& row : trace.rows) {
+    if (row[static_cast<size_t>(lane)] != "s_curves_0") continue;
+    r.max_curve_speed_mps = std::max(r.max_curve_speed_mps, std::atof(row[static_cast<size_t>(speed)].c_str()));
+  }
+  return r;
+}
+
+TEST(STurns, EveryVehicleCompletesAndTheSuvIsSlowestThroughTheCurves) {
+  std::vector<ChildJob> jobs;
+  for (const std::string& v : kVehicles) {
+    const fs::path dir = RunDir("s_turns", v);
+    fs::remove_all(dir);
+    fs::create_directories(dir.parent_path());
+    jobs.push_back(ChildJob{{AUTONOVI_BIN, "run", "s_turns", "--vehicle", v, "--out", dir.string()},
+                            dir.string() + ".log"});
+  }
+  const std::vector<ChildResult> res = RunChildren(jobs, 2, [](size_t, const ChildResult&) {});
+  std::map<std::string, CurveRun> runs;
+  for (size_t i = 0; i < kVehicles.size(); ++i) {
+    ASSERT_EQ(res[i].exit_code, 0) << kVehicles[i] << ": see " << jobs[i].log_file;
+    runs[kVehicles[i]] = ReadCurveRun(RunDir("s_turns", kVehicles[i]));
+    EXPECT_TRUE(runs[kVehicles[i]].completed) << kVehicles[i];
+    // The curves bind: below the 20 m/s limit, and the ego did drive them.
+    EXPECT_GT(runs[kVehicles[i]].max_curve_speed_mps, 5.0) << kVehicles[i];
+    EXPECT_LT(runs[kVehicles[i]].max_curve_speed_mps, 19.0) << kVehicles[i];
+  }
+  EXPECT_LT(runs["suv"].max_curve_speed_mps, runs["hatchback"].max_curve_speed_mps);
+  EXPECT_LT(runs["suv"].max_curve_speed_mps, runs["sports"].max_curve_speed_mps);
+}
+
+}  // namespace
+}  // namespace autonovi::experiments
