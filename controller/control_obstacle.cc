@@ -238,9 +238,51 @@ void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoSh
   pred_ = prediction;
   ego_ = ego;
   config_ = config;
-  len_ = ego.length_m + 2.0 * config.safety_margin_m;
+  len_ = ego.length_m + 2.0 * config.safety_margin_m + config.front_margin_m;
   wid_ = ego.width_m + 2.0 * config.safety_margin_m;
-  radius_ = 0.5 * std::hypot(len_, wid_);
+  // The extended box is centred front_margin / 2 ahead of the footprint centre:
+  // the circle around the footprint centre must reach its far corners.
+  radius_ = 0.5 * std::hypot(len_, wid_) + 0.5 * config.front_margin_m +
+            std::max(0.0, config.vulnerable_margin_m) * std::sqrt(2.0) +
+            std::max(0.0, config.max_lateral_extra_m);
+  lateral_extra_m_ = 0.0;
+  scale_.assign(static_cast<size_t>(prediction != nullptr ? prediction->num_neighbors() : 0), 1.0);
+}
+
+CollisionChecker::Pair CollisionChecker::PairFor(int n, double f) const {
+  const bool vulnerable = pred_->type(n) == NeighborType::kPedestrian ||
+                          pred_->type(n) == NeighborType::kCyclist;
+  const double vm = vulnerable ? f * config_.vulnerable_margin_m : 0.0;
+  // No following gap to a virtual obstruction (a stop line is a line, not a car).
+  const bool obstruction = pred_->type(n) == NeighborType::kObstruction;
+  const double m = f * config_.safety_margin_m, fm = obstruction ? 0.0 : f * config_.front_margin_m;
+  return Pair{0.5 * (ego_.length_m + fm) + m, 0.5 * ego_.width_m + m + f * lateral_extra_m_, 0.5 * fm,
+              0.5 * pred_->length_m(n) + vm, 0.5 * pred_->width_m(n) + vm};
+}
+
+bool CollisionChecker::OverlapAt(const dynamics::KinematicState& st, int n, int i, double f) const {
+  const PredictedPose& q = pred_->pose(n, i);
+  const Pair pp = PairFor(n, f);
+  const double c = std::cos(st.heading_rad), sn = std::sin(st.heading_rad);
+  const Vec2 rel = ego_.BoxCenter(st) + pp.shift * Vec2(c, sn) - Vec2(q.x_m, q.y_m);
+  const BoxPair bp{q.cos_h, q.sin_h, pp.n_half_len, pp.n_half_wid, c, sn, pp.e_half_len, pp.e_half_wid};
+  return BoxesOverlap(bp, rel.x(), rel.y());
+}
+
+void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
+  lateral_extra_m_ = std::clamp(config_.lateral_margin_per_mps * std::fabs(x0.speed_mps), 0.0,
+                                std::max(0.0, config_.max_lateral_extra_m));
+  for (int n = 0; n < pred_->num_neighbors(); ++n) {
+    double& f = scale_[static_cast<size_t>(n)];
+    f = 1.0;
+    if (!OverlapAt(x0, n, 0, 1.0)) continue;
+    double lo = 0.0, hi = 1.0;  // free at lo (or overlapping even without margins)
+    for (int k = 0; k < 10; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (OverlapAt(x0, n, 0, mid) ? hi : lo) = mid;
+    }
+    f = lo;
+  }
 }
 
 Aabb CollisionChecker::EgoBounds(const dynamics::KinematicState* traj, int num_samples) const {
@@ -270,8 +312,8 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
     const PredictedPose* q = pred_->poses_of(n);
     const Aabb* nbc = pred_->chunk_bounds(n);
     const double r = radius_ + pred_->radius_m(n), r2 = r * r;
-    BoxPair bp{1.0, 0.0, 0.5 * pred_->length_m(n), 0.5 * pred_->width_m(n),
-               1.0, 0.0, 0.5 * len_,               0.5 * wid_};
+    const Pair pp = PairFor(n, margin_scale(n));
+    BoxPair bp{1.0, 0.0, pp.n_half_len, pp.n_half_wid, 1.0, 0.0, pp.e_half_len, pp.e_half_wid};
     for (int i = first; i < limit; ++i) {
       if (i % EgoSweep::kChunk == 0 || i == first) {
         // Skip the rest of this chunk when its bounds do not meet the neighbour's.
@@ -287,7 +329,7 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
       bp.ns = q[i].sin_h;
       bp.ec = ec[i];
       bp.es = es[i];
-      if (BoxesOverlap(bp, dx, dy)) {
+      if (BoxesOverlap(bp, dx + pp.shift * ec[i], dy + pp.shift * es[i])) {
         hit.neighbor = n;
         hit.sample = i;
         limit = i;
@@ -303,9 +345,7 @@ bool CollisionChecker::Overlaps(const dynamics::KinematicState& st, int n, int i
   const Vec2 rel = ego_.BoxCenter(st) - Vec2(q.x_m, q.y_m);
   const double r = radius_ + pred_->radius_m(n);
   if (rel.squaredNorm() > r * r) return false;  // bounding circles apart
-  const BoxPair bp{q.cos_h, q.sin_h, 0.5 * pred_->length_m(n), 0.5 * pred_->width_m(n),
-                   std::cos(st.heading_rad), std::sin(st.heading_rad), 0.5 * len_, 0.5 * wid_};
-  return BoxesOverlap(bp, rel.x(), rel.y());
+  return OverlapAt(st, n, i, margin_scale(n));
 }
 
 }  // namespace autonovi

@@ -103,9 +103,28 @@ inline void SmallAngleCosSin(double a, double* c, double* s) {
        a2 * (-1.0 / 39916800 + a2 * (1.0 / 6227020800.0)))))));
 }
 
+// Margins of the collision check. The ego box is inflated by safety_margin_m
+// on every side and extended by front_margin_m ahead (a following gap that
+// also absorbs the lag of the PIDs behind the kinematic rollout); the box of a
+// (not for obstructions such as the planner's virtual stop line); the box of a
+// pedestrian or cyclist is inflated by vulnerable_margin_m on every side (the
+// clearance the ego must keep from them: issue 5 asks >= 1.5 m when passing a
+// cyclist, >= 2 m when stopping for a pedestrian).
+// A margin already violated at sample 0 (the ego stands closer than the
+// margins to a neighbour) would make every candidate collide; for that
+// neighbour the margins are scaled down by the largest factor in [0, 1] that
+// leaves sample 0 free (StartFrom), so moving away or holding stays possible
+// while any further approach is still rejected.
 struct CollisionConfig {
-  double safety_margin_m = 0.25;  // added to every side of the ego box
-  int first_sample = 1;           // sample 0 is shared by all candidates; not tested
+  double safety_margin_m = 0.25;     // added to every side of the ego box
+  double front_margin_m = 1.0;       // added ahead of the ego box
+  double vulnerable_margin_m = 1.6;  // added around pedestrians and cyclists
+  // Extra side margin growing with the ego's speed at the start (StartFrom):
+  // min(lateral_margin_per_mps * v, max_lateral_extra_m) on each side, so a
+  // swerve past a car at highway speed keeps about a metre.
+  double lateral_margin_per_mps = 0.035;
+  double max_lateral_extra_m = 0.75;
+  int first_sample = 1;              // sample 0 is shared by all candidates; not tested
 };
 
 // First collision of a trajectory, if any.
@@ -127,6 +146,14 @@ class CollisionChecker {
  public:
   void Prepare(const NeighborPrediction* prediction, const EgoShape& ego,
                const CollisionConfig& config);
+  // Scales the margins per neighbour so that the start state x0 (sample 0)
+  // is free (see CollisionConfig). Call after Prepare; without it the full
+  // margins apply.
+  void StartFrom(const dynamics::KinematicState& x0);
+  // Margin scale of neighbour n (1: full margins).
+  double margin_scale(int n) const {
+    return n < static_cast<int>(scale_.size()) ? scale_[static_cast<size_t>(n)] : 1.0;
+  }
   // traj has num_samples states at the prediction's sample times (num_samples
   // <= prediction->num_samples()). Reports the earliest overlap over all
   // neighbours (ties: lowest neighbour index).
@@ -144,7 +171,16 @@ class CollisionChecker {
   const NeighborPrediction* pred_ = nullptr;
   EgoShape ego_;
   CollisionConfig config_;
-  double len_ = 0.0, wid_ = 0.0, radius_ = 0.0;  // inflated ego box
+  // Boxes of neighbour n at margin scale f: ego half sizes, ego centre shift
+  // ahead of the swept centre, neighbour half sizes.
+  struct Pair {
+    double e_half_len, e_half_wid, shift, n_half_len, n_half_wid;
+  };
+  Pair PairFor(int n, double f) const;
+  bool OverlapAt(const dynamics::KinematicState& s, int n, int i, double f) const;
+  double len_ = 0.0, wid_ = 0.0, radius_ = 0.0;  // inflated ego box (full margins)
+  std::vector<double> scale_;  // per neighbour margin scale (StartFrom)
+  double lateral_extra_m_ = 0.0;  // speed-dependent side margin (StartFrom)
   mutable EgoSweep sweep_;  // scratch (a checker is not shared between threads)
 };
 

@@ -271,6 +271,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   }
   EgoShape shape{profile_.length_m, profile_.width_m, config_.box_ahead_of_com_m};
   checker_.Prepare(&prediction_, shape, config_.collision);
+  checker_.StartFrom(ego);  // margins already violated now are relaxed, not fatal
   const auto t3 = Clock::now();
   out->timing.prediction_ms = Ms(t2, t3);
   out->timing.neighbors = prediction_.num_neighbors();

@@ -65,6 +65,16 @@ TEST(ControlObstacle, MatchesSeparatingAxisTestOverRandomPoses) {
   EXPECT_LT(overlaps, 19000);
 }
 
+// Only the all-round safety margin (no front, vulnerable or speed margins).
+CollisionConfig BareConfig(double margin_m) {
+  CollisionConfig c;
+  c.safety_margin_m = margin_m;
+  c.front_margin_m = 0.0;
+  c.vulnerable_margin_m = 0.0;
+  c.max_lateral_extra_m = 0.0;
+  return c;
+}
+
 TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
   const RoadMap map;  // off-lane neighbours only
   std::vector<Neighbor> nbs(2);
@@ -75,7 +85,7 @@ TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
   NeighborPrediction pred;
   pred.Predict(map, nbs, 0.1, 30);
   CollisionChecker ck;
-  ck.Prepare(&pred, EgoShape{4.0, 2.0, 0.0}, CollisionConfig{0.0, 1});
+  ck.Prepare(&pred, EgoShape{4.0, 2.0, 0.0}, BareConfig(0.0));
   // Ego moving at 10 m/s along +x from x = 0: the boxes touch when x_e = 26.
   std::vector<dynamics::KinematicState> tr(31);
   for (int i = 0; i <= 30; ++i) tr[i].x_m = 10.0 * 0.1 * i;
@@ -87,7 +97,7 @@ TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
   for (int i = 0; i <= 30; ++i) tr[i].x_m = std::min(tr[i].x_m, 25.9);
   EXPECT_FALSE(ck.Check(tr.data(), 31).collides());
   // The safety margin inflates the ego box on every side.
-  ck.Prepare(&pred, EgoShape{4.0, 2.0, 0.0}, CollisionConfig{0.5, 1});
+  ck.Prepare(&pred, EgoShape{4.0, 2.0, 0.0}, BareConfig(0.5));
   EXPECT_TRUE(ck.Check(tr.data(), 31).collides());
 }
 

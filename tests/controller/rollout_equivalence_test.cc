@@ -164,18 +164,26 @@ Scene MakeScene(int n, unsigned seed) {
   return s;
 }
 
-// Brute force: every neighbour, every sample, the Minkowski polygon.
+// Brute force: every neighbour, every sample, the Minkowski polygon, with the
+// margins of CollisionConfig at full scale (no StartFrom): the ego box grown
+// by the safety margin and extended by the front margin ahead (not for an
+// obstruction), pedestrians and cyclists grown by the vulnerable margin.
 CollisionHit CheckReference(const NeighborPrediction& pred, const EgoShape& shape,
                             const CollisionConfig& cfg, const KinematicState* traj, int ns) {
-  const double len = shape.length_m + 2.0 * cfg.safety_margin_m;
   const double wid = shape.width_m + 2.0 * cfg.safety_margin_m;
   CollisionHit hit;
   for (int i = cfg.first_sample; i < std::min(ns, pred.num_samples()); ++i) {
     for (int n = 0; n < pred.num_neighbors(); ++n) {
       const PredictedPose& q = pred.pose(n, i);
-      const ConvexPolygon o = ControlObstacleShape(q.heading_rad, pred.length_m(n), pred.width_m(n),
-                                                   traj[i].heading_rad, len, wid);
-      if (ContainsPoint(o, shape.BoxCenter(traj[i]) - Vec2(q.x_m, q.y_m))) {
+      const NeighborType t = pred.type(n);
+      const double front = t == NeighborType::kObstruction ? 0.0 : cfg.front_margin_m;
+      const double len = shape.length_m + 2.0 * cfg.safety_margin_m + front;
+      const double vm = t == NeighborType::kPedestrian || t == NeighborType::kCyclist
+                            ? 2.0 * cfg.vulnerable_margin_m : 0.0;
+      const ConvexPolygon o = ControlObstacleShape(q.heading_rad, pred.length_m(n) + vm,
+                                                   pred.width_m(n) + vm, traj[i].heading_rad, len, wid);
+      const Vec2 c = shape.BoxCenter(traj[i]) + 0.5 * front * HeadingVector(traj[i].heading_rad);
+      if (ContainsPoint(o, c - Vec2(q.x_m, q.y_m))) {
         hit.neighbor = n;
         hit.sample = i;
         return hit;

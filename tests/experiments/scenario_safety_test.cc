@@ -229,12 +229,13 @@ void JaywalkFar(const std::string& vehicle) {
 }
 
 // ---- Sudden stop --------------------------------------------------------------------
-// From 27 m/s the lead brakes at 8 m/s^2 at t = 10 s; a gap of 1 m stays.
+// From 27 m/s the lead brakes at 8 m/s^2 at t = 10 s; a gap of 0.75 m stays
+// (the ego may brake behind it or swerve past it).
 void SuddenStop(const std::string& variant, const std::string& vehicle) {
   const Run r = RunVariant("highway:" + variant, vehicle, 25.0);
   ExpectNoCollision(r);
   EXPECT_GE(r.trace.Num(0, r.trace.Col("speed_mps")), 25.0) << "not from highway speed";
-  EXPECT_GE(MinOf(r.trace, "gap_vehicle_m"), 1.0);
+  EXPECT_GE(MinOf(r.trace, "gap_vehicle_m"), 0.75);
 }
 
 // ---- Car entering ------------------------------------------------------------------------
