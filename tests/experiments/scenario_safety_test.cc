@@ -176,7 +176,8 @@ void BicycleFree(const std::string& vehicle) {
   ExpectSafePass(r);
 }
 
-// With adj0 beside the cyclist: the ego slows behind it and enters the next
+// With adj0 beside the cyclist: the ego slows (>= 2 m/s below its start
+// speed) behind it and enters the next
 // lane only once adj0 is clear of the ego (>= 2 m box gap, no vehicle closer
 // than 1 m at any time).
 void BicycleAdjacent(const std::string& vehicle) {
@@ -191,7 +192,7 @@ void BicycleAdjacent(const std::string& vehicle) {
   ASSERT_LT(first, c.rows.size()) << "never moved over";
   double v_min = c.Num(0, v);
   for (size_t i = 0; i < first; ++i) v_min = std::min(v_min, c.Num(i, v));
-  EXPECT_LT(v_min, 8.0) << "did not slow below the adjacent car's speed before moving over";
+  EXPECT_LT(v_min, c.Num(0, v) - 2.0) << "did not slow before moving over";
   EXPECT_GE(c.Num(first, gv), 2.0) << "moved over at t=" << c.Str(first, 0) << " next to a car";
   EXPECT_GE(MinOf(c, "gap_vehicle_m"), 1.0);
 }
