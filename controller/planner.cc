@@ -225,6 +225,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   bin.in_junction = route.in_junction || map_.lane(ego_lane).internal;
   bin.must_stop = rules.must_stop;
   bin.hold = rules.hold;
+  bin.wrong_lane = rules.reason == RuleReason::kWrongLane;
   bin.lane_change = state.lane_change;
   bin.lane_change_target = state.lane_change_target;
   bin.no_feasible_candidate = state.no_feasible_candidate;
