@@ -102,23 +102,49 @@ def load(csv_path, keep_first=False):
     return runs, {k: np.concatenate(v) for k, v in updates.items()}
 
 
+def medians_per_x(x, y, min_points=3, max_bins=40):
+    """Median of y per distinct x (the counts are integers), or per equal-width
+    bin when there are many distinct x. Medians are robust to the occasional
+    update stretched by the OS scheduling another process (wall-clock times on
+    a shared machine); bins with fewer than min_points updates are dropped."""
+    ux = np.unique(x)
+    if len(ux) > max_bins:
+        edges = np.linspace(float(np.min(x)), float(np.max(x)), max_bins + 1)
+        idx = np.clip(np.digitize(x, edges) - 1, 0, max_bins - 1)
+        groups = [(0.5 * (edges[i] + edges[i + 1]), y[idx == i]) for i in range(max_bins)]
+    else:
+        groups = [(float(v), y[x == v]) for v in ux]
+    gx = np.array([g[0] for g in groups if len(g[1]) >= min_points])
+    gy = np.array([float(np.median(g[1])) for g in groups if len(g[1]) >= min_points])
+    return gx, gy
+
+
 def scatter_fit(ax, x, y, xlabel, ylabel, title, color):
     a, b, r2 = linear_fit(x, y)
     ax.scatter(x, y, s=4, alpha=0.25, color=color, label="planning updates")
-    # Mean per distinct x (the counts are integers) makes the trend readable.
-    ux = np.unique(x)
-    if len(ux) <= 200:
-        ax.plot(ux, [np.mean(y[x == v]) for v in ux], "o", ms=4, color="black", label="mean per count")
+    gx, gy = medians_per_x(x, y)
+    ma = mb = mr2 = float("nan")
+    if len(gx) >= 2:
+        ma, mb, mr2 = linear_fit(gx, gy)
+        ax.plot(gx, gy, "o", ms=4, color="black", label="median per count")
     if np.isfinite(b) and len(x) >= 2:
         xs = np.linspace(float(np.min(x)), float(np.max(x)), 50)
-        ax.plot(xs, a + b * xs, "-", color="red", lw=2,
-                label=f"fit y = {a:.4g} + {b:.4g} x, R\u00b2 = {r2:.3f}")
+        ax.plot(xs, a + b * xs, "-", color="red", lw=1.5,
+                label=f"fit (all updates) y = {a:.4g} + {b:.4g} x, R\u00b2 = {r2:.3f}")
+        if np.isfinite(mb):
+            ax.plot(xs, ma + mb * xs, "--", color="black", lw=1.5,
+                    label=f"fit (medians) y = {ma:.4g} + {mb:.4g} x, R\u00b2 = {mr2:.3f}")
+    if len(gy):
+        # Scale to the bulk of the updates; outliers beyond are off the chart
+        # (they are still in the all-updates fit and in timing_fits.json).
+        ax.set_ylim(0, max(3.0 * float(np.percentile(gy, 90)), 1.5 * float(np.percentile(y, 90))))
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
     ax.set_title(title)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left")
-    return {"intercept": a, "slope": b, "r2": r2, "points": int(len(x))}
+    ax.legend(fontsize=7, loc="upper left")
+    return {"intercept": a, "slope": b, "r2": r2, "points": int(len(x)),
+            "median_fit": {"intercept": ma, "slope": mb, "r2": mr2, "groups": int(len(gx))}}
 
 
 def main():
@@ -193,8 +219,10 @@ def main():
     with open(os.path.join(out, "timing_fits.json"), "w") as f:
         json.dump(fits, f, indent=2)
     for name, fit in fits.items():
+        mf = fit["median_fit"]
         print(f"{name}: y = {fit['intercept']:.5g} + {fit['slope']:.5g} x, R^2 = {fit['r2']:.3f} "
-              f"({fit['points']} updates)")
+              f"({fit['points']} updates); medians: y = {mf['intercept']:.5g} + {mf['slope']:.5g} x, "
+              f"R^2 = {mf['r2']:.3f} ({mf['groups']} groups)")
     print(f"plot_timing: {len(runs)} runs -> {out}")
 
 
