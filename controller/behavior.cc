@@ -83,6 +83,15 @@ bool IsLaneChange(BehaviorState s) {
   return s == BehaviorState::kChangeLaneLeft || s == BehaviorState::kChangeLaneRight;
 }
 
+// Inside the junction of a turn (left, right, turnaround) no lane change may
+// start or continue; straight through a junction (a multi-lane internal edge)
+// it may, e.g. to swerve around a car stopped just past the junction.
+bool TurningInJunction(const BehaviorInputs& in) {
+  return in.in_junction && in.has_maneuver &&
+         (in.maneuver == ManeuverKind::kLeft || in.maneuver == ManeuverKind::kRight ||
+          in.maneuver == ManeuverKind::kTurnaround);
+}
+
 // The states that do not depend on a lane change in progress (rules 3-5 of
 // the header, in priority order).
 Decision RuleAndRouteState(const BehaviorConfig& c, const BehaviorInputs& in) {
@@ -116,6 +125,9 @@ bool ContinueLaneChange(const BehaviorConfig& c, const BehaviorInputs& in, const
     return true;
   }
   if (in.ego_lane == m.lane_change_origin) return true;
+  // Entering or crossing a junction changes the lane ids; the change goes on
+  // (until the timeout) and is re-evaluated on the lanes after the junction.
+  if (in.in_junction && !TurningInJunction(in)) return true;
   *reason = "lane change aborted: ego on another lane";
   return false;
 }
@@ -138,7 +150,7 @@ BehaviorResult StepBehavior(const BehaviorConfig& config, const BehaviorInputs& 
   } else if (IsLaneChange(memory.state) && ContinueLaneChange(config, in, memory, &end_reason)) {
     d = {memory.state, "lane change in progress"};
   } else if (in.lane_change != LaneChangeDirection::kNoChange && in.lane_change_target != kNone &&
-             !in.in_junction) {
+             !TurningInJunction(in)) {
     const bool left = in.lane_change == LaneChangeDirection::kLeft;
     d = {left ? BehaviorState::kChangeLaneLeft : BehaviorState::kChangeLaneRight,
          "chosen candidate crosses a lane boundary"};
@@ -173,7 +185,9 @@ BehaviorResult StepBehavior(const BehaviorConfig& config, const BehaviorInputs& 
 LaneChangeDirection CandidateLaneChange(const RoadMap& map, LaneId ego_lane, const std::vector<Vec2>& trajectory,
                                         LaneId* target, const std::string& vclass) {
   if (target != nullptr) *target = kNone;
-  if (ego_lane == kNone || map.lane(ego_lane).internal) return LaneChangeDirection::kNoChange;
+  // Internal lanes count too: a straight internal edge has neighbour lanes
+  // (LeftLane / RightLane); on a single-lane internal edge the target is kNone.
+  if (ego_lane == kNone) return LaneChangeDirection::kNoChange;
   const Lane& ln = map.lane(ego_lane);
   const double half = 0.5 * ln.width_m;
   const double len = map.lane_length(ego_lane);

@@ -14,7 +14,8 @@
 //   any -> kChangeLaneLeft/Right
 //                           the chosen candidate of the optimisation crossed a lane
 //                           boundary (inputs.lane_change != kNoChange with a target lane),
-//                           outside junctions. Held until the ego is on the target lane with
+//                           except inside the junction of a turn maneuver (straight
+//                           through a multi-lane junction it may start and continue). Held until the ego is on the target lane with
 //                           |lateral| <= lane_centered_tolerance_m and |heading error| <=
 //                           lane_centered_heading_tol_rad, then re-evaluated (usually
 //                           kLaneFollow). Aborted (re-evaluated) if the ego ends up on a lane
@@ -165,8 +166,8 @@ BehaviorResult StepBehavior(const BehaviorConfig& config, const BehaviorInputs& 
 // Which lane boundary a candidate trajectory crosses, judged against the ego's
 // lane: the first point whose |lateral offset| exceeds half the lane width
 // gives the direction (left if lateral > 0). `target` receives the adjacent
-// lane on that side (kNone if the boundary is the road edge). Internal lanes
-// never report a lane change.
+// lane on that side (kNone if the boundary is the road edge). On an internal
+// lane the neighbours are those of its internal edge (straight multi-lane junctions).
 LaneChangeDirection CandidateLaneChange(const RoadMap& map, LaneId ego_lane,
                                         const std::vector<Vec2>& trajectory, LaneId* target,
                                         const std::string& vclass = "passenger");

@@ -264,6 +264,33 @@ void AddPrevious(const Context& cx, int count) {
   }
 }
 
+// Wide-steer curvature half-range at speed v: a_lat,max / v^2 (1/m), 0 when the
+// grid already covers it.
+double WideSpan(const Context& cx) {
+  const double v = std::max({cx.in.ego.speed_mps, cx.in.guide_speed_mps, cx.config.min_span_speed_mps});
+  const double grid = CurvatureSpan(v, cx.config) * cx.bias.steer_span_scale;
+  const double lim = cx.profile.LateralAccelLimit() / (v * v);
+  return lim > grid * 1.05 ? lim : 0.0;
+}
+
+int WideCount(const Context& cx) {
+  if (WideSpan(cx) <= 0.0) return 0;
+  return 2 * static_cast<int>(cx.config.wide_steer_fractions.size()) *
+         std::max(0, cx.config.wide_speed_count);
+}
+
+// 4. Swerves: +-f kappa_lim at v' and a few lower speeds.
+void AddWide(const Context& cx) {
+  const double span = WideSpan(cx);
+  if (span <= 0.0) return;
+  for (int j = 0; j < cx.config.wide_speed_count; ++j) {
+    const double v = std::max(0.0, cx.in.guide_speed_mps - j * cx.config.wide_speed_step_mps);
+    for (double f : cx.config.wide_steer_fractions) {
+      for (double side : {-1.0, 1.0}) AddCandidate(cx, v, SteerAt(cx, side * f * span), CandidateSource::kGrid);
+    }
+  }
+}
+
 }  // namespace
 
 void CandidateSet::PopBack() { cands_.pop_back(); }
@@ -280,8 +307,10 @@ void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
                                                     : config.previous_fraction;
   const int n_prev =
       in.has_previous ? std::clamp(static_cast<int>(std::lround(total * frac)), 0, total - 1) : 0;
-  AddGrid(cx, total - 1 - n_prev);
+  const int n_wide = std::clamp(WideCount(cx), 0, std::max(0, total - 1 - n_prev - 1));
+  AddGrid(cx, total - 1 - n_prev - n_wide);
   AddPrevious(cx, n_prev);
+  if (n_wide > 0) AddWide(cx);
 }
 
 }  // namespace autonovi

@@ -9,7 +9,9 @@
 //      [v' - speed_span_below, v' + speed_span_above] and steering offsets over
 //      curvature kappa' +- kappa_span, kappa_span = lateral_accel_span / v^2
 //      (clamped), phi = atan(L kappa); the behaviour state scales and biases it;
-//   3. a small grid around the previous step's solution (v_{t-1}, phi_{t-1}).
+//   3. a small grid around the previous step's solution (v_{t-1}, phi_{t-1});
+//   4. a few wide-steer candidates (swerves, braking and steering combined) out
+//      to the profile's lateral limit a_lat,max / v^2 when that exceeds the grid.
 // Each candidate is discarded when S (profile.Feasible) rejects it; otherwise it
 // is forward-integrated with q at the sample times t_i = i dt, i = 0..K.
 #pragma once
@@ -35,6 +37,14 @@ struct SamplingConfig {
   double previous_speed_step_mps = 0.5;
   double previous_curvature_fraction = 0.15;  // previous-grid steer spacing / kappa_span
   int guide_speed_steps = 12;           // forward-projection steps from v' down to 0
+  // Wide-steer candidates beyond the grid (swerves): curvature offsets
+  // +-f kappa_lim for f in wide_steer_fractions, kappa_lim = a_lat,max / v^2
+  // (profile.LateralAccelLimit()), at speeds v' - j wide_speed_step_mps,
+  // j = 0..wide_speed_count-1. Only added when kappa_lim exceeds the grid span;
+  // S still rejects the ones the tyres cannot hold. Taken out of the grid's share.
+  std::vector<double> wide_steer_fractions{0.7, 1.0};
+  int wide_speed_count = 3;
+  double wide_speed_step_mps = 2.0;
 };
 
 // Behaviour-state adjustments (controller/behavior.h supplies them).
