@@ -42,7 +42,7 @@ struct SamplingConfig {
   // (profile.LateralAccelLimit()), at speeds v' - j wide_speed_step_mps,
   // j = 0..wide_speed_count-1. Only added when kappa_lim exceeds the grid span;
   // S still rejects the ones the tyres cannot hold. Taken out of the grid's share.
-  std::vector<double> wide_steer_fractions{0.7, 1.0};
+  std::vector<double> wide_steer_fractions{0.4, 0.7, 1.0};
   int wide_speed_count = 3;
   double wide_speed_step_mps = 2.0;
 };
