@@ -164,6 +164,35 @@ void Planner::TrackNeighbors(double time_s, const Vec2& ego_p, PlannerState& sta
                      state.tracks.end());
 }
 
+void Planner::AddHesitation(double ego_heading_rad) {
+  // Copies of each hesitating neighbour at fractions of its velocity (PlannerConfig).
+  const size_t n0 = neighbors_.size();
+  no_proximity_.assign(n0, 0);
+  const Vec2 e = HeadingVector(ego_heading_rad);
+  const double min_sin = std::sin(config_.crossing_min_angle_rad);
+  for (size_t k = 0; k < n0; ++k) {
+    const Neighbor& nb = neighbors_[k];
+    const double v = nb.velocity.norm();
+    if (v < config_.hesitation_min_speed_mps) continue;
+    if (nb.type != NeighborType::kPedestrian) {
+      if (!config_.hesitate_crossing_vehicles || nb.type == NeighborType::kObstruction) continue;
+      if (FollowsLane(map_, nb, config_.prediction)) continue;
+      const double cross = std::fabs(e.x() * nb.velocity.y() - e.y() * nb.velocity.x()) / v;
+      if (cross < min_sin) continue;  // moving along the ego's direction
+    }
+    for (double f : config_.hesitation_speed_fractions) {
+      Neighbor g = neighbors_[k];  // a copy: push_back may reallocate
+      g.velocity = f * g.velocity;
+      g.speed_mps = f * g.speed_mps;
+      g.accel_mps2 = 0.0;
+      g.yaw_rate_radps = 0.0;
+      g.lane = kNone;
+      neighbors_.push_back(g);
+      no_proximity_.push_back(1);
+    }
+  }
+}
+
 PlanResult Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
                          PlannerState& state, bool want_trace) {
   PlanResult r;
@@ -263,12 +292,14 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   // --- stage 5: prediction ---------------------------------------------------
   neighbors_ = snapshot.neighbors;
   TrackNeighbors(snapshot.time_s, p, state);
+  AddHesitation(ego.heading_rad);
   AddStopLine(rules);
+  no_proximity_.resize(neighbors_.size(), 1);  // the stop line
   prediction_.Predict(map_, neighbors_, dt, k_, config_.prediction);
   const CostWeights weights = config_.cost.Scaled(params.weights);
   prox_constant_.resize(neighbors_.size());
   for (size_t n = 0; n < neighbors_.size(); ++n) {
-    prox_constant_[n] = neighbors_[n].id == kStopLineId ? 0.0 : weights.TypeConstant(neighbors_[n].type);
+    prox_constant_[n] = no_proximity_[n] ? 0.0 : weights.TypeConstant(neighbors_[n].type);
   }
   EgoShape shape{profile_.length_m, profile_.width_m, config_.box_ahead_of_com_m};
   checker_.Prepare(&prediction_, shape, config_.collision);

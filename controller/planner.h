@@ -81,6 +81,26 @@ struct PlannerConfig {
   bool stop_line_obstacle = true;
   double stop_line_obstacle_depth_m = 0.5;
   double emergency_speed_step_mps = 0.25;  // search grid for the hardest feasible brake
+  // Hesitation: a walking pedestrian, or a vehicle / cyclist predicted free
+  // (not along its lane) that moves across the ego's heading (the angle
+  // between its velocity and the ego heading within crossing_min_angle_rad of
+  // pi/2 ... i.e. |sin| >= sin(crossing_min_angle_rad)), may slow or stop
+  // anywhere on its straight path: a car pulled out of a driveway stops
+  // across the road, a jaywalker pauses in the lane. Besides the
+  // constant-velocity prediction it is also predicted at each fraction f of
+  // its velocity (f = 0: standing where it is now), so the ego does not plan
+  // to pass through the stretch p(0) .. p(tau) it has yet to clear (paper,
+  // "Jaywalking Pedestrian": the ego waits until the pedestrian has moved
+  // considerably). The copies carry the neighbour's id, add no proximity
+  // cost, and only apply from hesitation_min_speed_mps on.
+  std::vector<double> hesitation_speed_fractions{0.0, 0.5};
+  double hesitation_min_speed_mps = 0.3;
+  double crossing_min_angle_rad = 0.7853981633974483;  // 45 degrees
+  // Off by default: on, it removes the real collisions of car_entering
+  // 50mph_both (the ego stops 2.3 m short) but the ego then creeps into the
+  // junction's left internal lane, where SUMO's 1-D along-lane check reports
+  // a collision with the van placed across it (see .notes / issue 5).
+  bool hesitate_crossing_vehicles = false;
   GuidingPathConfig guide;          // horizon / dt are overwritten from the fields above
   TrackingConfig tracking;
   PredictionConfig prediction;
@@ -210,6 +230,7 @@ class Planner {
   void FollowLane(LaneId lane, double s_m, double ahead_m, std::vector<LaneId>* seq) const;
   void AddStopLine(const TrafficRuleResult& rules);
   void TrackNeighbors(double time_s, const Vec2& ego_p, PlannerState& state);
+  void AddHesitation(double ego_heading_rad);
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
   void Emergency(const dynamics::KinematicState& ego, PlanResult* out);
   void FillTrace(const WorldSnapshot& snapshot, int chosen, int used_samples, PlanResult* out);
@@ -225,6 +246,7 @@ class Planner {
   NeighborPrediction prediction_;
   std::vector<Neighbor> neighbors_;     // snapshot neighbours + virtual stop line
   std::vector<double> prox_constant_;
+  std::vector<char> no_proximity_;      // per neighbour: a virtual copy (no proximity cost)
   CollisionChecker checker_;
   CandidateSet candidates_;
   std::vector<CostTerms> costs_;
