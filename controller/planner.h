@@ -99,7 +99,8 @@ struct PlannerConfig {
   // Off by default: on, it removes the real collisions of car_entering
   // 50mph_both (the ego stops 2.3 m short) but the ego then creeps into the
   // junction's left internal lane, where SUMO's 1-D along-lane check reports
-  // a collision with the van placed across it (see .notes / issue 5).
+  // a collision with the van placed across it (SUMO maps the van onto
+  // :J_1_1 with its back at pos 3.15; the ego front passes that).
   bool hesitate_crossing_vehicles = false;
   GuidingPathConfig guide;          // horizon / dt are overwritten from the fields above
   TrackingConfig tracking;
