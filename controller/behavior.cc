@@ -86,10 +86,15 @@ bool IsLaneChange(BehaviorState s) {
 // Inside the junction of a turn (left, right, turnaround) no lane change may
 // start or continue; straight through a junction (a multi-lane internal edge)
 // it may, e.g. to swerve around a car stopped just past the junction.
-bool TurningInJunction(const BehaviorInputs& in) {
-  return in.in_junction && in.has_maneuver &&
-         (in.maneuver == ManeuverKind::kLeft || in.maneuver == ManeuverKind::kRight ||
-          in.maneuver == ManeuverKind::kTurnaround);
+// Lane changes inside a junction: only with no turn (or merge) maneuver
+// reported; a new one only after junction_lane_change_settle_s of lane following (a turn that just ended, or a route lost
+// inside a turn, does not count as driving straight through).
+bool JunctionLaneChangeOk(const BehaviorConfig& c, const BehaviorInputs& in, const BehaviorMemory& m) {
+  if (!in.in_junction) return true;
+  if (in.has_maneuver && in.maneuver != ManeuverKind::kStraight) return false;
+  if (IsLaneChange(m.state)) return true;  // a change begun before the junction goes on
+  if (m.state != BehaviorState::kLaneFollow) return false;
+  return in.time_s - m.entered_time_s >= c.junction_lane_change_settle_s;
 }
 
 // The states that do not depend on a lane change in progress (rules 3-5 of
@@ -125,9 +130,9 @@ bool ContinueLaneChange(const BehaviorConfig& c, const BehaviorInputs& in, const
     return true;
   }
   if (in.ego_lane == m.lane_change_origin) return true;
-  // Entering or crossing a junction changes the lane ids; the change goes on
-  // (until the timeout) and is re-evaluated on the lanes after the junction.
-  if (in.in_junction && !TurningInJunction(in)) return true;
+  // Straight through a junction the lane ids change under the ego; the change
+  // goes on (until the timeout) and ends on the lanes after it.
+  if (in.in_junction && JunctionLaneChangeOk(c, in, m)) return true;
   *reason = "lane change aborted: ego on another lane";
   return false;
 }
@@ -150,7 +155,7 @@ BehaviorResult StepBehavior(const BehaviorConfig& config, const BehaviorInputs& 
   } else if (IsLaneChange(memory.state) && ContinueLaneChange(config, in, memory, &end_reason)) {
     d = {memory.state, "lane change in progress"};
   } else if (in.lane_change != LaneChangeDirection::kNoChange && in.lane_change_target != kNone &&
-             !TurningInJunction(in)) {
+             JunctionLaneChangeOk(config, in, memory)) {
     const bool left = in.lane_change == LaneChangeDirection::kLeft;
     d = {left ? BehaviorState::kChangeLaneLeft : BehaviorState::kChangeLaneRight,
          "chosen candidate crosses a lane boundary"};

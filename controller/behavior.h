@@ -14,8 +14,10 @@
 //   any -> kChangeLaneLeft/Right
 //                           the chosen candidate of the optimisation crossed a lane
 //                           boundary (inputs.lane_change != kNoChange with a target lane),
-//                           except inside the junction of a turn maneuver (straight
-//                           through a multi-lane junction it may start and continue). Held until the ego is on the target lane with
+//                           inside a junction only straight through it (no turn or merge
+//                           maneuver reported; a new one after junction_lane_change_settle_s
+//                           of lane following): a multi-lane internal edge
+//                           has neighbour lanes, and a change goes on across the junction. Held until the ego is on the target lane with
 //                           |lateral| <= lane_centered_tolerance_m and |heading error| <=
 //                           lane_centered_heading_tol_rad, then re-evaluated (usually
 //                           kLaneFollow). Aborted (re-evaluated) if the ego ends up on a lane
@@ -104,6 +106,9 @@ struct BehaviorConfig {
   double lane_centered_heading_tol_rad = 0.08;  // |heading error| to end a lane change
   double lane_change_timeout_s = 10.0;         // give up a lane change after this long
   double stopped_speed_mps = 0.1;              // below this the ego counts as stopped
+  // In a junction a lane change may start or go on only with no turn / merge
+  // maneuver reported; a new one only after this long in lane following.
+  double junction_lane_change_settle_s = 1.0;
 
   // Defaults per state (turns: steering +-0.12 rad, drift x3, no lane change;
   // lane change: drift x0.2, lane x0; stopping/waiting: vel x2; emergency: brake;

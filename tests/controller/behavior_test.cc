@@ -120,6 +120,37 @@ TEST_F(BehaviorFsm, NoLaneChangeInsideAJunction) {
   EXPECT_EQ(Step(in).state, BehaviorState::kTurnRight);
 }
 
+TEST_F(BehaviorFsm, LaneChangeStraightThroughAJunctionOnlyAfterSettling) {
+  // Straight through a multi-lane junction after lane following: allowed.
+  BehaviorInputs in = Cruise(5.0);
+  in.in_junction = true;
+  in.lane_change = LaneChangeDirection::kLeft;
+  in.lane_change_target = 1;
+  EXPECT_EQ(Step(in).state, BehaviorState::kChangeLaneLeft);
+  // Still in the junction on a lane that is neither origin nor target: goes on.
+  BehaviorInputs on = Cruise(5.5, 7);
+  on.in_junction = true;
+  EXPECT_EQ(Step(on).state, BehaviorState::kChangeLaneLeft);
+}
+
+TEST_F(BehaviorFsm, NoLaneChangeInAJunctionRightAfterATurn) {
+  BehaviorInputs in = Cruise(0.0);
+  in.in_junction = true;
+  in.has_maneuver = true;
+  in.maneuver = ManeuverKind::kLeft;
+  EXPECT_EQ(Step(in).state, BehaviorState::kTurnLeft);
+  // The route stops reporting the turn inside the junction: lane following,
+  // and a crossing candidate does not start a lane change before the settle time.
+  in = Cruise(0.1);
+  in.in_junction = true;
+  EXPECT_EQ(Step(in).state, BehaviorState::kLaneFollow);
+  in = Cruise(0.2);
+  in.in_junction = true;
+  in.lane_change = LaneChangeDirection::kRight;
+  in.lane_change_target = 0;
+  EXPECT_EQ(Step(in).state, BehaviorState::kLaneFollow);
+}
+
 TEST_F(BehaviorFsm, StoppingThenWaitingThenResume) {
   BehaviorInputs in = Cruise(0.0);
   in.must_stop = true;
