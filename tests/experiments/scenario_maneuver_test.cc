@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "experiments/cli_registry.h"
+#include "csv_table.h"
 #include "experiments/process_pool.h"
 #include "experiments/runner.h"
 #include "experiments/scenario.h"
@@ -36,40 +37,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  int Col(const std::string& name) const {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return static_cast<int>(i);
-    }
-    ADD_FAILURE() << "no column " << name;
-    return 0;
-  }
-};
-
-std::vector<std::string> SplitComma(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-Csv ReadCsv(const fs::path& path) {
-  Csv c;
-  std::ifstream f(path);
-  EXPECT_TRUE(f.good()) << path;
-  std::string line;
-  if (std::getline(f, line)) c.header = SplitComma(line);
-  while (std::getline(f, line)) {
-    std::vector<std::string> r = SplitComma(line);
-    r.resize(c.header.size());
-    c.rows.push_back(std::move(r));
-  }
-  return c;
-}
+using test_support::Csv;
+using test_support::ReadCsv;
 
 fs::path RunDir(const std::string& scenario, const std::string& vehicle) {
   return fs::path(::testing::TempDir()) / "scenario_maneuver" / (scenario + "-" + vehicle);

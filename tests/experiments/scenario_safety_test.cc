@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "experiments/cli_registry.h"
+#include "csv_table.h"
 #include "experiments/runner.h"
 #include "experiments/scenario.h"
 
@@ -31,47 +32,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A CSV file as columns of strings, by header name.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  int Col(const std::string& name) const {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return static_cast<int>(i);
-    }
-    ADD_FAILURE() << "no column " << name;
-    return -1;
-  }
-  // Numeric value (NaN when empty).
-  double Num(size_t row, int col) const {
-    const std::string& s = rows[row][static_cast<size_t>(col)];
-    return s.empty() ? std::nan("") : std::strtod(s.c_str(), nullptr);  // stod rejects denormals
-  }
-  const std::string& Str(size_t row, int col) const { return rows[row][static_cast<size_t>(col)]; }
-};
-
-std::vector<std::string> SplitComma(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-Csv ReadCsv(const fs::path& path) {
-  Csv c;
-  std::ifstream f(path);
-  EXPECT_TRUE(f.good()) << path;
-  std::string line;
-  if (std::getline(f, line)) c.header = SplitComma(line);
-  while (std::getline(f, line)) {
-    std::vector<std::string> r = SplitComma(line);
-    r.resize(c.header.size());
-    c.rows.push_back(std::move(r));
-  }
-  return c;
-}
+using test_support::Csv;
+using test_support::ReadCsv;
 
 // Positions of one actor over time from fcd.xml (front bumper, world m).
 struct ActorSample {
