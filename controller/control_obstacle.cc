@@ -124,20 +124,13 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr Aabb kEmptyBounds{kInf, kInf, -kInf, -kInf};
+constexpr double kSqrt2 = 1.4142135623730951;
 
 void Grow(Aabb* b, double x, double y) {
   b->min_x = std::min(b->min_x, x);
   b->max_x = std::max(b->max_x, x);
   b->min_y = std::min(b->min_y, y);
   b->max_y = std::max(b->max_y, y);
-}
-
-Aabb Inflated(Aabb b, double r) {
-  b.min_x -= r;
-  b.min_y -= r;
-  b.max_x += r;
-  b.max_y += r;
-  return b;
 }
 
 }  // namespace
@@ -201,7 +194,8 @@ double BoxDistance(const BoxPair& b, double dx, double dy) {
 }
 
 void EgoSweep::Compute(const EgoShape& shape, const dynamics::KinematicState* traj,
-                       int num_samples, int first) {
+                       int num_samples, int first, double half_len_m, double half_wid_m,
+                       double shift_m) {
   if (static_cast<int>(x.size()) < num_samples) {
     x.resize(static_cast<size_t>(num_samples));
     y.resize(static_cast<size_t>(num_samples));
@@ -228,8 +222,21 @@ void EgoSweep::Compute(const EgoShape& shape, const dynamics::KinematicState* tr
     x[k] = traj[i].x_m + shape.box_ahead_of_com_m * c[k];
     y[k] = traj[i].y_m + shape.box_ahead_of_com_m * s[k];
     if (i < first) continue;
-    Grow(&bounds, x[k], y[k]);
-    Grow(&chunk_bounds[static_cast<size_t>(i / kChunk)], x[k], y[k]);
+    // Footprint of the bounded box: centre shift_m ahead, half extents
+    // |c| L + |s| W along x and |s| L + |c| W along y.
+    const double ac = std::fabs(c[k]), as = std::fabs(s[k]);
+    const double bx = x[k] + shift_m * c[k], by = y[k] + shift_m * s[k];
+    const double hx = ac * half_len_m + as * half_wid_m, hy = as * half_len_m + ac * half_wid_m;
+    Aabb& cb = chunk_bounds[static_cast<size_t>(i / kChunk)];
+    cb.min_x = std::min(cb.min_x, bx - hx);
+    cb.max_x = std::max(cb.max_x, bx + hx);
+    cb.min_y = std::min(cb.min_y, by - hy);
+    cb.max_y = std::max(cb.max_y, by + hy);
+  }
+  for (int k = first / kChunk; k < chunks; ++k) {
+    const Aabb& cb = chunk_bounds[static_cast<size_t>(k)];
+    Grow(&bounds, cb.min_x, cb.min_y);
+    Grow(&bounds, cb.max_x, cb.max_y);
   }
 }
 
@@ -240,24 +247,39 @@ void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoSh
   config_ = config;
   len_ = ego.length_m + 2.0 * config.safety_margin_m + config.front_margin_m;
   wid_ = ego.width_m + 2.0 * config.safety_margin_m;
-  // The extended box is centred front_margin / 2 ahead of the footprint centre:
-  // the circle around the footprint centre must reach its far corners.
-  radius_ = 0.5 * std::hypot(len_, wid_) + 0.5 * config.front_margin_m +
-            std::max(0.0, config.vulnerable_margin_m) * std::sqrt(2.0) +
-            std::max(0.0, config.max_lateral_extra_m);
   lateral_extra_m_ = 0.0;
   scale_.assign(static_cast<size_t>(prediction != nullptr ? prediction->num_neighbors() : 0), 1.0);
+  CachePairs();
+}
+
+void CollisionChecker::CachePairs() {
+  const int nn = pred_ != nullptr ? pred_->num_neighbors() : 0;
+  pairs_.resize(static_cast<size_t>(nn));
+  for (int n = 0; n < nn; ++n) {
+    CachedPair& c = pairs_[static_cast<size_t>(n)];
+    c.pair = PairFor(n, margin_scale(n));
+    // The neighbour's inflated box grows its footprint bounds by at most
+    // sqrt(2) times the inflation.
+    c.grow_m = kSqrt2 * (c.pair.n_half_len - 0.5 * pred_->length_m(n));
+    const double r = std::hypot(c.pair.e_half_len, c.pair.e_half_wid) +
+                     std::hypot(c.pair.n_half_len, c.pair.n_half_wid);
+    c.reach2 = r * r;
+  }
+  big_ = PairFor(-1, 1.0);
 }
 
 CollisionChecker::Pair CollisionChecker::PairFor(int n, double f) const {
-  const bool vulnerable = pred_->type(n) == NeighborType::kPedestrian ||
-                          pred_->type(n) == NeighborType::kCyclist;
+  // n < 0: the ego box of full margins with the following gap, which contains
+  // the ego box of every pair (a smaller f or no gap shrinks it about its rear).
+  const NeighborType type = n >= 0 ? pred_->type(n) : NeighborType::kVehicle;
+  const bool vulnerable = type == NeighborType::kPedestrian || type == NeighborType::kCyclist;
   const double vm = vulnerable ? f * config_.vulnerable_margin_m : 0.0;
   // No following gap to a virtual obstruction (a stop line is a line, not a car).
-  const bool obstruction = pred_->type(n) == NeighborType::kObstruction;
+  const bool obstruction = type == NeighborType::kObstruction;
   const double m = f * config_.safety_margin_m, fm = obstruction ? 0.0 : f * config_.front_margin_m;
+  const double n_len = n >= 0 ? pred_->length_m(n) : 0.0, n_wid = n >= 0 ? pred_->width_m(n) : 0.0;
   return Pair{0.5 * (ego_.length_m + fm) + m, 0.5 * ego_.width_m + m + f * lateral_extra_m_, 0.5 * fm,
-              0.5 * pred_->length_m(n) + vm, 0.5 * pred_->width_m(n) + vm};
+              0.5 * n_len + vm, 0.5 * n_wid + vm};
 }
 
 bool CollisionChecker::OverlapAt(const dynamics::KinematicState& st, int n, int i, double f) const {
@@ -283,15 +305,7 @@ void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
     }
     f = lo;
   }
-}
-
-Aabb CollisionChecker::EgoBounds(const dynamics::KinematicState* traj, int num_samples) const {
-  Aabb b = kEmptyBounds;
-  for (int i = 0; i < num_samples; ++i) {
-    const Vec2 c = ego_.BoxCenter(traj[i]);
-    Grow(&b, c.x(), c.y());
-  }
-  return Inflated(b, radius_);
+  CachePairs();
 }
 
 CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int num_samples) const {
@@ -300,36 +314,38 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
   num_samples = std::min(num_samples, pred_->num_samples());
   const int first = config_.first_sample;
   if (num_samples <= first) return hit;
-  sweep_.Compute(ego_, traj, num_samples, first);
-  const Aabb eb = Inflated(sweep_.bounds, radius_);
+  // The ego's bounds are those of the largest box any pair uses (full margins,
+  // following gap): every pair's ego box lies inside it (PairFor).
+  sweep_.Compute(ego_, traj, num_samples, first, big_.e_half_len, big_.e_half_wid, big_.shift);
   const double* ex = sweep_.x.data();
   const double* ey = sweep_.y.data();
   const double* ec = sweep_.c.data();
   const double* es = sweep_.s.data();
   int limit = num_samples;  // only overlaps earlier than the best so far matter
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
-    if (!eb.Overlaps(pred_->swept_bounds(n))) continue;
+    const CachedPair& cp = pairs_[static_cast<size_t>(n)];
+    const Pair& pp = cp.pair;
+    const double grow = cp.grow_m, r2 = cp.reach2;
+    if (!sweep_.bounds.OverlapsWithin(pred_->swept_bounds(n), grow)) continue;
     const PredictedPose* q = pred_->poses_of(n);
     const Aabb* nbc = pred_->chunk_bounds(n);
-    const double r = radius_ + pred_->radius_m(n), r2 = r * r;
-    const Pair pp = PairFor(n, margin_scale(n));
     BoxPair bp{1.0, 0.0, pp.n_half_len, pp.n_half_wid, 1.0, 0.0, pp.e_half_len, pp.e_half_wid};
     for (int i = first; i < limit; ++i) {
       if (i % EgoSweep::kChunk == 0 || i == first) {
         // Skip the rest of this chunk when its bounds do not meet the neighbour's.
         const int k = i / EgoSweep::kChunk;
-        if (!sweep_.chunk_bounds[static_cast<size_t>(k)].OverlapsWithin(nbc[k], r)) {
+        if (!sweep_.chunk_bounds[static_cast<size_t>(k)].OverlapsWithin(nbc[k], grow)) {
           i = (k + 1) * EgoSweep::kChunk - 1;
           continue;
         }
       }
-      const double dx = ex[i] - q[i].x_m, dy = ey[i] - q[i].y_m;
+      const double dx = ex[i] + pp.shift * ec[i] - q[i].x_m, dy = ey[i] + pp.shift * es[i] - q[i].y_m;
       if (dx * dx + dy * dy > r2) continue;  // bounding circles apart
       bp.nc = q[i].cos_h;
       bp.ns = q[i].sin_h;
       bp.ec = ec[i];
       bp.es = es[i];
-      if (BoxesOverlap(bp, dx + pp.shift * ec[i], dy + pp.shift * es[i])) {
+      if (BoxesOverlap(bp, dx, dy)) {
         hit.neighbor = n;
         hit.sample = i;
         limit = i;
@@ -341,10 +357,6 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
 }
 
 bool CollisionChecker::Overlaps(const dynamics::KinematicState& st, int n, int i) const {
-  const PredictedPose& q = pred_->pose(n, i);
-  const Vec2 rel = ego_.BoxCenter(st) - Vec2(q.x_m, q.y_m);
-  const double r = radius_ + pred_->radius_m(n);
-  if (rel.squaredNorm() > r * r) return false;  // bounding circles apart
   return OverlapAt(st, n, i, margin_scale(n));
 }
 

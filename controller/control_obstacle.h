@@ -82,14 +82,17 @@ struct EgoShape {
 // sines are propagated by rotation (cos, sin)(h_i) = R(h_i - h_{i-1}) (cos, sin)(h_{i-1})
 // with a series for the small step angle (|error| < 1e-14 over a horizon);
 // a heading step above kMaxSeriesStepRad falls back to std::cos / std::sin.
+// The bounds are those of the footprint of a box with the given half length
+// and half width whose centre lies shift_m ahead of the footprint centre (the
+// collision check bounds its inflated box, the cost the real one).
 struct EgoSweep {
   static constexpr int kChunk = kChunkSamples;  // samples per culling chunk
-  std::vector<double> x, y, c, s;
-  std::vector<Aabb> chunk_bounds;  // centres of samples [k kChunk, (k+1) kChunk) from `first` on
+  std::vector<double> x, y, c, s;  // footprint centres, heading cosines and sines
+  std::vector<Aabb> chunk_bounds;  // of the boxes of samples [k kChunk, (k+1) kChunk) from `first` on
   int n = 0;
-  Aabb bounds;  // of the centres from sample `first` on, not grown
+  Aabb bounds;  // of the boxes from sample `first` on
   void Compute(const EgoShape& shape, const dynamics::KinematicState* traj, int num_samples,
-               int first);
+               int first, double half_len_m, double half_wid_m, double shift_m);
 };
 
 // cos and sin of a small angle a (|a| <= kMaxSeriesStepRad) by their Taylor
@@ -135,12 +138,13 @@ struct CollisionHit {
 };
 
 // Tests rollouts against a prediction. Per trajectory: neighbours whose swept
-// bounds cannot meet the ego's swept bounds are culled first (AABB test), then
-// per chunk of EgoSweep::kChunk samples the same test on the chunk's bounds
-// (the neighbour's chunk bounds come with the prediction), then per sample
-// a bounding-circle test, and only then the exact test (BoxesOverlap, the
-// separating-axis form of "p_en inside O_en"). Every cull is conservative, so
-// the result equals the plain per-sample Minkowski test.
+// footprint bounds cannot meet the ego's (the bounds of its largest inflated
+// box) are culled first (AABB test), then per chunk of EgoSweep::kChunk
+// samples the same test on the chunk's footprint bounds (the neighbour's come
+// with the prediction, grown by sqrt(2) times its margin), then per sample a
+// bounding-circle test of the pair's boxes, and only then the exact test
+// (BoxesOverlap, the separating-axis form of "p_en inside O_en"). Every cull is
+// conservative, so the result equals the plain per-sample Minkowski test.
 // Check() uses internal scratch: one checker per thread.
 class CollisionChecker {
  public:
@@ -160,8 +164,6 @@ class CollisionChecker {
   CollisionHit Check(const dynamics::KinematicState* traj, int num_samples) const;
   // Exact test of one ego state against neighbour n at sample i.
   bool Overlaps(const dynamics::KinematicState& s, int n, int i) const;
-  // Swept bounds of a trajectory's footprint (centres grown by the ego radius).
-  Aabb EgoBounds(const dynamics::KinematicState* traj, int num_samples) const;
 
   const EgoShape& ego() const { return ego_; }
   double ego_length_m() const { return len_; }
@@ -177,8 +179,17 @@ class CollisionChecker {
     double e_half_len, e_half_wid, shift, n_half_len, n_half_wid;
   };
   Pair PairFor(int n, double f) const;
+  // Per neighbour at its margin scale: the pair, the growth of its footprint
+  // bounds and the squared sum of the two boxes' bounding radii.
+  struct CachedPair {
+    Pair pair;
+    double grow_m, reach2;
+  };
+  void CachePairs();
+  std::vector<CachedPair> pairs_;
+  Pair big_{};  // PairFor(-1, 1): contains every pair's ego box
   bool OverlapAt(const dynamics::KinematicState& s, int n, int i, double f) const;
-  double len_ = 0.0, wid_ = 0.0, radius_ = 0.0;  // inflated ego box (full margins)
+  double len_ = 0.0, wid_ = 0.0;  // inflated ego box (full margins)
   std::vector<double> scale_;  // per neighbour margin scale (StartFrom)
   double lateral_extra_m_ = 0.0;  // speed-dependent side margin (StartFrom)
   mutable EgoSweep sweep_;  // scratch (a checker is not shared between threads)

@@ -18,6 +18,13 @@ double CostWeights::TypeConstant(NeighborType t) const {
   return prox * prox_vehicle;
 }
 
+CostWeights::Proximity CostWeights::ProximityFor(double c_type) const {
+  Proximity p;
+  p.c_type = std::max(0.0, c_type);
+  p.reach_m = p.c_type > 0.0 ? std::min(prox_cutoff_m, std::log(std::max(p.c_type / prox_epsilon, 1.0))) : 0.0;
+  return p;
+}
+
 CostWeights CostWeights::Scaled(const CostWeightScale& s) const {
   CostWeights w = *this;
   w.vel *= s.vel;
@@ -81,28 +88,33 @@ void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, doub
 
 namespace {
 
-double ProximityCost(const CostContext& cx, const EgoSweep& sw, const Aabb& ego_bounds,
-                     double ego_radius) {
+// Sum over neighbours and samples of C_type exp(-d) for the pairs whose
+// bounding circles come within the type's reach (see cost.h). `sw` holds the
+// ego's footprint centres and the bounds of its box.
+double ProximityCost(const CostContext& cx, const EgoSweep& sw) {
   const NeighborPrediction& pred = *cx.prediction;
-  const double cutoff = cx.weights.prox_cutoff_m;
+  const double e_hl = 0.5 * cx.ego.length_m, e_hw = 0.5 * cx.ego.width_m;
+  const double e_r = std::hypot(e_hl, e_hw);
   double sum = 0.0;
   for (int n = 0; n < pred.num_neighbors(); ++n) {
-    const double c_type = (*cx.prox_constant)[static_cast<size_t>(n)];
-    if (c_type <= 0.0 || !ego_bounds.Overlaps(pred.swept_bounds(n))) continue;
-    // Skip pairs whose term is below prox_epsilon even at the lower bound
-    // d >= |p_en| - r_e - r_n: per-type reach ln(C / eps), at most prox_cutoff_m.
-    const double type_cutoff =
-        std::min(cutoff, std::log(std::max(c_type / cx.weights.prox_epsilon, 1.0)));
-    const double reach = ego_radius + pred.radius_m(n) + type_cutoff, reach2 = reach * reach;
+    const CostWeights::Proximity& pt = (*cx.proximity)[static_cast<size_t>(n)];
+    const double c_type = pt.c_type;
+    if (c_type <= 0.0) continue;
+    // Centre distance at which the pair enters, and the footprint-bounds gap
+    // beyond which the centres are farther apart than that: every footprint
+    // reaches at least its smaller half size beyond its centre along x and y.
+    const double reach = e_r + pred.radius_m(n) + pt.reach_m, reach2 = reach * reach;
+    const double cull =
+        reach - std::min(e_hl, e_hw) - 0.5 * std::min(pred.length_m(n), pred.width_m(n));
+    if (!sw.bounds.OverlapsWithin(pred.swept_bounds(n), cull)) continue;
     const PredictedPose* q = pred.poses_of(n);
     const Aabb* nbc = pred.chunk_bounds(n);
-    BoxPair bp{1.0, 0.0, 0.5 * pred.length_m(n), 0.5 * pred.width_m(n),
-               1.0, 0.0, 0.5 * cx.ego.length_m, 0.5 * cx.ego.width_m};
+    BoxPair bp{1.0, 0.0, 0.5 * pred.length_m(n), 0.5 * pred.width_m(n), 1.0, 0.0, e_hl, e_hw};
     for (int i = 1; i < sw.n; ++i) {
       if (i % kChunkSamples == 0 || i == 1) {
         // No sample of this chunk within reach: skip to the next chunk.
         const int ck = i / kChunkSamples;
-        if (!sw.chunk_bounds[static_cast<size_t>(ck)].OverlapsWithin(nbc[ck], reach)) {
+        if (!sw.chunk_bounds[static_cast<size_t>(ck)].OverlapsWithin(nbc[ck], cull)) {
           i = (ck + 1) * kChunkSamples - 1;
           continue;
         }
@@ -171,17 +183,10 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
   t.lane = w.lane * lane;
   t.mdist = w.mdist * mdist;
   t.offroad = w.offroad * offroad;
-  if (cx.prediction != nullptr && cx.prox_constant != nullptr && cx.prediction->num_neighbors() > 0) {
+  if (cx.prediction != nullptr && cx.proximity != nullptr && cx.prediction->num_neighbors() > 0) {
     thread_local EgoSweep sweep;  // scratch, reused: no allocation after warm-up
-    sweep.Compute(cx.ego, traj, num_samples, 1);
-    Aabb eb = sweep.bounds;
-    const double r = 0.5 * std::hypot(cx.ego.length_m, cx.ego.width_m);
-    const double grow = r + w.prox_cutoff_m;
-    eb.min_x -= grow;
-    eb.min_y -= grow;
-    eb.max_x += grow;
-    eb.max_y += grow;
-    t.prox = ProximityCost(cx, sweep, eb, r);
+    sweep.Compute(cx.ego, traj, num_samples, 1, 0.5 * cx.ego.length_m, 0.5 * cx.ego.width_m, 0.0);
+    t.prox = ProximityCost(cx, sweep);
   }
   t.total = t.vel + t.drift + t.prog + t.accel + t.yawr + t.lane + t.mdist + t.prox + t.offroad;
   return t;

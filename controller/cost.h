@@ -24,9 +24,9 @@
 //             Pairs whose bounding circles are farther apart than
 //             min(prox_cutoff_m, ln(C_type / prox_epsilon)) are skipped: their term
 //             is below prox_epsilon (0.05) per sample. The circle test is reached
-//             only for neighbours whose per-chunk bounds (8 samples,
-//             NeighborPrediction::chunk_bounds) come within that reach of the
-//             ego's chunk bounds, a conservative cull that changes no term.
+//             only for neighbours whose footprint bounds (over the horizon and
+//             per chunk of 8 samples, NeighborPrediction::chunk_bounds) come
+//             close enough to the ego's, a conservative cull that changes no term.
 //   c_road  = w_offroad per sample whose footprint leaves the road (the outer edge
 //             of the outermost lane next to the current one, less road_edge_tolerance_m)
 //             -- not in the paper, whose lanes always had neighbours or curbs: without
@@ -71,6 +71,13 @@ struct CostWeights {
   double min_maneuver_distance_m = 1.0;
 
   double TypeConstant(NeighborType t) const;
+  // The c_prox term of one neighbour: C_type (already weighted) and its reach
+  // min(prox_cutoff_m, ln(C_type / prox_epsilon)); c_type 0 switches it off.
+  struct Proximity {
+    double c_type = 0.0;
+    double reach_m = 0.0;
+  };
+  Proximity ProximityFor(double c_type) const;
   // Weights multiplied by a behaviour state's scale.
   CostWeights Scaled(const CostWeightScale& s) const;
 };
@@ -115,7 +122,7 @@ struct CostTerms {
 struct CostContext {
   const LaneReference* lanes = nullptr;
   const NeighborPrediction* prediction = nullptr;
-  const std::vector<double>* prox_constant = nullptr;  // C_type per neighbour (already weighted)
+  const std::vector<CostWeights::Proximity>* proximity = nullptr;  // per neighbour
   EgoShape ego;                 // the real (uninflated) ego box (width also used for c_road)
   CostWeights weights;          // already scaled by the behaviour state
   double target_speed_mps = 0.0;  // v'

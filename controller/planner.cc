@@ -297,9 +297,9 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   no_proximity_.resize(neighbors_.size(), 1);  // the stop line
   prediction_.Predict(map_, neighbors_, dt, k_, config_.prediction);
   const CostWeights weights = config_.cost.Scaled(params.weights);
-  prox_constant_.resize(neighbors_.size());
+  proximity_.resize(neighbors_.size());
   for (size_t n = 0; n < neighbors_.size(); ++n) {
-    prox_constant_[n] = no_proximity_[n] ? 0.0 : weights.TypeConstant(neighbors_[n].type);
+    proximity_[n] = weights.ProximityFor(no_proximity_[n] ? 0.0 : weights.TypeConstant(neighbors_[n].type));
   }
   EgoShape shape{profile_.length_m, profile_.width_m, config_.box_ahead_of_com_m};
   checker_.Prepare(&prediction_, shape, config_.collision);
@@ -372,7 +372,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   }
   cost_cx_.lanes = &lane_ref_;
   cost_cx_.prediction = &prediction_;
-  cost_cx_.prox_constant = &prox_constant_;
+  cost_cx_.proximity = &proximity_;
   cost_cx_.ego = shape;
   cost_cx_.weights = weights;
   cost_cx_.target_speed_mps = guide_.target_speed_mps;

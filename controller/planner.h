@@ -246,7 +246,7 @@ class Planner {
   GuidingPath guide_;
   NeighborPrediction prediction_;
   std::vector<Neighbor> neighbors_;     // snapshot neighbours + virtual stop line
-  std::vector<double> prox_constant_;
+  std::vector<CostWeights::Proximity> proximity_;
   std::vector<char> no_proximity_;      // per neighbour: a virtual copy (no proximity cost)
   CollisionChecker checker_;
   CandidateSet candidates_;

@@ -51,18 +51,16 @@ void CheckNeighbor(const Neighbor& nb) {
   }
 }
 
-Aabb SweptBounds(const PredictedPose* p, int n, double r) {
-  Aabb b{p[0].x_m, p[0].y_m, p[0].x_m, p[0].y_m};
+// Bounds of the footprints of poses p[0..n).
+Aabb FootprintBounds(const PredictedPose* p, int n) {
+  Aabb b{p[0].x_m - p[0].half_x_m, p[0].y_m - p[0].half_y_m, p[0].x_m + p[0].half_x_m,
+         p[0].y_m + p[0].half_y_m};
   for (int i = 1; i < n; ++i) {
-    b.min_x = std::min(b.min_x, p[i].x_m);
-    b.max_x = std::max(b.max_x, p[i].x_m);
-    b.min_y = std::min(b.min_y, p[i].y_m);
-    b.max_y = std::max(b.max_y, p[i].y_m);
+    b.min_x = std::min(b.min_x, p[i].x_m - p[i].half_x_m);
+    b.max_x = std::max(b.max_x, p[i].x_m + p[i].half_x_m);
+    b.min_y = std::min(b.min_y, p[i].y_m - p[i].half_y_m);
+    b.max_y = std::max(b.max_y, p[i].y_m + p[i].half_y_m);
   }
-  b.min_x -= r;
-  b.min_y -= r;
-  b.max_x += r;
-  b.max_y += r;
   return b;
 }
 
@@ -96,15 +94,20 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
     } else {
       PredictFree(nb, config, out);
     }
+    const double hl = 0.5 * d.length_m, hw = 0.5 * d.width_m;
     for (int i = 0; i < num_samples_; ++i) {
-      out[i].cos_h = std::cos(out[i].heading_rad);
-      out[i].sin_h = std::sin(out[i].heading_rad);
+      PredictedPose& o = out[i];
+      o.cos_h = std::cos(o.heading_rad);
+      o.sin_h = std::sin(o.heading_rad);
+      const double ac = std::fabs(o.cos_h), as = std::fabs(o.sin_h);
+      o.half_x_m = ac * hl + as * hw;
+      o.half_y_m = as * hl + ac * hw;
     }
-    d.swept = SweptBounds(out, num_samples_, d.radius_m);
+    d.swept = FootprintBounds(out, num_samples_);
     Aabb* ch = chunks_.data() + static_cast<size_t>(n) * static_cast<size_t>(num_chunks_);
     for (int k = 0; k < num_chunks_; ++k) {
       const int i0 = k * kChunkSamples, i1 = std::min(num_samples_, i0 + kChunkSamples);
-      ch[k] = SweptBounds(out + i0, i1 - i0, 0.0);
+      ch[k] = FootprintBounds(out + i0, i1 - i0);
     }
   }
 }

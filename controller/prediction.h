@@ -45,6 +45,9 @@ struct PredictedPose {
   double heading_rad = 0.0;
   double speed_mps = 0.0;
   double cos_h = 1.0, sin_h = 0.0;  // of heading_rad (cached for the collision check)
+  // Half extents of the footprint's axis-aligned bounds:
+  // |cos| L / 2 + |sin| W / 2 along x, |sin| L / 2 + |cos| W / 2 along y.
+  double half_x_m = 0.0, half_y_m = 0.0;
 };
 
 // Axis-aligned bounds (world frame), used for culling.
@@ -98,11 +101,11 @@ class NeighborPrediction {
   NeighborType type(int n) const { return dims_[static_cast<size_t>(n)].type; }
   // Half diagonal of the footprint (m).
   double radius_m(int n) const { return dims_[static_cast<size_t>(n)].radius_m; }
-  // Bounds of the footprint centres over the horizon grown by radius_m.
+  // Bounds of the footprints over the horizon.
   const Aabb& swept_bounds(int n) const { return dims_[static_cast<size_t>(n)].swept; }
   bool follows_lane(int n) const { return dims_[static_cast<size_t>(n)].on_lane; }
-  // Bounds of neighbour n's footprint centres per chunk of kChunkSamples
-  // samples (not grown), num_chunks() of them.
+  // Bounds of neighbour n's footprints per chunk of kChunkSamples samples,
+  // num_chunks() of them.
   int num_chunks() const { return num_chunks_; }
   const Aabb* chunk_bounds(int n) const {
     return chunks_.data() + static_cast<size_t>(n) * static_cast<size_t>(num_chunks_);

@@ -138,12 +138,23 @@ bool DynamicsProfile::Feasible(const KinematicState& x, double target_speed_mps,
   const double dphi = p1 - x.steer_rad;
   if (std::fabs(dphi) / horizon_s > std::fabs(Phi(x.steer_rad, dphi >= 0.0 ? 1.0 : -1.0)) + kEps)
     return false;
+  // The speed and steering of EvolveToward over kSteps steps (the pose does
+  // not enter the lateral check, so it is not integrated).
   constexpr int kSteps = 8;
   const double dt = horizon_s / kSteps;
-  KinematicState s = x;
+  const double v_t = Clamp(v1, 0.0, max_speed_mps);
+  const double phi_t = Clamp(p1, -max_steer_rad, max_steer_rad);
+  double v = x.speed_mps, phi = x.steer_rad;
   for (int i = 0; i < kSteps; ++i) {
-    s = EvolveToward(s, v1, p1, dt, *this);
-    if (KinematicLateralAccel(s.speed_mps, s.steer_rad, wheelbase_m) > a_lat + kEps) return false;
+    const double a_step = (v_t - v) / dt;
+    double a = a_step >= 0.0 ? std::min(a_step, A(v, 1.0)) : std::max(a_step, A(v, -1.0));
+    const double r_need = (phi_t - phi) / dt;
+    double r = r_need >= 0.0 ? std::min(r_need, Phi(phi, 1.0)) : std::max(r_need, Phi(phi, -1.0));
+    if (!std::isfinite(a)) a = 0.0;
+    if (!std::isfinite(r)) r = 0.0;
+    v = Clamp(v + a * dt, 0.0, max_speed_mps);
+    phi = Clamp(phi + r * dt, -max_steer_rad, max_steer_rad);
+    if (KinematicLateralAccel(v, phi, wheelbase_m) > a_lat + kEps) return false;
   }
   return true;
 }

@@ -144,13 +144,14 @@ void BM_CostEvaluation(benchmark::State& st) {
   LaneReference lr;
   std::vector<LaneId> seq{ro.scene.map.FindLane("in_1")};
   BuildLaneReference(ro.scene.map, seq, 800.0, 5.0, 150.0, 1.0, "passenger", &lr);
-  std::vector<double> prox(ro.scene.snapshot.neighbors.size());
+  std::vector<CostWeights::Proximity> prox(ro.scene.snapshot.neighbors.size());
   CostWeights w;
-  for (size_t n = 0; n < prox.size(); ++n) prox[n] = w.TypeConstant(ro.scene.snapshot.neighbors[n].type);
+  for (size_t n = 0; n < prox.size(); ++n)
+    prox[n] = w.ProximityFor(w.TypeConstant(ro.scene.snapshot.neighbors[n].type));
   CostContext cx;
   cx.lanes = &lr;
   cx.prediction = &ro.pred;
-  cx.prox_constant = &prox;
+  cx.proximity = &prox;
   cx.ego = ro.shape;
   cx.weights = w;
   cx.target_speed_mps = 16.0;

@@ -92,7 +92,11 @@ TEST(NeighborPrediction, PedestrianWalksStraight) {
   EXPECT_NEAR(pred.pose(0, 30).x_m, 1.0, 1e-9);
   EXPECT_NEAR(pred.pose(0, 30).y_m, 2.0 + 4.5, 1e-9);
   const Aabb& b = pred.swept_bounds(0);
-  EXPECT_NEAR(b.max_y, 6.5 + pred.radius_m(0), 1e-9);
+  // Footprint bounds: heading pi/2, so the half extents are W/2 along x, L/2 along y.
+  EXPECT_NEAR(b.max_y, 6.5 + 0.25, 1e-9);
+  EXPECT_NEAR(b.min_y, 2.0 - 0.25, 1e-9);
+  EXPECT_NEAR(b.max_x, 1.0 + 0.25, 1e-9);
+  EXPECT_NEAR(pred.pose(0, 0).half_x_m, 0.25, 1e-9);
 }
 
 TEST(NeighborPrediction, RejectsNonFiniteState) {

@@ -126,11 +126,22 @@ TEST(EgoSweep, RotatedTrigMatchesLibm) {
       traj[i].heading_rad = h;
       h += trial % 10 == 0 ? 1.5 : step(rng);  // some steps beyond the series range
     }
-    sw.Compute(EgoShape{4.0, 1.8, 1.2}, traj.data(), 31, 1);
+    sw.Compute(EgoShape{4.0, 1.8, 1.2}, traj.data(), 31, 1, 2.5, 1.1, 0.5);
     for (int i = 0; i < 31; ++i) {
       worst = std::max({worst, std::abs(sw.c[i] - std::cos(traj[i].heading_rad)),
                         std::abs(sw.s[i] - std::sin(traj[i].heading_rad))});
       ASSERT_NEAR(sw.x[i], traj[i].x_m + 1.2 * std::cos(traj[i].heading_rad), 1e-12);
+      if (i < 1) continue;
+      // The bounds hold every corner of the box (half sizes 2.5 x 1.1, 0.5 m
+      // ahead of the footprint centre).
+      const OrientedBox box{Vec2(sw.x[i], sw.y[i]) + 0.5 * HeadingVector(traj[i].heading_rad),
+                            traj[i].heading_rad, 5.0, 2.2};
+      const Aabb& cb = sw.chunk_bounds[static_cast<size_t>(i / EgoSweep::kChunk)];
+      for (const Vec2& k : box.Corners()) {
+        ASSERT_TRUE(k.x() >= cb.min_x - 1e-9 && k.x() <= cb.max_x + 1e-9 &&
+                    k.y() >= cb.min_y - 1e-9 && k.y() <= cb.max_y + 1e-9);
+        ASSERT_TRUE(sw.bounds.OverlapsWithin(Aabb{k.x(), k.y(), k.x(), k.y()}, 1e-9));
+      }
     }
   }
   EXPECT_LT(worst, 1e-13);
@@ -253,7 +264,7 @@ double CostReference(const CostContext& cx, const KinematicState* traj, int ns) 
       total += w.mdist / std::max((p - lr.maneuver_point).norm(), w.min_maneuver_distance_m);
     const Vec2 e = cx.ego.BoxCenter(s);
     for (int n = 0; n < pred.num_neighbors(); ++n) {
-      const double c_type = (*cx.prox_constant)[static_cast<size_t>(n)];
+      const double c_type = (*cx.proximity)[static_cast<size_t>(n)].c_type;
       if (c_type <= 0.0) continue;
       const double reach = r_e + pred.radius_m(n) +
                            std::min(w.prox_cutoff_m, std::log(std::max(c_type / w.prox_epsilon, 1.0)));
@@ -296,13 +307,14 @@ TEST(EvaluateCost, MatchesReferenceAndPicksTheSameCandidate) {
     lr.has_maneuver = seed % 2 == 0;
     lr.maneuver_point = Vec2(900.0, 4.8);
     lr.wrong_lane = {true, false, false};
-    std::vector<double> prox(s.neighbors.size());
+    std::vector<CostWeights::Proximity> prox(s.neighbors.size());
     CostWeights w;
-    for (size_t n = 0; n < prox.size(); ++n) prox[n] = w.TypeConstant(s.neighbors[n].type);
+    for (size_t n = 0; n < prox.size(); ++n)
+      prox[n] = w.ProximityFor(w.TypeConstant(s.neighbors[n].type));
     CostContext cx;
     cx.lanes = &lr;
     cx.prediction = &pred;
-    cx.prox_constant = &prox;
+    cx.proximity = &prox;
     cx.ego = shape;
     cx.weights = w;
     cx.target_speed_mps = 15.0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,44 @@ TEST(Profile, FeasibleChecksLateralLimitAndEnvelope) {
   const double phi_slow = 0.9 * p.MaxSteerForSpeed(5.0);
   EXPECT_TRUE(p.Feasible(KinematicState{0, 0, 0, 5.0, 0.0}, 5.0, phi_slow, 2.0));
   EXPECT_FALSE(p.Feasible(x, 5.0, phi_slow, 2.0));
+}
+
+// S as its definition reads: the 8 states EvolveToward reaches over the horizon
+// must stay within the lateral limit (besides the envelope checks). Feasible
+// evolves speed and steering alone; the verdicts must agree.
+bool FeasibleByEvolveToward(const DynamicsProfile& p, const KinematicState& x, double v1,
+                            double phi1, double horizon_s) {
+  const double a_lat = p.LateralAccelLimit();
+  if (v1 < 0.0 || v1 > p.max_speed_mps + 1e-9 || std::fabs(phi1) > p.max_steer_rad + 1e-9) return false;
+  if (KinematicLateralAccel(v1, phi1, p.wheelbase_m) > a_lat + 1e-9) return false;
+  const double a_need = (v1 - x.speed_mps) / horizon_s, v_mid = 0.5 * (v1 + x.speed_mps);
+  if (a_need > p.A(v_mid, 1.0) + 1e-9 || a_need < p.A(v_mid, -1.0) - 1e-9) return false;
+  const double dphi = phi1 - x.steer_rad;
+  if (std::fabs(dphi) / horizon_s > std::fabs(p.Phi(x.steer_rad, dphi >= 0.0 ? 1.0 : -1.0)) + 1e-9)
+    return false;
+  KinematicState s = x;
+  for (int i = 0; i < 8; ++i) {
+    s = EvolveToward(s, v1, phi1, horizon_s / 8, p);
+    if (KinematicLateralAccel(s.speed_mps, s.steer_rad, p.wheelbase_m) > a_lat + 1e-9) return false;
+  }
+  return true;
+}
+
+TEST(Profile, FeasibleAgreesWithEvolveTowardStates) {
+  const DynamicsProfile p =
+      ProfileFor("hatchback", 1.0, std::string(AUTONOVI_DATA_DIR) + "/dynamics/profiles");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> v(0.0, 40.0), phi(-0.6, 0.6), u(0.0, 1.0);
+  int yes = 0, no = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const KinematicState x{u(rng), u(rng), u(rng), v(rng), phi(rng)};
+    const double v1 = v(rng), p1 = phi(rng) * (u(rng) < 0.5 ? 0.1 : 1.0), h = 0.5 + 3.0 * u(rng);
+    const bool f = p.Feasible(x, v1, p1, h);
+    ASSERT_EQ(f, FeasibleByEvolveToward(p, x, v1, p1, h)) << "case " << k;
+    (f ? yes : no) += 1;
+  }
+  EXPECT_GT(yes, 1000);  // both verdicts are exercised
+  EXPECT_GT(no, 1000);
 }
 
 TEST(Profile, EvolveMatchesClosedFormCircle) {
