@@ -91,7 +91,7 @@ namespace {
 // Sum over neighbours and samples of C_type exp(-d) for the pairs whose
 // bounding circles come within the type's reach (see cost.h). `sw` holds the
 // ego's footprint centres and the bounds of its box.
-double ProximityCost(const CostContext& cx, const EgoSweep& sw) {
+double ProximitySum(const CostContext& cx, const EgoSweep& sw) {
   const NeighborPrediction& pred = *cx.prediction;
   const double e_hl = 0.5 * cx.ego.length_m, e_hw = 0.5 * cx.ego.width_m;
   const double e_r = std::hypot(e_hl, e_hw);
@@ -135,8 +135,29 @@ double ProximityCost(const CostContext& cx, const EgoSweep& sw) {
 
 }  // namespace
 
+double CostTerms::Sum() const {
+  return vel + drift + prog + accel + yawr + lane + mdist + prox + offroad;
+}
+
 CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* traj,
                        int num_samples) {
+  CostTerms t = EvaluateCostWithoutProximity(cx, traj, num_samples);
+  t.prox = ProximityCost(cx, traj, num_samples);
+  t.total = t.Sum();
+  return t;
+}
+
+double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj,
+                     int num_samples) {
+  if (cx.prediction == nullptr || cx.proximity == nullptr || cx.prediction->num_neighbors() == 0)
+    return 0.0;
+  thread_local EgoSweep sweep;  // scratch, reused: no allocation after warm-up
+  sweep.Compute(cx.ego, traj, num_samples, 1, 0.5 * cx.ego.length_m, 0.5 * cx.ego.width_m, 0.0);
+  return ProximitySum(cx, sweep);
+}
+
+CostTerms EvaluateCostWithoutProximity(const CostContext& cx, const dynamics::KinematicState* traj,
+                                       int num_samples) {
   CostTerms t;
   const LaneReference& lr = *cx.lanes;
   const CostWeights& w = cx.weights;
@@ -183,12 +204,7 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
   t.lane = w.lane * lane;
   t.mdist = w.mdist * mdist;
   t.offroad = w.offroad * offroad;
-  if (cx.prediction != nullptr && cx.proximity != nullptr && cx.prediction->num_neighbors() > 0) {
-    thread_local EgoSweep sweep;  // scratch, reused: no allocation after warm-up
-    sweep.Compute(cx.ego, traj, num_samples, 1, 0.5 * cx.ego.length_m, 0.5 * cx.ego.width_m, 0.0);
-    t.prox = ProximityCost(cx, sweep);
-  }
-  t.total = t.vel + t.drift + t.prog + t.accel + t.yawr + t.lane + t.mdist + t.prox + t.offroad;
+  t.total = t.Sum();  // prox = 0
   return t;
 }
 

@@ -113,9 +113,13 @@ void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, doub
 struct CostTerms {
   double vel = 0.0, drift = 0.0, prog = 0.0, accel = 0.0, yawr = 0.0, lane = 0.0, mdist = 0.0,
          prox = 0.0, offroad = 0.0;
-  double total = 0.0;
+  double total = 0.0;           // Sum()
   bool lane_changed = false;  // some sample left the intended lane
   int first_changed_index = 0;  // lateral index of the first sample outside it (0: none)
+  // The terms added in a fixed order. Floating-point addition is monotone, so
+  // the total with prox >= 0 is never below the total with prox = 0 (the
+  // bound the planner's candidate pruning relies on).
+  double Sum() const;
 };
 
 // Everything the cost needs that is shared by the candidates of one update.
@@ -134,5 +138,10 @@ struct CostContext {
 // and carries no cost).
 CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* traj,
                        int num_samples);
+// The same split in two: every term but c_prox (prox = 0, total = Sum()), and
+// c_prox alone. EvaluateCost = the first with prox set to the second.
+CostTerms EvaluateCostWithoutProximity(const CostContext& cx, const dynamics::KinematicState* traj,
+                                       int num_samples);
+double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj, int num_samples);
 
 }  // namespace autonovi

@@ -328,16 +328,23 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   const auto t4 = Clock::now();
   out->timing.sampling_ms = Ms(t3, t4);
 
-  // --- stage 6: collision check ---------------------------------------------
+  // --- stage 6: collision check (all now, or on demand when pruning) --------
   const int nc = candidates_.size();
   const int ns = k_ + 1;
+  const bool prune = config_.prune_candidates && !want_trace;
   out->timing.candidates = nc;
+  checked_.assign(static_cast<size_t>(nc), 0);
   for (int c = 0; c < nc; ++c) {
     Candidate& cand = candidates_[c];
     if (!cand.feasible) continue;
     ++out->timing.feasible;
-    if (cand.source == CandidateSource::kGuide) continue;  // checked by the projection
+    if (cand.source == CandidateSource::kGuide) {  // checked by the projection
+      checked_[static_cast<size_t>(c)] = 1;
+      continue;
+    }
+    if (prune) continue;
     cand.hit = checker_.Check(candidates_.traj(c), ns);
+    checked_[static_cast<size_t>(c)] = 1;
     ++out->timing.collision_checked;
   }
   const auto t5 = Clock::now();
@@ -380,8 +387,9 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
 
   int used = 0;
   const int chosen = [&] {
-    int best = SelectCandidate(params, ns, out);
+    int best = prune ? SelectPruned(params, ns, out) : SelectCandidate(params, ns, out);
     if (best >= 0) return best;
+    // Nothing survives the full horizon: every candidate has been checked.
     for (double f : config_.shrink_fractions) {
       const int k = static_cast<int>(std::lround(k_ * f));
       if (k * dt < config_.min_horizon_s - 1e-9 || k < 1) continue;
@@ -392,7 +400,9 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   }();
   used = used_samples_;
   const auto t6 = Clock::now();
-  out->timing.cost_ms = Ms(t5, t6);
+  // On-demand checks ran inside the selection: their time is collision time.
+  out->timing.cost_ms = Ms(t5, t6) - pruned_check_ms_;
+  out->timing.collision_ms += pruned_check_ms_;
 
   if (chosen < 0) {
     Emergency(ego, out);
@@ -432,6 +442,82 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
     FillTrace(snapshot, chosen, used, out);
   }
   out->timing.total_ms = Ms(t0, Clock::now());
+}
+
+int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanResult* out) {
+  // Branch and bound over the candidates in ascending order of their cost
+  // without c_prox, a lower bound of their total (CostTerms::Sum): a candidate
+  // is checked for collision and its c_prox computed only while that bound
+  // can still beat the best total found. The choice equals SelectCandidate's
+  // (ties go to the lower index in both); candidates never examined keep the
+  // fate kValid and no prox term.
+  const int nc = candidates_.size();
+  costs_.resize(static_cast<size_t>(nc));
+  fates_.resize(static_cast<size_t>(nc));
+  pruned_check_ms_ = 0.0;
+  const double horizon = (num_samples - 1) * config_.sample_dt_s;
+  const Vec2 p0(candidates_.traj(0)[0].x_m, candidates_.traj(0)[0].y_m);
+  cost_cx_.target_displacement = guide_.arc.PointAt(guide_.target_speed_mps * horizon) - p0;
+  order_.clear();
+  for (int c = 0; c < nc; ++c) {
+    const Candidate& cand = candidates_[c];
+    const size_t k = static_cast<size_t>(c);
+    costs_[k] = CostTerms{};
+    fates_[k] = CandidateFate::kInfeasible;
+    if (!cand.feasible) continue;
+    if (checked_[k] && cand.hit.collides() && cand.hit.sample < num_samples) {
+      fates_[k] = CandidateFate::kCollides;
+      continue;
+    }
+    costs_[k] = EvaluateCostWithoutProximity(cost_cx_, candidates_.traj(c), num_samples);
+    fates_[k] = CandidateFate::kValid;
+    order_.push_back(c);
+  }
+  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+    const double ca = costs_[static_cast<size_t>(a)].total, cb = costs_[static_cast<size_t>(b)].total;
+    return ca < cb || (ca == cb && a < b);
+  });
+  // First the candidates the state allows, then (none of them free) the rest.
+  for (const bool blocked_pass : {false, true}) {
+    int best = -1;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int c : order_) {
+      const size_t k = static_cast<size_t>(c);
+      Candidate& cand = candidates_[c];
+      const bool blocked = !params.allow_lane_change && costs_[k].lane_changed;
+      if (blocked != blocked_pass) continue;
+      const double bound = costs_[k].total;
+      if (bound > best_cost) break;                   // sorted: no later one can win
+      if (bound == best_cost && c > best) continue;   // would lose the tie
+      if (!checked_[k]) {
+        const auto t0 = Clock::now();
+        cand.hit = checker_.Check(candidates_.traj(c), num_samples);
+        pruned_check_ms_ += Ms(t0, Clock::now());
+        checked_[k] = 1;
+        ++out->timing.collision_checked;
+      }
+      if (cand.hit.collides() && cand.hit.sample < num_samples) {
+        fates_[k] = CandidateFate::kCollides;
+        continue;
+      }
+      fates_[k] = blocked ? CandidateFate::kLaneChangeBlocked : CandidateFate::kValid;
+      costs_[k].prox = ProximityCost(cost_cx_, candidates_.traj(c), num_samples);
+      costs_[k].total = costs_[k].Sum();
+      ++out->timing.costed;
+      ++out->timing.collision_free;
+      if (costs_[k].total < best_cost || (costs_[k].total == best_cost && c < best)) {
+        best_cost = costs_[k].total;
+        best = c;
+      }
+    }
+    if (best >= 0) {
+      fates_[static_cast<size_t>(best)] = CandidateFate::kChosen;
+      used_samples_ = num_samples;
+      return best;
+    }
+  }
+  used_samples_ = num_samples;
+  return -1;
 }
 
 int Planner::SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out) {

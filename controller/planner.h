@@ -102,6 +102,10 @@ struct PlannerConfig {
   // a collision with the van placed across it (SUMO maps the van onto
   // :J_1_1 with its back at pos 3.15; the ego front passes that).
   bool hesitate_crossing_vehicles = false;
+  // Without a trace, check and cost the candidates by branch and bound
+  // (Planner::SelectPruned): the same choice, fewer checks and c_prox terms.
+  // A trace always evaluates every candidate.
+  bool prune_candidates = true;
   GuidingPathConfig guide;          // horizon / dt are overwritten from the fields above
   TrackingConfig tracking;
   PredictionConfig prediction;
@@ -163,8 +167,8 @@ struct PlanTiming {
   int candidates = 0;
   int feasible = 0;
   int collision_checked = 0;    // trajectories checked (guide search trials excluded)
-  int collision_free = 0;
-  int costed = 0;
+  int collision_free = 0;       // when pruning: of those examined
+  int costed = 0;               // when pruning: with c_prox computed
   double route_rules_fsm_ms = 0.0;
   double guide_ms = 0.0;
   double prediction_ms = 0.0;
@@ -233,6 +237,7 @@ class Planner {
   void TrackNeighbors(double time_s, const Vec2& ego_p, PlannerState& state);
   void AddHesitation(double ego_heading_rad);
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
+  int SelectPruned(const BehaviorParams& params, int num_samples, PlanResult* out);
   void Emergency(const dynamics::KinematicState& ego, PlanResult* out);
   void FillTrace(const WorldSnapshot& snapshot, int chosen, int used_samples, PlanResult* out);
 
@@ -252,6 +257,9 @@ class Planner {
   CandidateSet candidates_;
   std::vector<CostTerms> costs_;
   std::vector<CandidateFate> fates_;
+  std::vector<char> checked_;  // per candidate: hit is known
+  std::vector<int> order_;     // pruning order (SelectPruned)
+  double pruned_check_ms_ = 0.0;
   LaneReference lane_ref_;
   CostContext cost_cx_;
   std::vector<Vec2> traj_points_;

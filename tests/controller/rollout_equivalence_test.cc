@@ -19,6 +19,7 @@
 
 #include "controller/control_obstacle.h"
 #include "controller/cost.h"
+#include "controller/planner.h"
 #include "controller/prediction.h"
 #include "controller/sampling.h"
 #include "tests/controller/planner_fixtures.h"
@@ -332,6 +333,47 @@ TEST(EvaluateCost, MatchesReferenceAndPicksTheSameCandidate) {
     EXPECT_GE(best, 0);
     EXPECT_EQ(best, best_ref) << "seed " << seed;
   }
+}
+
+// The planner's branch-and-bound selection (PlannerConfig::prune_candidates)
+// picks exactly what evaluating every candidate picks, over a few updates
+// (previous-solution samples included) in random traffic, for several
+// candidate counts.
+TEST(PlannerPruning, ChoosesWhatFullEvaluationChooses) {
+  int compared = 0, pruned_checks = 0, full_checks = 0;
+  for (unsigned seed = 21; seed <= 32; ++seed) {
+    for (int count : {50, 150}) {
+      Scene s = MakeScene(static_cast<int>(10 + 3 * (seed % 8)), seed);
+      WorldSnapshot snap;
+      snap.ego.box = OrientedBox{Vec2(s.ego.x_m, s.ego.y_m), 0.0, s.profile.length_m, s.profile.width_m};
+      snap.ego.speed_mps = s.ego.speed_mps;
+      snap.ego.lane = s.map.FindLane("in_1");
+      snap.neighbors = s.neighbors;
+      PlannerConfig full_cfg;
+      full_cfg.sampling.candidate_count = count;
+      full_cfg.prune_candidates = false;
+      PlannerConfig pruned_cfg = full_cfg;
+      pruned_cfg.prune_candidates = true;
+      Planner full(s.map, s.profile, full_cfg), pruned(s.map, s.profile, pruned_cfg);
+      PlannerState fs, ps;
+      PlanResult a, b;
+      for (int step = 0; step < 3; ++step) {
+        snap.time_s = 0.1 * step;
+        full.Plan(snap, s.ego, fs, false, &a);
+        pruned.Plan(snap, s.ego, ps, false, &b);
+        ASSERT_EQ(a.target_speed_mps, b.target_speed_mps) << "seed " << seed << " step " << step;
+        ASSERT_EQ(a.target_steer_rad, b.target_steer_rad) << "seed " << seed << " step " << step;
+        ASSERT_EQ(a.cost.total, b.cost.total);
+        ASSERT_EQ(a.emergency, b.emergency);
+        ASSERT_EQ(a.horizon_used_s, b.horizon_used_s);
+        ++compared;
+        full_checks += a.timing.collision_checked;
+        pruned_checks += b.timing.collision_checked;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 72);
+  EXPECT_LT(pruned_checks, full_checks);  // the pruning does prune
 }
 
 }  // namespace
