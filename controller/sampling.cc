@@ -174,7 +174,7 @@ int AddCandidate(const Context& cx, double v, double phi, CandidateSource src) {
   c.speed_mps = std::clamp(v, 0.0, std::min(cx.bias.max_speed_mps, cx.profile.max_speed_mps));
   c.steer_rad = std::clamp(phi, -cx.profile.max_steer_rad, cx.profile.max_steer_rad);
   c.source = src;
-  c.feasible = cx.profile.Feasible(cx.in.ego, c.speed_mps, c.steer_rad, Horizon(cx.in));
+  c.feasible = cx.out->feasibility().Feasible(c.speed_mps, c.steer_rad);
   const int idx = cx.out->Add(c);
   if (c.feasible) cx.out->rollouts().Rollout(c.speed_mps, c.steer_rad, cx.out->traj(idx));
   return idx;
@@ -205,7 +205,7 @@ void AddGuideCandidate(const Context& cx, const CollisionChecker& checker) {
   const int scratch = cx.out->Add(Candidate{});
   for (int j = 0; j <= steps; ++j) {
     const double v = std::max(0.0, v0 * (1.0 - static_cast<double>(j) / steps));
-    if (!cx.profile.Feasible(cx.in.ego, v, phi, Horizon(cx.in))) continue;
+    if (!cx.out->feasibility().Feasible(v, phi)) continue;
     dynamics::KinematicState* tr = cx.out->traj(scratch);
     cx.out->rollouts().Rollout(v, phi, tr);
     const CollisionHit hit = checker.Check(tr, n);
@@ -301,6 +301,7 @@ void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
   const int total = std::max(1, config.candidate_count);
   out->Reset(in.num_intervals + 1, total + 2);
   out->rollouts().Reset(in.ego, in.dt_s, in.num_intervals, &profile);
+  out->feasibility().Reset(&profile, in.ego, Horizon(in));
   const Context cx{in, bias, profile, config, out};
   AddGuideCandidate(cx, checker);
   const double frac = bias.previous_fraction >= 0.0 ? bias.previous_fraction

@@ -125,9 +125,11 @@ class CandidateSet {
   int Add(const Candidate& c);  // returns the index; grows storage if needed
   void PopBack();               // removes the last candidate
   SeparableRollout& rollouts() { return rollouts_; }
+  dynamics::SeparableFeasibility& feasibility() { return feasibility_; }
 
  private:
   SeparableRollout rollouts_;
+  dynamics::SeparableFeasibility feasibility_;
   int num_samples_ = 0;
   std::vector<Candidate> cands_;
   std::vector<dynamics::KinematicState> states_;

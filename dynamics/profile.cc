@@ -159,6 +159,86 @@ bool DynamicsProfile::Feasible(const KinematicState& x, double target_speed_mps,
   return true;
 }
 
+void SeparableFeasibility::Reset(const DynamicsProfile* profile, const KinematicState& x,
+                                 double horizon_s) {
+  p_ = profile;
+  x_ = x;
+  horizon_s_ = horizon_s;
+  state_ok_ = std::isfinite(x.speed_mps) && std::isfinite(x.steer_rad) && std::isfinite(horizon_s);
+  n_speeds_ = n_steers_ = 0;
+}
+
+const SeparableFeasibility::Half& SeparableFeasibility::SpeedHalf(double v1) {
+  for (size_t k = 0; k < n_speeds_; ++k) {
+    if (speeds_[k].key == v1) return speeds_[k];
+  }
+  if (n_speeds_ == speeds_.size()) speeds_.emplace_back();
+  Half& h = speeds_[n_speeds_++];
+  const DynamicsProfile& p = *p_;
+  h.key = v1;
+  h.ok = std::isfinite(v1) && v1 >= 0.0 && v1 <= p.max_speed_mps + kEps;
+  h.target = v1 * v1;
+  if (!h.ok || !(horizon_s_ > 0.0)) return h;
+  const double a_need = (v1 - x_.speed_mps) / horizon_s_;
+  const double v_mid = 0.5 * (v1 + x_.speed_mps);
+  h.ok = !(a_need > p.A(v_mid, 1.0) + kEps || a_need < p.A(v_mid, -1.0) - kEps);
+  // The speed of EvolveToward's states (Feasible's loop).
+  const double dt = horizon_s_ / kSteps;
+  const double v_t = Clamp(v1, 0.0, p.max_speed_mps);
+  double v = x_.speed_mps;
+  for (int i = 0; i < kSteps; ++i) {
+    const double a_step = (v_t - v) / dt;
+    double a = a_step >= 0.0 ? std::min(a_step, p.A(v, 1.0)) : std::max(a_step, p.A(v, -1.0));
+    if (!std::isfinite(a)) a = 0.0;
+    v = Clamp(v + a * dt, 0.0, p.max_speed_mps);
+    h.steps[static_cast<size_t>(i)] = v * v;
+  }
+  return h;
+}
+
+const SeparableFeasibility::Half& SeparableFeasibility::SteerHalf(double p1) {
+  for (size_t k = 0; k < n_steers_; ++k) {
+    if (steers_[k].key == p1) return steers_[k];
+  }
+  if (n_steers_ == steers_.size()) steers_.emplace_back();
+  Half& h = steers_[n_steers_++];
+  const DynamicsProfile& p = *p_;
+  h.key = p1;
+  h.ok = std::isfinite(p1) && std::fabs(p1) <= p.max_steer_rad + kEps;
+  h.target = std::fabs(std::tan(p1));
+  if (!h.ok || !(horizon_s_ > 0.0)) return h;
+  const double dphi = p1 - x_.steer_rad;
+  h.ok = !(std::fabs(dphi) / horizon_s_ >
+           std::fabs(p.Phi(x_.steer_rad, dphi >= 0.0 ? 1.0 : -1.0)) + kEps);
+  const double dt = horizon_s_ / kSteps;
+  const double phi_t = Clamp(p1, -p.max_steer_rad, p.max_steer_rad);
+  double phi = x_.steer_rad;
+  for (int i = 0; i < kSteps; ++i) {
+    const double r_need = (phi_t - phi) / dt;
+    double r = r_need >= 0.0 ? std::min(r_need, p.Phi(phi, 1.0)) : std::max(r_need, p.Phi(phi, -1.0));
+    if (!std::isfinite(r)) r = 0.0;
+    phi = Clamp(phi + r * dt, -p.max_steer_rad, p.max_steer_rad);
+    h.steps[static_cast<size_t>(i)] = std::fabs(std::tan(phi));
+  }
+  return h;
+}
+
+bool SeparableFeasibility::Feasible(double target_speed_mps, double target_steer_rad) {
+  if (!state_ok_) return false;
+  const Half& v = SpeedHalf(target_speed_mps);
+  if (!v.ok) return false;
+  const Half& s = SteerHalf(target_steer_rad);
+  if (!s.ok) return false;
+  // KinematicLateralAccel's expression, v^2 |tan phi| / L, from the halves.
+  const double lim = p_->LateralAccelLimit() + kEps, L = std::max(p_->wheelbase_m, kEps);
+  if (v.target * s.target / L > lim) return false;
+  if (!(horizon_s_ > 0.0)) return true;
+  for (size_t i = 0; i < static_cast<size_t>(kSteps); ++i) {
+    if (v.steps[i] * s.steps[i] / L > lim) return false;
+  }
+  return true;
+}
+
 namespace {
 
 // One step of eq. motionequations with v' = a and phi' = rate held over dt:

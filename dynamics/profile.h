@@ -78,6 +78,36 @@ struct DynamicsProfile {
                 double horizon_s) const;
 };
 
+// S for many targets from one state and horizon: the speed half and the
+// steering half of DynamicsProfile::Feasible depend on the target speed alone
+// and on the target steering alone, so they are computed once per distinct
+// value (a candidate grid shares few of each) and combined per target by the
+// lateral checks. Verdicts equal Feasible's bit for bit. The caches grow to the
+// number of distinct values and are reused after Reset (no allocation once
+// warm).
+class SeparableFeasibility {
+ public:
+  static constexpr int kSteps = 8;  // as in Feasible
+  void Reset(const DynamicsProfile* profile, const KinematicState& x, double horizon_s);
+  bool Feasible(double target_speed_mps, double target_steer_rad);
+
+ private:
+  struct Half {
+    double key = 0.0;
+    bool ok = false;                      // its own checks pass
+    double target = 0.0;                  // v'^2, or |tan phi'|
+    std::array<double, kSteps> steps{};   // the same along the 8 states
+  };
+  const Half& SpeedHalf(double v1);
+  const Half& SteerHalf(double p1);
+  const DynamicsProfile* p_ = nullptr;
+  KinematicState x_;
+  double horizon_s_ = 0.0;
+  bool state_ok_ = false;
+  std::vector<Half> speeds_, steers_;
+  size_t n_speeds_ = 0, n_steers_ = 0;
+};
+
 // Standard gravity used by the lateral limit (m/s^2).
 inline constexpr double kGravityMps2 = 9.81;
 

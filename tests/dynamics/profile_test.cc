@@ -9,6 +9,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -116,6 +117,35 @@ TEST(Profile, FeasibleAgreesWithEvolveTowardStates) {
     (f ? yes : no) += 1;
   }
   EXPECT_GT(yes, 1000);  // both verdicts are exercised
+  EXPECT_GT(no, 1000);
+}
+
+TEST(Profile, SeparableFeasibilityEqualsFeasible) {
+  const DynamicsProfile p =
+      ProfileFor("suv", 0.7, std::string(AUTONOVI_DATA_DIR) + "/dynamics/profiles");
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> v(0.0, 40.0), phi(-0.6, 0.6), u(0.0, 1.0);
+  SeparableFeasibility sf;
+  int yes = 0, no = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const KinematicState x{0.0, 0.0, 0.0, v(rng), phi(rng) * 0.3};
+    const double h = trial % 50 == 0 ? 0.0 : 0.5 + 3.0 * u(rng);
+    sf.Reset(&p, x, h);
+    // A grid (shared speeds and steerings, as the sampler makes) plus strays.
+    std::vector<double> vs, ps;
+    for (int k = 0; k < 8; ++k) vs.push_back(v(rng));
+    for (int k = 0; k < 10; ++k) ps.push_back(phi(rng) * (k % 2 ? 0.1 : 1.0));
+    vs.push_back(-1.0);
+    ps.push_back(1.5);
+    for (double a : vs) {
+      for (double b : ps) {
+        const bool f = sf.Feasible(a, b);
+        ASSERT_EQ(f, p.Feasible(x, a, b, h)) << "trial " << trial << " v " << a << " phi " << b;
+        (f ? yes : no) += 1;
+      }
+    }
+  }
+  EXPECT_GT(yes, 1000);
   EXPECT_GT(no, 1000);
 }
 
