@@ -21,6 +21,20 @@ Polyline::Polyline(std::vector<Vec2> points) : points_(std::move(points)) {
     if (i > 0) s += (points_[i] - points_[i - 1]).norm();
     cumulative_.push_back(s);
   }
+  if (points_.size() < 2) return;
+  const size_t segs = points_.size() - 1;
+  headings_.resize(segs);
+  left_normals_.resize(segs);
+  for (size_t k = segs; k-- > 0;) {
+    // Zero-length segments take the heading of the next one (the last one its own).
+    const Vec2 ab = points_[k + 1] - points_[k];
+    if (ab.squaredNorm() == 0.0 && k + 1 < segs) {
+      headings_[k] = headings_[k + 1];
+    } else {
+      headings_[k] = std::atan2(ab.y(), ab.x());
+    }
+    left_normals_[k] = Vec2(-std::sin(headings_[k]), std::cos(headings_[k]));
+  }
 }
 
 PolylineProjection Polyline::Project(const Vec2& p) const {
@@ -68,13 +82,18 @@ Vec2 Polyline::PointAt(double s_m, bool extrapolate) const {
   return points_[i] + ab * ((s_m - cumulative_[i]) / seg);
 }
 
+size_t Polyline::HeadingSegment(double s_m) const {
+  return SegmentAt(std::clamp(s_m, 0.0, length()));
+}
+
 double Polyline::HeadingAt(double s_m) const {
   if (points_.size() < 2) return 0.0;
-  size_t i = SegmentAt(std::clamp(s_m, 0.0, length()));
-  // Skip zero-length segments.
-  while (i + 2 < points_.size() && (points_[i + 1] - points_[i]).squaredNorm() == 0.0) ++i;
-  const Vec2 ab = points_[i + 1] - points_[i];
-  return std::atan2(ab.y(), ab.x());
+  return headings_[HeadingSegment(s_m)];
+}
+
+Vec2 Polyline::LeftNormalAt(double s_m) const {
+  if (points_.size() < 2) return Vec2(0.0, 1.0);
+  return left_normals_[HeadingSegment(s_m)];
 }
 
 double Polyline::CurvatureAt(double s_m, double window_m) const {

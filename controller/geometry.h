@@ -52,13 +52,20 @@ class Polyline {
   // first/last segment is extended linearly when extrapolate is true.
   Vec2 PointAt(double s_m, bool extrapolate = false) const;
   double HeadingAt(double s_m) const;
+  // (-sin, cos) of HeadingAt(s_m): the left normal.
+  Vec2 LeftNormalAt(double s_m) const;
   // Signed curvature (1/m, left turn positive) estimated around s over +-window.
   double CurvatureAt(double s_m, double window_m = 2.0) const;
 
  private:
   size_t SegmentAt(double s_m) const;
+  size_t HeadingSegment(double s_m) const;
   std::vector<Vec2> points_;
   std::vector<double> cumulative_;
+  // Per segment: heading of the first segment of non-zero length from it on,
+  // and its left normal (computed once; the lookups are hot in prediction).
+  std::vector<double> headings_;
+  std::vector<Vec2> left_normals_;
 };
 
 // Oriented rectangle (the paper's tight bounding rectangle O_n).

@@ -163,7 +163,7 @@ void NeighborPrediction::PredictOnLane(const RoadMap& map, const Neighbor& nb,
     const Polyline& c = map.lane(seq_[j]).center;
     const double local = s - s_base;
     const double h = c.HeadingAt(local);
-    const Vec2 left(-std::sin(h), std::cos(h));
+    const Vec2 left = c.LeftNormalAt(local);
     const Vec2 q = c.PointAt(local, /*extrapolate=*/true) + pr.lateral_m * left;
     if (i == 0) {
       ref0 = q;
