@@ -156,6 +156,17 @@ double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj
   return ProximitySum(cx, sweep);
 }
 
+double SpeedCostBound(const CostContext& cx, const double* speeds_mps, int num_samples) {
+  const double inv_dt = 1.0 / cx.dt_s;
+  double vel = 0.0, accel = 0.0;
+  for (int i = 1; i < num_samples; ++i) {
+    const double dv = cx.target_speed_mps - speeds_mps[i];
+    vel += dv * dv;
+    accel += std::abs(speeds_mps[i] - speeds_mps[i - 1]) * inv_dt;
+  }
+  return cx.weights.vel * vel + cx.weights.accel * accel;
+}
+
 CostTerms EvaluateCostWithoutProximity(const CostContext& cx, const dynamics::KinematicState* traj,
                                        int num_samples) {
   CostTerms t;

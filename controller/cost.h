@@ -143,5 +143,10 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
 CostTerms EvaluateCostWithoutProximity(const CostContext& cx, const dynamics::KinematicState* traj,
                                        int num_samples);
 double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj, int num_samples);
+// c_vel + c_accel from the speeds v_0..v_{num_samples-1} alone, summed exactly
+// as EvaluateCostWithoutProximity sums them: by monotone floating-point
+// addition it is never above that total (nor EvaluateCost's) for any
+// trajectory with these speeds, so it bounds a candidate before its rollout.
+double SpeedCostBound(const CostContext& cx, const double* speeds_mps, int num_samples);
 
 }  // namespace autonovi

@@ -212,6 +212,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   out->emergency = false;
   ++state.updates;
   const Vec2 p(ego.x_m, ego.y_m);
+  start_ = p;
   const double dt = config_.sample_dt_s;
 
   // --- stage 1: route --------------------------------------------------------
@@ -318,6 +319,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   sin.previous_steer_rad = state.previous_steer_rad;
   sin.dt_s = dt;
   sin.num_intervals = k_;
+  sin.defer_rollouts = config_.prune_candidates && !want_trace;
   SamplingBias bias;
   bias.steer_span_scale = params.lateral_sample_scale;
   bias.speed_span_scale = params.longitudinal_sample_scale;
@@ -445,20 +447,28 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
 }
 
 int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanResult* out) {
-  // Branch and bound over the candidates in ascending order of their cost
-  // without c_prox, a lower bound of their total (CostTerms::Sum): a candidate
-  // is checked for collision and its c_prox computed only while that bound
-  // can still beat the best total found. The choice equals SelectCandidate's
-  // (ties go to the lower index in both); candidates never examined keep the
-  // fate kValid and no prox term.
+  // Best-first branch and bound. Each candidate carries a lower bound of its
+  // total that tightens in three stages:
+  //   0. SpeedCostBound (c_vel + c_accel from the speed profile, no rollout);
+  //   1. the cost without c_prox (after the rollout);
+  //   2. the total (after the collision check and c_prox; colliding ones drop).
+  // CostTerms::Sum makes each stage's value a bound of the next. The entry with
+  // the smallest (bound, index) is advanced one stage at a time; the first one
+  // to come out at stage 2 is the choice, equal to SelectCandidate's (ties go
+  // to the lower index in both). Candidates never advanced keep the fate
+  // kValid, no rollout and no cost terms.
   const int nc = candidates_.size();
   costs_.resize(static_cast<size_t>(nc));
   fates_.resize(static_cast<size_t>(nc));
   pruned_check_ms_ = 0.0;
   const double horizon = (num_samples - 1) * config_.sample_dt_s;
-  const Vec2 p0(candidates_.traj(0)[0].x_m, candidates_.traj(0)[0].y_m);
-  cost_cx_.target_displacement = guide_.arc.PointAt(guide_.target_speed_mps * horizon) - p0;
-  order_.clear();
+  cost_cx_.target_displacement = guide_.arc.PointAt(guide_.target_speed_mps * horizon) - start_;
+  // std heaps are max-heaps: "greater" puts the smallest (bound, index) on top.
+  auto later = [](const HeapEntry& a, const HeapEntry& b) {
+    return a.bound > b.bound || (a.bound == b.bound && a.c > b.c);
+  };
+  heap_.clear();
+  blocked_.clear();
   for (int c = 0; c < nc; ++c) {
     const Candidate& cand = candidates_[c];
     const size_t k = static_cast<size_t>(c);
@@ -469,29 +479,44 @@ int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanRes
       fates_[k] = CandidateFate::kCollides;
       continue;
     }
-    costs_[k] = EvaluateCostWithoutProximity(cost_cx_, candidates_.traj(c), num_samples);
     fates_[k] = CandidateFate::kValid;
-    order_.push_back(c);
+    heap_.push_back(HeapEntry{
+        SpeedCostBound(cost_cx_, candidates_.rollouts().SpeedProfile(cand.speed_mps), num_samples), c, 0});
   }
-  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
-    const double ca = costs_[static_cast<size_t>(a)].total, cb = costs_[static_cast<size_t>(b)].total;
-    return ca < cb || (ca == cb && a < b);
-  });
-  // First the candidates the state allows, then (none of them free) the rest.
+  // First the candidates the state allows; only if none is free, the rest
+  // (every candidate has then been advanced to stage 1 or dropped).
   for (const bool blocked_pass : {false, true}) {
-    int best = -1;
-    double best_cost = std::numeric_limits<double>::infinity();
-    for (int c : order_) {
-      const size_t k = static_cast<size_t>(c);
-      Candidate& cand = candidates_[c];
-      const bool blocked = !params.allow_lane_change && costs_[k].lane_changed;
-      if (blocked != blocked_pass) continue;
-      const double bound = costs_[k].total;
-      if (bound > best_cost) break;                   // sorted: no later one can win
-      if (bound == best_cost && c > best) continue;   // would lose the tie
+    if (blocked_pass) heap_.swap(blocked_);
+    std::make_heap(heap_.begin(), heap_.end(), later);
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), later);
+      const HeapEntry e = heap_.back();
+      heap_.pop_back();
+      const size_t k = static_cast<size_t>(e.c);
+      Candidate& cand = candidates_[e.c];
+      if (e.stage == 2) {
+        fates_[k] = CandidateFate::kChosen;
+        used_samples_ = num_samples;
+        return e.c;
+      }
+      if (e.stage == 0) {
+        candidates_.EnsureRollout(e.c);
+        costs_[k] = EvaluateCostWithoutProximity(cost_cx_, candidates_.traj(e.c), num_samples);
+        const bool blocked = !params.allow_lane_change && costs_[k].lane_changed;
+        if (blocked) fates_[k] = CandidateFate::kLaneChangeBlocked;
+        HeapEntry next{costs_[k].total, e.c, 1};
+        if (blocked != blocked_pass) {
+          blocked_.push_back(next);  // the second pass's
+          continue;
+        }
+        heap_.push_back(next);
+        std::push_heap(heap_.begin(), heap_.end(), later);
+        continue;
+      }
+      // stage 1 -> 2
       if (!checked_[k]) {
         const auto t0 = Clock::now();
-        cand.hit = checker_.Check(candidates_.traj(c), num_samples);
+        cand.hit = checker_.Check(candidates_.traj(e.c), num_samples);
         pruned_check_ms_ += Ms(t0, Clock::now());
         checked_[k] = 1;
         ++out->timing.collision_checked;
@@ -500,20 +525,12 @@ int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanRes
         fates_[k] = CandidateFate::kCollides;
         continue;
       }
-      fates_[k] = blocked ? CandidateFate::kLaneChangeBlocked : CandidateFate::kValid;
-      costs_[k].prox = ProximityCost(cost_cx_, candidates_.traj(c), num_samples);
+      costs_[k].prox = ProximityCost(cost_cx_, candidates_.traj(e.c), num_samples);
       costs_[k].total = costs_[k].Sum();
       ++out->timing.costed;
       ++out->timing.collision_free;
-      if (costs_[k].total < best_cost || (costs_[k].total == best_cost && c < best)) {
-        best_cost = costs_[k].total;
-        best = c;
-      }
-    }
-    if (best >= 0) {
-      fates_[static_cast<size_t>(best)] = CandidateFate::kChosen;
-      used_samples_ = num_samples;
-      return best;
+      heap_.push_back(HeapEntry{costs_[k].total, e.c, 2});
+      std::push_heap(heap_.begin(), heap_.end(), later);
     }
   }
   used_samples_ = num_samples;
@@ -526,8 +543,7 @@ int Planner::SelectCandidate(const BehaviorParams& params, int num_samples, Plan
   costs_.resize(static_cast<size_t>(nc));
   fates_.resize(static_cast<size_t>(nc));
   const double horizon = (num_samples - 1) * config_.sample_dt_s;
-  const Vec2 p0(candidates_.traj(0)[0].x_m, candidates_.traj(0)[0].y_m);
-  cost_cx_.target_displacement = guide_.arc.PointAt(guide_.target_speed_mps * horizon) - p0;
+  cost_cx_.target_displacement = guide_.arc.PointAt(guide_.target_speed_mps * horizon) - start_;
   int best = -1, best_any = -1;
   double best_cost = std::numeric_limits<double>::infinity(), best_any_cost = best_cost;
   for (int c = 0; c < nc; ++c) {

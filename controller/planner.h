@@ -258,7 +258,13 @@ class Planner {
   std::vector<CostTerms> costs_;
   std::vector<CandidateFate> fates_;
   std::vector<char> checked_;  // per candidate: hit is known
-  std::vector<int> order_;     // pruning order (SelectPruned)
+  // SelectPruned's heap: a candidate, a lower bound of its total, its stage.
+  struct HeapEntry {
+    double bound;
+    int c, stage;
+  };
+  std::vector<HeapEntry> heap_, blocked_;
+  Vec2 start_ = Vec2::Zero();    // the ego position of this update
   double pruned_check_ms_ = 0.0;
   LaneReference lane_ref_;
   CostContext cost_cx_;

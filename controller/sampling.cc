@@ -176,7 +176,7 @@ int AddCandidate(const Context& cx, double v, double phi, CandidateSource src) {
   c.source = src;
   c.feasible = cx.out->feasibility().Feasible(c.speed_mps, c.steer_rad);
   const int idx = cx.out->Add(c);
-  if (c.feasible) cx.out->rollouts().Rollout(c.speed_mps, c.steer_rad, cx.out->traj(idx));
+  if (!cx.in.defer_rollouts) cx.out->EnsureRollout(idx);
   return idx;
 }
 
@@ -214,6 +214,7 @@ void AddGuideCandidate(const Context& cx, const CollisionChecker& checker) {
       best_sample = first;
       best.speed_mps = v;
       best.feasible = true;
+      best.rolled_out = true;
       best.hit = hit;
       std::copy(tr, tr + n, cx.out->traj(idx));
     }
@@ -294,6 +295,13 @@ void AddWide(const Context& cx) {
 }  // namespace
 
 void CandidateSet::PopBack() { cands_.pop_back(); }
+
+void CandidateSet::EnsureRollout(int c) {
+  Candidate& cand = cands_[static_cast<size_t>(c)];
+  if (!cand.feasible || cand.rolled_out) return;
+  rollouts_.Rollout(cand.speed_mps, cand.steer_rad, traj(c));
+  cand.rolled_out = true;
+}
 
 void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
                       const dynamics::DynamicsProfile& profile, const SamplingConfig& config,

@@ -65,6 +65,7 @@ struct Candidate {
   double steer_rad = 0.0;   // phi_c
   CandidateSource source = CandidateSource::kGrid;
   bool feasible = false;    // S(u_c, X)
+  bool rolled_out = false;  // its trajectory is stored (CandidateSet::traj)
   CollisionHit hit;         // first collision within the full horizon
 };
 
@@ -96,9 +97,10 @@ class SeparableRollout {
   void Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out);
   int num_speed_profiles() const { return static_cast<int>(speed_keys_.size()); }
   int num_steer_profiles() const { return static_cast<int>(steer_keys_.size()); }
+  // v_0..v_K: the speeds of every Rollout toward this target speed.
+  const double* SpeedProfile(double speed_mps);
 
  private:
-  const double* SpeedProfile(double speed_mps);                 // v_0..v_K
   const double* SteerProfile(double steer_rad, const double** tan_mid);  // phi_0..phi_K
   dynamics::KinematicState x0_;
   double dt_ = 0.1;
@@ -124,6 +126,8 @@ class CandidateSet {
   }
   int Add(const Candidate& c);  // returns the index; grows storage if needed
   void PopBack();               // removes the last candidate
+  // Rolls a feasible candidate out if it is not yet (deferred rollouts).
+  void EnsureRollout(int c);
   SeparableRollout& rollouts() { return rollouts_; }
   dynamics::SeparableFeasibility& feasibility() { return feasibility_; }
 
@@ -144,6 +148,10 @@ struct SamplingInput {
   double previous_steer_rad = 0.0;
   double dt_s = 0.1;
   int num_intervals = 30;         // K
+  // Leave the feasible grid and previous-solution candidates without their
+  // rollout (rolled_out false) for CandidateSet::EnsureRollout on demand; the
+  // guide candidate is always rolled out (its projection checks collisions).
+  bool defer_rollouts = false;
 };
 
 // Fills `out` with the candidates (feasibility decided, feasible ones rolled

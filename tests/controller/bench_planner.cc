@@ -88,6 +88,8 @@ void BM_PlanningUpdate(benchmark::State& st) {
   }
   st.counters["candidates"] = r.timing.candidates;
   st.counters["collision_free"] = r.timing.collision_free;
+  st.counters["checked"] = r.timing.collision_checked;
+  st.counters["costed"] = r.timing.costed;
   st.counters["collision_ms"] = benchmark::Counter(coll, benchmark::Counter::kAvgIterations);
   st.counters["cost_ms"] = benchmark::Counter(cost, benchmark::Counter::kAvgIterations);
 }
