@@ -62,9 +62,9 @@ struct BoxPair {
   double ec, es, e_half_len, e_half_wid;  // ego
 };
 // Separating-axis test on the four box axes (touching counts as overlap).
-bool BoxesOverlap(const BoxPair& b, double dx, double dy);
+inline bool BoxesOverlap(const BoxPair& b, double dx, double dy);
 // Euclidean distance between the boxes, 0 when they overlap.
-double BoxDistance(const BoxPair& b, double dx, double dy);
+inline double BoxDistance(const BoxPair& b, double dx, double dy);
 
 // Ego geometry the rollouts carry: the KinematicState position is the centre
 // of mass; the footprint centre is box_ahead_of_com_m ahead of it.
@@ -196,3 +196,5 @@ class CollisionChecker {
 };
 
 }  // namespace autonovi
+
+#include "controller/box_pair_inl.h"

@@ -91,6 +91,18 @@ double Polyline::HeadingAt(double s_m) const {
   return headings_[HeadingSegment(s_m)];
 }
 
+void Polyline::Sample(double s_m, Vec2* point, double* heading_rad, Vec2* left) const {
+  const size_t hi = HeadingSegment(s_m);
+  *heading_rad = headings_[hi];
+  *left = left_normals_[hi];
+  // PointAt with extrapolation: its segment is the same unless s is outside
+  // [0, length()].
+  const size_t i = s_m >= 0.0 && s_m <= length() ? hi : SegmentAt(s_m);
+  const Vec2 ab = points_[i + 1] - points_[i];
+  const double seg = cumulative_[i + 1] - cumulative_[i];
+  *point = seg <= 0.0 ? points_[i] : Vec2(points_[i] + ab * ((s_m - cumulative_[i]) / seg));
+}
+
 Vec2 Polyline::LeftNormalAt(double s_m) const {
   if (points_.size() < 2) return Vec2(0.0, 1.0);
   return left_normals_[HeadingSegment(s_m)];

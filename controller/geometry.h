@@ -54,6 +54,9 @@ class Polyline {
   double HeadingAt(double s_m) const;
   // (-sin, cos) of HeadingAt(s_m): the left normal.
   Vec2 LeftNormalAt(double s_m) const;
+  // PointAt(s_m, /*extrapolate=*/true), HeadingAt(s_m) and LeftNormalAt(s_m)
+  // in one segment search (the same values). Requires at least two points.
+  void Sample(double s_m, Vec2* point, double* heading_rad, Vec2* left) const;
   // Signed curvature (1/m, left turn positive) estimated around s over +-window.
   double CurvatureAt(double s_m, double window_m = 2.0) const;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -97,8 +98,13 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
     const double hl = 0.5 * d.length_m, hw = 0.5 * d.width_m;
     for (int i = 0; i < num_samples_; ++i) {
       PredictedPose& o = out[i];
-      o.cos_h = std::cos(o.heading_rad);
-      o.sin_h = std::sin(o.heading_rad);
+      if (i > 0 && o.heading_rad == out[i - 1].heading_rad) {  // the same heading: reuse
+        o.cos_h = out[i - 1].cos_h;
+        o.sin_h = out[i - 1].sin_h;
+      } else {
+        o.cos_h = std::cos(o.heading_rad);
+        o.sin_h = std::sin(o.heading_rad);
+      }
       const double ac = std::fabs(o.cos_h), as = std::fabs(o.sin_h);
       o.half_x_m = ac * hl + as * hw;
       o.half_y_m = as * hl + ac * hw;
@@ -162,9 +168,10 @@ void NeighborPrediction::PredictOnLane(const RoadMap& map, const Neighbor& nb,
     }
     const Polyline& c = map.lane(seq_[j]).center;
     const double local = s - s_base;
-    const double h = c.HeadingAt(local);
-    const Vec2 left = c.LeftNormalAt(local);
-    const Vec2 q = c.PointAt(local, /*extrapolate=*/true) + pr.lateral_m * left;
+    double h = 0.0;
+    Vec2 point, left;
+    c.Sample(local, &point, &h, &left);
+    const Vec2 q = point + pr.lateral_m * left;
     if (i == 0) {
       ref0 = q;
       h0 = h;
@@ -195,13 +202,20 @@ void NeighborPrediction::PredictFree(const Neighbor& nb, const PredictionConfig&
   out[0] = PredictedPose{x, y, nb.box.heading_rad, v, 1.0, 0.0};
   constexpr int kSub = 4;  // midpoint substeps per sample interval
   const double h = dt_s_ / kSub;
+  // cos / sin of the last midpoint heading: without turning it never changes.
+  double psi_last = std::numeric_limits<double>::quiet_NaN(), c_mid = 1.0, s_mid = 0.0;
   for (int i = 1; i < num_samples_; ++i) {
     for (int k = 0; k < kSub; ++k) {
       const double next = std::clamp(turned + omega * h, -max_turn, max_turn);
       const double v_mid = std::max(0.0, v + 0.5 * accel * h);
       const double psi_mid = motion_heading + 0.5 * (turned + next);
-      x += v_mid * h * std::cos(psi_mid);
-      y += v_mid * h * std::sin(psi_mid);
+      if (psi_mid != psi_last) {
+        c_mid = std::cos(psi_mid);
+        s_mid = std::sin(psi_mid);
+        psi_last = psi_mid;
+      }
+      x += v_mid * h * c_mid;
+      y += v_mid * h * s_mid;
       v = std::max(0.0, v + accel * h);
       turned = next;
     }
