@@ -154,14 +154,14 @@ struct BehaviorMemory {
   LaneId lane_change_origin = kNone;
   LaneId lane_change_target = kNone;
   int transitions = 0;              // number of state changes so far
-  std::string reason;               // why the last transition happened (for traces)
+  const char* reason = "";          // why the last transition happened (a literal, for traces)
 };
 
 struct BehaviorResult {
   BehaviorState state = BehaviorState::kLaneFollow;
   bool changed = false;
   BehaviorParams params;
-  std::string reason;
+  const char* reason = "";  // a string literal (no allocation per step)
 };
 
 // One FSM step: updates `memory` and returns the state and its parameters.

@@ -43,6 +43,10 @@ Planner::Planner(const RoadMap& map, const dynamics::DynamicsProfile& profile,
         config_.horizon_s, config_.sample_dt_s));
   }
   k_ = static_cast<int>(std::lround(ratio));
+  // Lane sequences: reserved so that the first lane change allocates nothing.
+  seq_.reserve(64);
+  dest_seq_.reserve(64);
+  traj_points_.reserve(static_cast<size_t>(k_ + 1));
   config_.guide.horizon_s = config_.horizon_s;
   config_.guide.waypoint_dt_s = config_.sample_dt_s;
   config_.rules.horizon_s = config_.horizon_s;

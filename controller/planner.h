@@ -189,7 +189,7 @@ struct PlanResult {
   double target_speed_mps = 0.0;   // v' of the chosen candidate
   double target_steer_rad = 0.0;   // phi'
   BehaviorState behavior = BehaviorState::kLaneFollow;
-  std::string behavior_reason;
+  const char* behavior_reason = "";  // a string literal
   bool emergency = false;          // nothing collision-free even at min_horizon_s
   double horizon_used_s = 0.0;     // tau after shrinking
   double guide_speed_mps = 0.0;    // v' / phi' of the guiding path

@@ -40,7 +40,7 @@ void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_
 }
 
 void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, int num_intervals,
-                             const dynamics::DynamicsProfile* profile) {
+                             const dynamics::DynamicsProfile* profile, int max_keys) {
   x0_ = x0;
   dt_ = dt_s;
   k_ = num_intervals;
@@ -50,6 +50,13 @@ void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, in
   steer_keys_.clear();
   steer_rows_.clear();
   tan_rows_.clear();
+  const size_t keys = static_cast<size_t>(std::max(0, max_keys));
+  const size_t row = static_cast<size_t>(std::max(0, num_intervals) + 1);
+  speed_keys_.reserve(keys);
+  steer_keys_.reserve(keys);
+  speed_rows_.reserve(keys * row);
+  steer_rows_.reserve(keys * row);
+  tan_rows_.reserve(keys * row);
 }
 
 namespace {
@@ -308,8 +315,8 @@ void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
                       const CollisionChecker& checker, CandidateSet* out) {
   const int total = std::max(1, config.candidate_count);
   out->Reset(in.num_intervals + 1, total + 2);
-  out->rollouts().Reset(in.ego, in.dt_s, in.num_intervals, &profile);
-  out->feasibility().Reset(&profile, in.ego, Horizon(in));
+  out->rollouts().Reset(in.ego, in.dt_s, in.num_intervals, &profile, total + 2);
+  out->feasibility().Reset(&profile, in.ego, Horizon(in), total + 2);
   const Context cx{in, bias, profile, config, out};
   AddGuideCandidate(cx, checker);
   const double frac = bias.previous_fraction >= 0.0 ? bias.previous_fraction

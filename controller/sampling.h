@@ -91,9 +91,10 @@ void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_
 // (tests/controller/rollout_equivalence_test.cc checks it against EvolveToward).
 class SeparableRollout {
  public:
-  // Forgets the profiles; keeps the storage (no allocation after warm-up).
+  // Forgets the profiles; keeps the storage, reserved for max_keys distinct
+  // speeds and steerings (no allocation once that many have been seen).
   void Reset(const dynamics::KinematicState& x0, double dt_s, int num_intervals,
-             const dynamics::DynamicsProfile* profile);
+             const dynamics::DynamicsProfile* profile, int max_keys = 0);
   void Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out);
   int num_speed_profiles() const { return static_cast<int>(speed_keys_.size()); }
   int num_steer_profiles() const { return static_cast<int>(steer_keys_.size()); }

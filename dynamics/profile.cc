@@ -160,7 +160,11 @@ bool DynamicsProfile::Feasible(const KinematicState& x, double target_speed_mps,
 }
 
 void SeparableFeasibility::Reset(const DynamicsProfile* profile, const KinematicState& x,
-                                 double horizon_s) {
+                                 double horizon_s, int max_keys) {
+  if (max_keys > 0) {
+    speeds_.reserve(static_cast<size_t>(max_keys));
+    steers_.reserve(static_cast<size_t>(max_keys));
+  }
   p_ = profile;
   x_ = x;
   horizon_s_ = horizon_s;

@@ -88,7 +88,9 @@ struct DynamicsProfile {
 class SeparableFeasibility {
  public:
   static constexpr int kSteps = 8;  // as in Feasible
-  void Reset(const DynamicsProfile* profile, const KinematicState& x, double horizon_s);
+  // max_keys: storage reserved for that many distinct speeds and steerings.
+  void Reset(const DynamicsProfile* profile, const KinematicState& x, double horizon_s,
+             int max_keys = 0);
   bool Feasible(double target_speed_mps, double target_steer_rad);
 
  private:

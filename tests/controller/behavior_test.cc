@@ -90,7 +90,7 @@ TEST_F(BehaviorFsm, LaneChangeFromTheOptimisationUntilCentredInTargetLane) {
   in.heading_error_rad = 0.02;
   r = Step(in);
   EXPECT_EQ(r.state, BehaviorState::kLaneFollow);
-  EXPECT_EQ(r.reason, "lane change done: centred in the target lane");
+  EXPECT_STREQ(r.reason, "lane change done: centred in the target lane");
   EXPECT_EQ(memory_.lane_change_target, kNone);
 }
 
@@ -102,7 +102,7 @@ TEST_F(BehaviorFsm, LaneChangeRightAbortsOnTimeoutOrForeignLane) {
   in = Cruise(config_.lane_change_timeout_s + 0.1, 1);
   BehaviorResult r = Step(in);
   EXPECT_EQ(r.state, BehaviorState::kLaneFollow);
-  EXPECT_EQ(r.reason, "lane change timed out");
+  EXPECT_STREQ(r.reason, "lane change timed out");
   in = Cruise(20.0, 1);
   in.lane_change = LaneChangeDirection::kRight;
   in.lane_change_target = 0;
