@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace autonovi {
 
@@ -61,6 +62,20 @@ void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, in
 
 namespace {
 double Clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+// The last argument and value of a pure function of one double: a profile
+// reaches its target within a few steps and then repeats its argument.
+struct EnvelopeMemo {
+  double arg = std::numeric_limits<double>::quiet_NaN(), value = 0.0;
+  template <typename F>
+  double Get(double x, F f) {
+    if (!(x == arg)) {
+      arg = x;
+      value = f();
+    }
+    return value;
+  }
+};
 }  // namespace
 
 const double* SeparableRollout::SpeedProfile(double speed_mps) {
@@ -75,10 +90,12 @@ const double* SeparableRollout::SpeedProfile(double speed_mps) {
   const double vmax = p_->max_speed_mps;
   const double v_t = Clamp(speed_mps, 0.0, vmax);
   v[0] = x0_.speed_mps;
+  EnvelopeMemo up, down;  // once the target is reached v repeats: A is not re-evaluated
   for (int i = 1; i <= k_; ++i) {
     const double vi = v[i - 1];
     const double a_need = (v_t - vi) / dt_;
-    double a = a_need >= 0.0 ? std::min(a_need, p_->A(vi, 1.0)) : std::max(a_need, p_->A(vi, -1.0));
+    double a = a_need >= 0.0 ? std::min(a_need, up.Get(vi, [&] { return p_->A(vi, 1.0); }))
+                             : std::max(a_need, down.Get(vi, [&] { return p_->A(vi, -1.0); }));
     if (!std::isfinite(a)) a = 0.0;
     v[i] = Clamp(vi + a * dt_, 0.0, vmax);
   }
@@ -103,13 +120,16 @@ const double* SeparableRollout::SteerProfile(double steer_rad, const double** ta
   const double phi_t = Clamp(steer_rad, -pmax, pmax);
   phi[0] = x0_.steer_rad;
   tn[0] = 0.0;  // unused
+  EnvelopeMemo up, down, tangent;  // once the target is reached phi repeats
   for (int i = 1; i <= k_; ++i) {
     const double pi = phi[i - 1];
     const double r_need = (phi_t - pi) / dt_;
-    double r = r_need >= 0.0 ? std::min(r_need, p_->Phi(pi, 1.0)) : std::max(r_need, p_->Phi(pi, -1.0));
+    double r = r_need >= 0.0 ? std::min(r_need, up.Get(pi, [&] { return p_->Phi(pi, 1.0); }))
+                             : std::max(r_need, down.Get(pi, [&] { return p_->Phi(pi, -1.0); }));
     if (!std::isfinite(r)) r = 0.0;
     phi[i] = Clamp(pi + r * dt_, -pmax, pmax);
-    tn[i] = std::tan(0.5 * (pi + phi[i]));
+    const double mid = 0.5 * (pi + phi[i]);
+    tn[i] = tangent.Get(mid, [&] { return std::tan(mid); });
   }
   *tan_mid = tn;
   return phi;
