@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <set>
@@ -37,6 +38,20 @@ namespace {
 constexpr double kEps = 1e-9;
 
 double Clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+// The last argument and value of a pure function of one double (the speed
+// and steering of a transition repeat once they reach their target).
+struct LastValue {
+  double arg = std::numeric_limits<double>::quiet_NaN(), value = 0.0;
+  template <typename F>
+  double Get(double x, F f) {
+    if (!(x == arg)) {
+      arg = x;
+      value = f();
+    }
+    return value;
+  }
+};
 
 // Index of the piece holding x (end pieces extrapolate). Linear scan: the
 // profiles have a handful of pieces, so this beats a binary search.
@@ -190,9 +205,11 @@ const SeparableFeasibility::Half& SeparableFeasibility::SpeedHalf(double v1) {
   const double dt = horizon_s_ / kSteps;
   const double v_t = Clamp(v1, 0.0, p.max_speed_mps);
   double v = x_.speed_mps;
+  LastValue up, down;  // v repeats once the target is reached
   for (int i = 0; i < kSteps; ++i) {
     const double a_step = (v_t - v) / dt;
-    double a = a_step >= 0.0 ? std::min(a_step, p.A(v, 1.0)) : std::max(a_step, p.A(v, -1.0));
+    double a = a_step >= 0.0 ? std::min(a_step, up.Get(v, [&] { return p.A(v, 1.0); }))
+                             : std::max(a_step, down.Get(v, [&] { return p.A(v, -1.0); }));
     if (!std::isfinite(a)) a = 0.0;
     v = Clamp(v + a * dt, 0.0, p.max_speed_mps);
     h.steps[static_cast<size_t>(i)] = v * v;
@@ -217,12 +234,14 @@ const SeparableFeasibility::Half& SeparableFeasibility::SteerHalf(double p1) {
   const double dt = horizon_s_ / kSteps;
   const double phi_t = Clamp(p1, -p.max_steer_rad, p.max_steer_rad);
   double phi = x_.steer_rad;
+  LastValue up, down, tangent;  // phi repeats once the target is reached
   for (int i = 0; i < kSteps; ++i) {
     const double r_need = (phi_t - phi) / dt;
-    double r = r_need >= 0.0 ? std::min(r_need, p.Phi(phi, 1.0)) : std::max(r_need, p.Phi(phi, -1.0));
+    double r = r_need >= 0.0 ? std::min(r_need, up.Get(phi, [&] { return p.Phi(phi, 1.0); }))
+                             : std::max(r_need, down.Get(phi, [&] { return p.Phi(phi, -1.0); }));
     if (!std::isfinite(r)) r = 0.0;
     phi = Clamp(phi + r * dt, -p.max_steer_rad, p.max_steer_rad);
-    h.steps[static_cast<size_t>(i)] = std::fabs(std::tan(phi));
+    h.steps[static_cast<size_t>(i)] = tangent.Get(phi, [&] { return std::fabs(std::tan(phi)); });
   }
   return h;
 }
