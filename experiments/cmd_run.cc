@@ -29,6 +29,7 @@ struct RunArgs {
   double end_s = -1.0;
   int control_substeps = 5;
   int candidates = 0;
+  bool full_evaluation = false;
 };
 
 int Run(const RunArgs& a) {
@@ -61,6 +62,7 @@ int Run(const RunArgs& a) {
   o.control_substeps = a.control_substeps;
   if (a.candidates < 0) throw UserError("--candidates must be positive");
   o.candidates = a.candidates;
+  o.full_evaluation = a.full_evaluation;
   if (a.end_s > 0) o.end_time_s = a.end_s;
   o.out_dir = !a.out.empty() ? a.out
                              : fmt::format("out/{}-{}-{}-s{}", sc.RunId(), a.vehicle, a.driver, a.seed);
@@ -94,6 +96,9 @@ const CommandRegistrar kRegistrar(
       app.add_option("--end", a->end_s, "End time (s); default: the scenario's");
       app.add_option("--candidates", a->candidates,
                      "Candidate controls per planning update (default: the planner's, 150)");
+      app.add_flag("--full-evaluation", a->full_evaluation,
+                   "Check and cost every candidate each update (no branch and bound; same choice, "
+                   "the paper's per-update work for timing)");
       app.add_option("--control-substeps", a->control_substeps, "PID/physics updates per SUMO step")
           ->capture_default_str();
       return [a] { return Run(*a); };

@@ -44,6 +44,7 @@ int Sweep(const SweepArgs& a, const CLI::App& app) {
   if (given("--out")) s.out = a.spec.out;
   if (given("--driver")) s.driver = a.spec.driver;
   if (given("--replace-routes")) s.replace_routes = true;
+  if (given("--full-evaluation")) s.full_evaluation = true;
   if (given("--plots")) s.plots = true;
   if (given("--end")) s.end_s = a.end_s;
   if (given("--densities") || given("--pedestrians-per-hour") || given("--cyclists-per-hour")) {
@@ -83,6 +84,8 @@ const CommandRegistrar kSweep(
       app.add_option("--end", a->end_s, "End time of every run (s); default: the scenario's");
       app.add_option("--driver", a->spec.driver, "autonovi or sumo")->capture_default_str();
       app.add_flag("--replace-routes", a->spec.replace_routes, "Use only the generated demand (drop the scenario's routes)");
+      app.add_flag("--full-evaluation", a->spec.full_evaluation,
+                   "Runs check and cost every candidate (the paper's per-update work; for timing plots)");
       app.add_flag("--plots", a->spec.plots, "Draw the timing plots (scripts/plot_timing.py) afterwards");
       return [a, &app] { return Sweep(*a, app); };
     });

@@ -209,6 +209,7 @@ bridge::SessionConfig MakeSessionConfig(const RunContext& cx) {
                 {"driver", ToString(cx.opt.driver)},
                 {"seed", cx.opt.seed},
                 {"candidates", cx.opt.candidates},
+                {"full_evaluation", cx.opt.full_evaluation},
                 {"mu", cx.sc.mu},
                 {"end_time_s", cx.opt.end_time_s.value_or(cx.sc.end_time_s)}};
   return c;
@@ -283,6 +284,7 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
   pc.box_ahead_of_com_m = cx.vehicle.box_center_ahead_of_com_m;
   if (cx.sc.ego.desired_speed_mps) pc.cruise_speed_mps = *cx.sc.ego.desired_speed_mps;
   if (cx.opt.candidates > 0) pc.sampling.candidate_count = cx.opt.candidates;
+  pc.prune_candidates = !cx.opt.full_evaluation;
   Planner planner(cx.map, profile, pc);
   PlannerState state;
 

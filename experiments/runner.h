@@ -43,6 +43,9 @@ struct RunOptions {
   bool quiet = false;            // no progress line on stderr
   int control_substeps = 5;      // PID + physics updates per SUMO step
   int candidates = 0;            // candidate controls C per update; <= 0: the planner's default
+  // Cost and check every candidate (PlannerConfig::prune_candidates off): the
+  // paper's per-update work, for timing experiments. The choice is the same.
+  bool full_evaluation = false;
 };
 
 struct RunOutcome {

@@ -94,7 +94,7 @@ SweepSpec ReadSweepFile(const std::string& path) {
   }
   static const std::set<std::string> kKeys = {"scenario", "vehicles", "densities", "pedestrians_per_hour",
                                               "cyclists_per_hour", "seeds", "candidates", "driver", "end_s",
-                                              "replace_routes", "jobs", "out", "plots"};
+                                              "replace_routes", "full_evaluation", "jobs", "out", "plots"};
   SweepSpec s;
   std::vector<double> veh, peds, bikes;
   std::vector<DensityPoint> explicit_points;
@@ -110,6 +110,7 @@ SweepSpec ReadSweepFile(const std::string& path) {
       if (it.key() == "driver") s.driver = v.get<std::string>();
       if (it.key() == "end_s") s.end_s = v.get<double>();
       if (it.key() == "replace_routes") s.replace_routes = v.get<bool>();
+      if (it.key() == "full_evaluation") s.full_evaluation = v.get<bool>();
       if (it.key() == "jobs") s.jobs = v.get<int>();
       if (it.key() == "out") s.out = v.get<std::string>();
       if (it.key() == "plots") s.plots = v.get<bool>();
@@ -211,6 +212,7 @@ json RunParams(const SweepSpec& spec, const Scenario& sc, const std::string& veh
          {"pedestrians_per_hour", d.pedestrians_per_hour},
          {"cyclists_per_hour", d.cyclists_per_hour},
          {"replace_routes", spec.replace_routes},
+         {"full_evaluation", spec.full_evaluation},
          {"end_s", spec.end_s.value_or(sc.end_time_s)}};
   return p;
 }
@@ -250,6 +252,7 @@ std::vector<std::string> Prepare(const PlannedRun& p, const Scenario& sc, const 
                                   "--driver", spec.driver, "--out", dir.string()};
   if (spec.end_s) cmd.insert(cmd.end(), {"--end", fmt::format("{}", *spec.end_s)});
   if (p.r.candidates > 0) cmd.insert(cmd.end(), {"--candidates", std::to_string(p.r.candidates)});
+  if (spec.full_evaluation) cmd.push_back("--full-evaluation");
   return cmd;
 }
 

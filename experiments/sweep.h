@@ -53,6 +53,7 @@ struct SweepSpec {
   std::string driver = "autonovi";
   std::optional<double> end_s;                // overrides the scenario's end time
   bool replace_routes = false;                // drop the scenario's own route files
+  bool full_evaluation = false;               // `run --full-evaluation` (no pruning)
   int jobs = 0;                               // <= 0: number of cores
   std::string out = "out/sweep";
   std::string run_executable;                 // the autonovi binary; "" -> this executable
@@ -63,7 +64,7 @@ struct SweepSpec {
 // "vehicles", "densities" (numbers = vehicles/km/lane, or objects with
 // "vehicles_per_km_lane", "pedestrians_per_hour", "cyclists_per_hour"),
 // "pedestrians_per_hour" / "cyclists_per_hour" (one value, or one per
-// density), "seeds", "candidates", "driver", "end_s", "replace_routes", "jobs", "out",
+// density), "seeds", "candidates", "driver", "end_s", "replace_routes", "full_evaluation", "jobs", "out",
 // "plots". Throws std::runtime_error "<file>: <key>: <problem>".
 SweepSpec ReadSweepFile(const std::string& path);
 
