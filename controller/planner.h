@@ -14,9 +14,15 @@
 // obstruction across the lane at the stop point (no proximity cost), so the
 // collision check itself keeps the ego behind the line.
 //
+// Without a trace (and PlannerConfig::prune_candidates, the default) stages 6
+// and 8 run as a best-first branch and bound (SelectPruned): rollouts,
+// collision checks and c_prox only for the candidates that can still win; the
+// command equals the full evaluation's. A trace evaluates every candidate.
+//
 // Allocation: after the first updates (warm-up), Plan() without a trace
-// reuses its buffers (route and rule bookkeeping of the other stages may still
-// allocate on events such as a re-plan).
+// reuses its buffers (tests/controller/planner_alloc_test.cc; route and rule
+// bookkeeping may still allocate on events such as a re-plan, and neighbour
+// ids longer than the string's small-buffer size are copied).
 #pragma once
 
 #include <limits>
