@@ -75,7 +75,10 @@ double SpeedController::Update(double target, double speed, double dt_s, PidStat
   if (target <= 0.0 && v < 0.3) return -brake_max_;
   const double f = p_.mass_kg * a_des + resist;
   const double drive = std::min(p_.max_drive_force_n, p_.engine_power_w / std::max(v, 1.0));
-  const double u = f >= 0.0 ? f / drive : f / p_.max_brake_force_n;
+  double u = f >= 0.0 ? f / drive : f / p_.max_brake_force_n;
+  // A stop is commanded: never drive (an integral wound up while accelerating
+  // would otherwise hold a creep against the rolling-resistance feed-forward).
+  if (target <= 0.0) u = std::min(u, 0.0);
   return Clamp(u, -brake_max_, throttle_max_);
 }
 

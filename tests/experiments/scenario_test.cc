@@ -95,7 +95,11 @@ TEST(ScenarioTest, EveryVariantRefersToExistingEdgesLanesAndActors) {
       }
     }
     EXPECT_GT(s.step_length_s, 0.0);
-    EXPECT_LE(s.end_time_s, 180.0);  // keeps the suite inside its time budget
+    // Keeps the suite inside its time budget (a run ends as soon as its goals
+    // are reached; simulated time costs ~1 s of wall time per 40 s). 270 s:
+    // the city's 180 s plus one 90 s signal cycle, so a permissive left turn
+    // that just misses a green does not fail "all goals reached".
+    EXPECT_LE(s.end_time_s, 270.0);
   }
 }
 
