@@ -43,6 +43,7 @@ BehaviorConfig BehaviorConfig::Defaults() {
   c.wrong_lane.lateral_sample_scale = 1.5;
   c.wrong_lane.weights.lane = 0.25;
   c.wrong_lane.weights.mdist = 4.0;
+  c.wrong_lane.weights.vel = 0.5;  // v' (the hold point) is soft here: a merge runs faster
   c.waiting.steer_range_rad = 0.1;
   c.waiting.allow_lane_change = false;
   c.waiting.weights.vel = 2.0;
@@ -196,6 +197,11 @@ LaneChangeDirection CandidateLaneChange(const RoadMap& map, LaneId ego_lane, con
   const Lane& ln = map.lane(ego_lane);
   const double half = 0.5 * ln.width_m;
   const double len = map.lane_length(ego_lane);
+  // Only a crossing from inside the lane counts: a trajectory that starts
+  // beyond a boundary (SUMO assigns the lane by the front bumper, so the
+  // centre may still be over the line at the end of a lane change) is
+  // finishing the change onto ego_lane, not starting one.
+  bool inside = false;
   for (const Vec2& p : trajectory) {
     LanePosition lp = map.Project(ego_lane, p);
     if (lp.s_m >= len - 1e-9 || lp.s_m <= 1e-9) {
@@ -204,7 +210,11 @@ LaneChangeDirection CandidateLaneChange(const RoadMap& map, LaneId ego_lane, con
       lp.lateral_m = Cross(HeadingVector(map.HeadingOnLane(ego_lane, s_end)),
                            p - map.PointOnLane(ego_lane, s_end));
     }
-    if (std::abs(lp.lateral_m) <= half) continue;
+    if (std::abs(lp.lateral_m) <= half) {
+      inside = true;
+      continue;
+    }
+    if (!inside) continue;
     const bool left = lp.lateral_m > 0.0;
     if (target != nullptr) *target = left ? map.LeftLane(ego_lane, vclass) : map.RightLane(ego_lane, vclass);
     return left ? LaneChangeDirection::kLeft : LaneChangeDirection::kRight;

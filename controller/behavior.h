@@ -171,7 +171,8 @@ BehaviorResult StepBehavior(const BehaviorConfig& config, const BehaviorInputs& 
 // Which lane boundary a candidate trajectory crosses, judged against the ego's
 // lane: the first point whose |lateral offset| exceeds half the lane width
 // gives the direction (left if lateral > 0). `target` receives the adjacent
-// lane on that side (kNone if the boundary is the road edge). On an internal
+// lane on that side (kNone if the boundary is the road edge). Points before
+// the first one inside the lane are skipped (a change onto ego_lane finishing). On an internal
 // lane the neighbours are those of its internal edge (straight multi-lane junctions).
 LaneChangeDirection CandidateLaneChange(const RoadMap& map, LaneId ego_lane,
                                         const std::vector<Vec2>& trajectory, LaneId* target,

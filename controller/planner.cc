@@ -94,13 +94,19 @@ void Planner::FollowLane(LaneId lane, double s_m, double ahead_m, std::vector<La
 void Planner::AddStopLine(const TrafficRuleResult& rules) {
   // A static obstruction across the lane just beyond the stop point.
   if (!config_.stop_line_obstacle || !rules.must_stop || rules.stop_lane == kNone) return;
-  if (!(rules.stop_distance_m > 0.2)) return;  // front already at / past the point
+  // The wrong-lane stop (hold / creep point short of the lane end) is a target
+  // of v' only: the obstruction stands at the lane end, so the ego keeps the
+  // road it needs to steer across into the next lane from a standstill.
+  double stop_s = rules.stop_s_m;
+  if (rules.reason == RuleReason::kWrongLane)
+    stop_s = std::max(stop_s, map_.StopLineS(rules.stop_lane) - config_.rules.stop_margin_m);
+  if (!(rules.stop_distance_m + (stop_s - rules.stop_s_m) > 0.2)) return;  // front at / past it
   const Lane& ln = map_.lane(rules.stop_lane);
   Neighbor nb;
   nb.id = kStopLineId;
   nb.type = NeighborType::kObstruction;
   const double depth = config_.stop_line_obstacle_depth_m;
-  const double s = std::min(rules.stop_s_m + 0.5 * depth, map_.lane_length(rules.stop_lane));
+  const double s = std::min(stop_s + 0.5 * depth, map_.lane_length(rules.stop_lane));
   const double h = map_.HeadingOnLane(rules.stop_lane, s);
   nb.box.center = map_.PointOnLane(rules.stop_lane, s) + 0.0 * HeadingVector(h);
   nb.box.heading_rad = h;
@@ -324,6 +330,12 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   bias.max_steer_offset_rad = params.steer_range_rad;
   bias.previous_fraction = params.prev_solution_fraction;
   bias.max_speed_mps = std::min(gin.rule_speed_cap_mps, params.max_speed_mps);
+  if (rules.reason == RuleReason::kWrongLane) {  // merge candidates may outrun v' (AddStopLine)
+    const double v_merge = std::min({config_.wrong_lane_merge_speed_mps, params.max_speed_mps,
+                                     config_.cruise_speed_mps});
+    bias.max_speed_mps = std::max(bias.max_speed_mps, v_merge);
+    sin.guide_speed_mps = std::max(sin.guide_speed_mps, v_merge);  // grid centre; c_vel keeps v'
+  }
   SampleCandidates(sin, bias, profile_, config_.sampling, checker_, &candidates_);
   const auto t4 = Clock::now();
   out->timing.sampling_ms = Ms(t3, t4);
@@ -379,7 +391,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   cost_cx_.dt_s = dt;
 
   int used = 0;
-  const int chosen = [&] {
+  int chosen = [&] {
     int best = SelectCandidate(params, ns, out);
     if (best >= 0) return best;
     for (double f : config_.shrink_fractions) {
@@ -391,6 +403,8 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
     return -1;
   }();
   used = used_samples_;
+  if (chosen >= 0 && rules.reason == RuleReason::kWrongLane && config_.prefer_wrong_lane_merge)
+    chosen = PreferMerge(chosen, used, rules);
   const auto t6 = Clock::now();
   out->timing.cost_ms = Ms(t5, t6);
 
@@ -415,7 +429,9 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   out->lane_change = LaneChangeDirection::kNoChange;
   state.lane_change = LaneChangeDirection::kNoChange;
   state.lane_change_target = kNone;
-  if (chosen >= 0 && !changing && out->cost.lane_changed) {
+  // A state that forbids lane changes (turns, waiting) may still fall back on a
+  // candidate over a boundary (SelectCandidate); that starts no lane change.
+  if (chosen >= 0 && !changing && out->cost.lane_changed && params.allow_lane_change) {
     traj_points_.resize(out->trajectory.size());
     for (size_t i = 0; i < out->trajectory.size(); ++i)
       traj_points_[i] = Vec2(out->trajectory[i].x_m, out->trajectory[i].y_m);
@@ -479,6 +495,49 @@ int Planner::SelectCandidate(const BehaviorParams& params, int num_samples, Plan
   if (chosen >= 0) fates_[static_cast<size_t>(chosen)] = CandidateFate::kChosen;
   used_samples_ = num_samples;
   return chosen;
+}
+
+bool Planner::EndsInSourceLane(int c, int num_samples) const {
+  const dynamics::KinematicState& s = candidates_.traj(c)[num_samples - 1];
+  int hint = lane_ref_.ego_index;
+  double lat = 0.0;
+  const int idx = lane_ref_.Locate(Vec2(s.x_m, s.y_m), &hint, &lat);
+  const size_t k = static_cast<size_t>(idx + 1);
+  return idx != 0 && lane_ref_.lanes[k] != kNone && !lane_ref_.wrong_lane[k];
+}
+
+bool Planner::PassesStop(int c, int num_samples, const TrafficRuleResult& rules) const {
+  if (rules.stop_lane == kNone) return false;
+  const dynamics::KinematicState& s = candidates_.traj(c)[num_samples - 1];
+  const Vec2 front = checker_.ego().BoxCenter(s) + 0.5 * profile_.length_m * HeadingVector(s.heading_rad);
+  const LanePosition lp = map_.Project(rules.stop_lane, front);
+  return lp.s_m > rules.stop_s_m + config_.wrong_lane_stop_tolerance_m &&
+         std::fabs(lp.lateral_m) < 0.5 * map_.lane(rules.stop_lane).width_m;
+}
+
+int Planner::PreferMerge(int chosen, int num_samples, const TrafficRuleResult& rules) {
+  if (!lane_ref_.has_maneuver || EndsInSourceLane(chosen, num_samples)) return chosen;
+  // The cheapest valid merge; failing that, the cheapest valid candidate that
+  // stays short of the rule's stop point (the merge room is kept).
+  int best = -1, best_short = -1;
+  double best_cost = std::numeric_limits<double>::infinity(), best_short_cost = best_cost;
+  for (int c = 0; c < candidates_.size(); ++c) {
+    const CostTerms& t = costs_[static_cast<size_t>(c)];
+    const CandidateFate f = fates_[static_cast<size_t>(c)];
+    if ((f != CandidateFate::kValid && f != CandidateFate::kChosen) || t.offroad > 0.0) continue;
+    if (t.lane_changed && t.total < best_cost && EndsInSourceLane(c, num_samples)) {
+      best_cost = t.total;
+      best = c;
+    } else if (t.total < best_short_cost && !PassesStop(c, num_samples, rules)) {
+      best_short_cost = t.total;
+      best_short = c;
+    }
+  }
+  if (best < 0 && PassesStop(chosen, num_samples, rules)) best = best_short;
+  if (best < 0 || best == chosen) return chosen;
+  fates_[static_cast<size_t>(chosen)] = CandidateFate::kValid;
+  fates_[static_cast<size_t>(best)] = CandidateFate::kChosen;
+  return best;
 }
 
 void Planner::Emergency(const dynamics::KinematicState& ego, PlanResult* out) {

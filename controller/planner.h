@@ -102,6 +102,23 @@ struct PlannerConfig {
   // a collision with the van placed across it (SUMO maps the van onto
   // :J_1_1 with its back at pos 3.15; the ego front passes that).
   bool hesitate_crossing_vehicles = false;
+  // While the traffic rules' wrong-lane stop is active (RuleReason::kWrongLane)
+  // candidates may be as fast as this even when v' (the hold point) is lower:
+  // the stop point is then a target of v' only, the virtual obstruction stands
+  // at the lane end, and a merge from a standstill into a queue moving at
+  // 5-6 m/s must match its speed. Staying in the wrong lane still costs c_vel
+  // and ends at the obstruction.
+  double wrong_lane_merge_speed_mps = 6.0;
+  // Not in the paper: while the wrong-lane stop is active, the cheapest
+  // collision-free candidate that ends in a source lane of the maneuver (on the
+  // road) is chosen over any candidate that stays. c_mdist alone cannot do it
+  // from a standstill: a merge leaves the wrong lane only late in the horizon,
+  // so it saves little c_mdist and pays c_vel, c_prog and comfort for moving.
+  // Failing a merge, a candidate that stays in the wrong lane must end short
+  // of the rules' stop point (hold / creep point, within this tolerance): the
+  // virtual obstruction stands at the lane end (merge room), not there.
+  bool prefer_wrong_lane_merge = true;
+  double wrong_lane_stop_tolerance_m = 0.3;
   GuidingPathConfig guide;          // horizon / dt are overwritten from the fields above
   TrackingConfig tracking;
   PredictionConfig prediction;
@@ -233,6 +250,14 @@ class Planner {
   void TrackNeighbors(double time_s, const Vec2& ego_p, PlannerState& state);
   void AddHesitation(double ego_heading_rad);
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
+  // Wrong-lane stop: a collision-free merge into a source lane beats staying.
+  int PreferMerge(int chosen, int num_samples, const TrafficRuleResult& rules);
+  // Candidate c's front at sample num_samples - 1 is on the rules' stop lane
+  // beyond its stop point (by more than wrong_lane_stop_tolerance_m).
+  bool PassesStop(int c, int num_samples, const TrafficRuleResult& rules) const;
+  // Candidate c's sample num_samples - 1 lies in a neighbour lane that is a
+  // source lane of the next maneuver (LaneReference::wrong_lane false).
+  bool EndsInSourceLane(int c, int num_samples) const;
   void Emergency(const dynamics::KinematicState& ego, PlanResult* out);
   void FillTrace(const WorldSnapshot& snapshot, int chosen, int used_samples, PlanResult* out);
 

@@ -435,9 +435,15 @@ namespace {
 struct Location {
   int edge_index = -1;
   bool in_junction = false;
+  bool sibling = false;  // on another connection's internal lane onto the same next edge
 };
 
-Location Locate(const Router& router, const RoutePlan& plan, LaneId lane) {
+// `previous_edge`: the routing edge of the previous update. An internal lane
+// of another connection onto the route's next edge, entered from the route's
+// edge before it, counts as on the route: a wide or corner-cutting turn is
+// mapped by SUMO (by the front bumper) onto a crossing internal lane of the
+// same junction, which is no missed turn.
+Location Locate(const Router& router, const RoutePlan& plan, LaneId lane, EdgeId previous_edge) {
   const RoadMap& map = router.map();
   Location loc;
   if (!map.lane(lane).internal) {
@@ -453,6 +459,14 @@ Location Locate(const Router& router, const RoutePlan& plan, LaneId lane) {
     if (plan.edges[i] == from_e && plan.edges[i + 1] == to_e) {
       loc.edge_index = static_cast<int>(i);
       loc.in_junction = true;
+      return loc;
+    }
+  }
+  for (size_t i = 0; i + 1 < plan.edges.size() && previous_edge != kNone; ++i) {
+    if (plan.edges[i] == previous_edge && plan.edges[i + 1] == to_e) {
+      loc.edge_index = static_cast<int>(i);
+      loc.in_junction = true;
+      loc.sibling = true;
       return loc;
     }
   }
@@ -500,18 +514,19 @@ RouteStatus UpdateRoute(const Router& router, const EgoObservation& ego, RouteTr
       !std::isfinite(ego.lane_s_m)) {
     throw std::invalid_argument("route: ego lane out of range or non-finite arc length");
   }
-  Location loc = Locate(router, *state.plan, ego.lane);
+  Location loc = Locate(router, *state.plan, ego.lane, state.last_edge);
   if (loc.edge_index < 0) {  // left the route (missed turn): re-plan from here
     ++state.replans;
     st.replanned = true;
     state.plan = router.Plan(LanePosition{ego.lane, ego.lane_s_m, 0.0, 0.0}, state.goal);
     state.unreachable = !state.plan.has_value();
     if (!state.plan) return st;
-    loc = Locate(router, *state.plan, ego.lane);
+    loc = Locate(router, *state.plan, ego.lane, kNone);
     if (loc.edge_index < 0) return st;
   }
   const RoutePlan& plan = *state.plan;
-  state.last_edge = router.RoutingEdge(ego.lane);
+  state.last_edge = loc.sibling ? plan.edges[static_cast<size_t>(loc.edge_index)]
+                               : router.RoutingEdge(ego.lane);
   st.has_plan = true;
   st.on_route = true;
   st.edge_index = loc.edge_index;

@@ -448,6 +448,15 @@ bool OnWrongLane(const RoadMap& map, LaneId lane, ConnectionId connection) {
   return true;
 }
 
+// CapToStop at `distance_m` ahead of the front on `lane` (front at front_s),
+// with the stop point there rather than at the stop line.
+void CapToStopShort(Ctx& c, LaneId lane, double front_s, double distance_m) {
+  CapToStop(c, lane, distance_m, RuleReason::kWrongLane);
+  if (c.out.reason != RuleReason::kWrongLane) return;  // a stricter stop stays
+  c.out.stop_s_m = std::max(0.0, front_s + distance_m - c.cfg.stop_margin_m);
+  c.out.stop_point = c.map.PointOnLane(lane, std::min(c.out.stop_s_m, c.map.lane_length(lane)));
+}
+
 void WrongLaneRule(Ctx& c) {
   const LaneId lane = c.snap.ego.lane;
   if (!c.cfg.wrong_lane_rule || !OnWrongLane(c.map, lane, c.in.connection)) return;
@@ -461,15 +470,15 @@ void WrongLaneRule(Ctx& c) {
       CapToStop(c, lane, to_end, RuleReason::kWrongLane);
       return;
     }
-    CapToStop(c, lane, hold, RuleReason::kWrongLane);
-    if (c.out.reason != RuleReason::kWrongLane) return;  // a stricter stop stays
-    c.out.stop_s_m = std::max(0.0, front_s + hold - c.cfg.stop_margin_m);
-    c.out.stop_point = c.map.PointOnLane(lane, std::min(c.out.stop_s_m, c.map.lane_length(lane)));
+    CapToStopShort(c, lane, front_s, hold);
     return;
   }
-  // At or past the hold point with no other stop: creep towards the lane end
-  // (the stop point), merging when a gap opens.
-  CapToStop(c, lane, to_end, RuleReason::kWrongLane);
+  // At or past the hold point with no other stop: creep on, merging when a gap
+  // opens, but only as far as leaves wrong_lane_min_room_m to the lane end (a
+  // stopped car needs that much road to steer across into the next lane);
+  // already closer, it stops where it is (going on would only lose room).
+  const double creep_to = to_end - c.cfg.wrong_lane_min_room_m;
+  CapToStopShort(c, lane, front_s, std::max(creep_to, c.cfg.stop_margin_m));
   c.out.v_rule_mps = std::min(c.out.v_rule_mps, c.cfg.wrong_lane_creep_speed_mps);
 }
 

@@ -39,8 +39,9 @@
 //     ego slows to a stop wrong_lane_merge_room_m before the end of its lane
 //     (room left to merge into a source lane) as for red; within stop_zone_m of
 //     that point, unless another stop (red, stop sign) is active, it creeps on
-//     towards the lane end (the stop point then) at most at
-//     wrong_lane_creep_speed_mps, so gaps in a moving queue beside it come by.
+//     to wrong_lane_min_room_m before the lane end (the stop point then) at most
+//     at wrong_lane_creep_speed_mps, so gaps in a moving queue beside it come by
+//     while it keeps the road it needs to steer across from a standstill.
 //     The planner keeps lane changes allowed while this is the reason
 //     (BehaviorInputs::wrong_lane), so the ego merges as soon as a gap allows
 //     instead of missing the turn and re-routing.
@@ -77,7 +78,8 @@ struct TrafficRuleConfig {
   bool wrong_lane_rule = true;           // the wrong-lane stop (see above)
   double wrong_lane_merge_room_m = 20.0;  // stop this far before the end of a wrong lane
   double wrong_lane_activation_m = 60.0;  // ...once the stop point is this close
-  double wrong_lane_creep_speed_mps = 3.0;  // past the hold point: creep to the lane end
+  double wrong_lane_creep_speed_mps = 3.0;  // past the hold point: creep on...
+  double wrong_lane_min_room_m = 8.0;     // ...to this far before the lane end
 };
 
 // Why the cap is what it is.

@@ -248,6 +248,13 @@ TEST(CandidateLaneChange, DetectsTheCrossedBoundary) {
   // Beyond the lane end, straight ahead is not a lane change.
   std::vector<Vec2> ahead = {Vec2(195, 4.8), Vec2(205, 4.8), Vec2(215, 4.9)};
   EXPECT_EQ(CandidateLaneChange(map, l1, ahead, &target), LaneChangeDirection::kNoChange);
+  // Starting over the left boundary and moving in (a change onto in_1 that
+  // SUMO already counts as done): not a new change to the left...
+  EXPECT_EQ(CandidateLaneChange(map, l1, line(6.6, 5.0), &target), LaneChangeDirection::kNoChange);
+  // ...but crossing out again after being inside is.
+  std::vector<Vec2> back = line(6.6, 4.8);
+  for (const Vec2& p : line(4.8, 2.0)) back.push_back(p + Vec2(33.0, 0.0));
+  EXPECT_EQ(CandidateLaneChange(map, l1, back, &target), LaneChangeDirection::kRight);
 }
 
 }  // namespace

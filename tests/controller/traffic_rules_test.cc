@@ -348,7 +348,7 @@ TEST_F(Rules, GreenMinorSignalIsAYield) {
   EXPECT_FALSE(r.must_stop);
 }
 
-TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsToTheLaneEnd) {
+TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge) {
   UseMap(JunctionType::kPriority);
   // Route: right turn W -> S, only from W_in_0; the ego is on W_in_1.
   TrafficRuleInputs in;
@@ -368,12 +368,20 @@ TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsToTheLaneEnd) {
   EXPECT_NEAR(r.stop_distance_m, hold, 1e-9);
   EXPECT_NEAR(r.stop_s_m, 50.0 + 0.5 * kEgoLength + hold, 1e-9);
   EXPECT_EQ(r.stop_lane, map_.FindLane("W_in_1"));
-  // At the hold point with nothing else active: creep on towards the lane end.
+  // At the hold point with nothing else active: creep on, at most at the creep
+  // speed, to wrong_lane_min_room_m before the lane end (room to steer across).
   w = Snap("W_in_1", len - cfg_.wrong_lane_merge_room_m - 0.5 * kEgoLength - 1.5, 0.0, 2.0);
   r = apply(w);
+  const double line_s = map_.StopLineS(map_.FindLane("W_in_1"));
   EXPECT_EQ(r.reason, RuleReason::kWrongLane);
+  EXPECT_TRUE(r.must_stop);
   EXPECT_NEAR(r.v_rule_mps, cfg_.wrong_lane_creep_speed_mps, 1e-9);
-  EXPECT_NEAR(r.stop_s_m, map_.StopLineS(map_.FindLane("W_in_1")) - cfg_.stop_margin_m, 1e-9);
+  EXPECT_NEAR(r.stop_s_m, line_s - cfg_.wrong_lane_min_room_m - cfg_.stop_margin_m, 1e-9);
+  // Closer than that to the lane end: stop where it is (going on loses room).
+  TrafficRuleResult near = apply(Snap("W_in_1", line_s - 0.5 * kEgoLength - 5.0, 1.0, 2.5));
+  EXPECT_EQ(near.reason, RuleReason::kWrongLane);
+  EXPECT_NEAR(near.v_rule_mps, 0.0, 1e-9);
+  EXPECT_NEAR(near.stop_s_m, line_s - 5.0, 1e-9);
   // ...but not while a red light holds it: it stays at the hold point.
   AddSignal(w, SignalState::kRed);
   r = apply(w);

@@ -69,11 +69,7 @@ const std::vector<std::string> kVehicles{"hatchback", "sports", "suv"};
 
 class DenseTurn : public ::testing::TestWithParam<std::string> {};
 
-// DISABLED: open work (issue 5). The ego holds short of the turn in the inner
-// lane (wrong-lane rule) but never accepts a merge into the ~6 m gaps of the
-// 5-6 m/s outer queue, so it does not complete. Run with
-// --gtest_also_run_disabled_tests.
-TEST_P(DenseTurn, DISABLED_TurnsAtTheStoplightFromTheOuterLaneWithoutReRoute) {
+TEST_P(DenseTurn, TurnsAtTheStoplightFromTheOuterLaneWithoutReRoute) {
   const fs::path dir = RunDir("dense_turn", GetParam());
   const RunOutcome out = RunVariant("dense_turn", GetParam(), dir);
   EXPECT_TRUE(out.completed) << "turn not made within the scenario time, see " << dir;
