@@ -435,15 +435,9 @@ namespace {
 struct Location {
   int edge_index = -1;
   bool in_junction = false;
-  bool sibling = false;  // on another connection's internal lane onto the same next edge
 };
 
-// `previous_edge`: the routing edge of the previous update. An internal lane
-// of another connection onto the route's next edge, entered from the route's
-// edge before it, counts as on the route: a wide or corner-cutting turn is
-// mapped by SUMO (by the front bumper) onto a crossing internal lane of the
-// same junction, which is no missed turn.
-Location Locate(const Router& router, const RoutePlan& plan, LaneId lane, EdgeId previous_edge) {
+Location Locate(const Router& router, const RoutePlan& plan, LaneId lane) {
   const RoadMap& map = router.map();
   Location loc;
   if (!map.lane(lane).internal) {
@@ -459,14 +453,6 @@ Location Locate(const Router& router, const RoutePlan& plan, LaneId lane, EdgeId
     if (plan.edges[i] == from_e && plan.edges[i + 1] == to_e) {
       loc.edge_index = static_cast<int>(i);
       loc.in_junction = true;
-      return loc;
-    }
-  }
-  for (size_t i = 0; i + 1 < plan.edges.size() && previous_edge != kNone; ++i) {
-    if (plan.edges[i] == previous_edge && plan.edges[i + 1] == to_e) {
-      loc.edge_index = static_cast<int>(i);
-      loc.in_junction = true;
-      loc.sibling = true;
       return loc;
     }
   }
@@ -500,33 +486,77 @@ double RemainingDistance(const Router& router, const RoutePlan& plan, const Loca
 
 }  // namespace
 
-RouteStatus UpdateRoute(const Router& router, const EgoObservation& ego, RouteTrackerState& state) {
+namespace {
+
+// Inside the junction of the route's next maneuver, SUMO may map the ego (by
+// its front bumper) onto another connection's internal lane, e.g. the
+// crossing through lane during a wide right turn. The ego is then put on the
+// nearest internal lane of the maneuver's own connections instead (the one its
+// box centre is closest to laterally), so the route neither counts a missed
+// turn nor follows the foreign lane. `ego` is left as it is when it is not on
+// an internal lane of that junction or already on the route's via lanes.
+EgoObservation SnapToRouteVia(const Router& router, const RoutePlan& plan, EdgeId last_edge,
+                              const EgoObservation& ego) {
+  const RoadMap& map = router.map();
+  const Lane& ln = map.lane(ego.lane);
+  if (!ln.internal || last_edge == kNone) return ego;
+  for (size_t i = 0; i + 1 < plan.edges.size() && i < plan.maneuvers.size(); ++i) {
+    const RoadTransition& m = plan.maneuvers[i];
+    if (plan.edges[i] != last_edge || m.junction == kNone) continue;
+    if (map.edge(ln.edge).from != m.junction) return ego;
+    LaneId best = kNone;
+    double best_lat = std::numeric_limits<double>::infinity(), best_s = 0.0;
+    for (ConnectionId c : m.connections) {
+      for (LaneId v : map.ViaChain(c)) {
+        if (v == ego.lane) return ego;  // already on the route
+        const LanePosition lp = map.Project(v, ego.box.center);
+        if (std::fabs(lp.lateral_m) < best_lat) {
+          best_lat = std::fabs(lp.lateral_m);
+          best = v;
+          best_s = lp.s_m;
+        }
+      }
+    }
+    if (best == kNone) return ego;
+    EgoObservation snapped = ego;
+    snapped.lane = best;
+    snapped.lane_s_m = best_s;
+    return snapped;
+  }
+  return ego;
+}
+
+}  // namespace
+
+RouteStatus UpdateRoute(const Router& router, const EgoObservation& observed, RouteTrackerState& state) {
   RouteStatus st;
   st.distance_to_maneuver_m = kInf;
   st.distance_to_goal_m = kInf;
-  if (!state.plan || ego.lane == kNone) {
+  if (!state.plan || observed.lane == kNone) {
     st.has_plan = state.plan.has_value();
     st.goal_reached = state.goal_reached;
     return st;
   }
   const RoadMap& map = router.map();
-  if (ego.lane < 0 || ego.lane >= static_cast<LaneId>(map.lanes().size()) ||
-      !std::isfinite(ego.lane_s_m)) {
+  if (observed.lane < 0 || observed.lane >= static_cast<LaneId>(map.lanes().size()) ||
+      !std::isfinite(observed.lane_s_m)) {
     throw std::invalid_argument("route: ego lane out of range or non-finite arc length");
   }
-  Location loc = Locate(router, *state.plan, ego.lane, state.last_edge);
+  const EgoObservation ego = SnapToRouteVia(router, *state.plan, state.last_edge, observed);
+  st.lane = ego.lane;
+  st.lane_s_m = ego.lane_s_m;
+  Location loc = Locate(router, *state.plan, ego.lane);
   if (loc.edge_index < 0) {  // left the route (missed turn): re-plan from here
     ++state.replans;
     st.replanned = true;
     state.plan = router.Plan(LanePosition{ego.lane, ego.lane_s_m, 0.0, 0.0}, state.goal);
     state.unreachable = !state.plan.has_value();
     if (!state.plan) return st;
-    loc = Locate(router, *state.plan, ego.lane, kNone);
+    loc = Locate(router, *state.plan, ego.lane);
     if (loc.edge_index < 0) return st;
   }
   const RoutePlan& plan = *state.plan;
-  state.last_edge = loc.sibling ? plan.edges[static_cast<size_t>(loc.edge_index)]
-                               : router.RoutingEdge(ego.lane);
+  state.last_edge = router.RoutingEdge(ego.lane);
   st.has_plan = true;
   st.on_route = true;
   st.edge_index = loc.edge_index;

@@ -197,6 +197,13 @@ struct RouteStatus {
   double distance_to_goal_m = 0.0;  // ego centre to goal along the route, +inf if no plan
   // Router::LaneSequenceAhead from the ego's lane (guiding-path waypoints).
   std::vector<LaneId> lane_sequence;
+  // The lane the route placed the ego on: the observed one, or inside the
+  // maneuver's junction the nearest internal lane of its own connections when
+  // SUMO maps the ego (by its front bumper) onto another connection's internal
+  // lane; that is no missed turn and no re-plan. (The planner keeps following
+  // the observed lane: its lane sequence starts there.)
+  LaneId lane = kNone;
+  double lane_s_m = 0.0;
 };
 
 // Sets the goal and plans from the ego. Returns false (state.unreachable set)
