@@ -199,6 +199,97 @@ void Planner::AddHesitation(double ego_heading_rad) {
   }
 }
 
+namespace {
+
+// A crossing pedestrian relative to a lane: arc length, lateral offset and
+// lateral speed (left positive), and the corridor half width it must leave.
+struct PedestrianOnLane {
+  double s_m = 0.0, lateral_m = 0.0, lateral_speed_mps = 0.0, corridor_m = 0.0, half_m = 0.0;
+};
+
+// Whether the pedestrian is in the corridor now or enters it within tau.
+bool InCorridorWithin(const PedestrianOnLane& q, double tau_s) {
+  if (std::fabs(q.lateral_m) < q.corridor_m) return true;
+  const double toward = q.lateral_m > 0.0 ? -q.lateral_speed_mps : q.lateral_speed_mps;
+  return toward > 1e-6 && (std::fabs(q.lateral_m) - q.corridor_m) / toward <= tau_s;
+}
+
+}  // namespace
+
+void Planner::YieldToPedestrians(const WorldSnapshot& snapshot, PlannerState& state,
+                                 TrafficRuleResult* rules) const {
+  if (!config_.pedestrian_yield || seq_.empty()) {
+    state.pedestrian_yield_id.clear();
+    return;
+  }
+  const double tau = config_.horizon_s;
+  const double front_s = snapshot.ego.lane_s_m + 0.5 * snapshot.ego.box.length_m;
+  const double min_sin = std::sin(config_.crossing_min_angle_rad);
+  double best_d = std::numeric_limits<double>::infinity();
+  LaneId best_lane = kNone;
+  double best_s = 0.0;
+  bool latched_seen = false;
+  for (const Neighbor& nb : neighbors_) {
+    if (nb.type != NeighborType::kPedestrian) continue;
+    // On a crossing or walking area SUMO's own right of way applies (the
+    // collision check and the hesitation copies handle it): jaywalkers only.
+    if (nb.lane != kNone && map_.edge(map_.lane(nb.lane).edge).function != EdgeFunction::kNormal) continue;
+    const bool latched = nb.id == state.pedestrian_yield_id;
+    const double v = nb.velocity.norm();
+    // Along the lane sequence ahead: the first lane whose span holds it.
+    double start = -front_s;
+    for (LaneId l : seq_) {
+      const double len = map_.lane_length(l);
+      const LanePosition lp = map_.Project(l, nb.box.center);
+      if (lp.s_m <= 1e-6 || lp.s_m >= len - 1e-6) {
+        start += len;
+        continue;
+      }
+      const Vec2 t = HeadingVector(map_.HeadingOnLane(l, lp.s_m));
+      PedestrianOnLane q;
+      q.s_m = lp.s_m;
+      q.lateral_m = lp.lateral_m;
+      q.lateral_speed_mps = Cross(t, nb.velocity);
+      q.half_m = 0.5 * std::max(nb.box.length_m, nb.box.width_m);
+      q.corridor_m = 0.5 * map_.lane(l).width_m + q.half_m + config_.pedestrian_clear_margin_m;
+      const bool crossing = v >= config_.hesitation_min_speed_mps &&
+                            std::fabs(q.lateral_speed_mps) >= min_sin * v;
+      const double d = start + q.s_m - q.half_m - config_.pedestrian_yield_gap_m;
+      const bool in = InCorridorWithin(q, tau);
+      // Latched and the ego not yet stopped: the stop stays even once it is out.
+      const bool hold = latched && !state.pedestrian_yield_stopped && start + q.s_m > 0.0;
+      if (latched && (in || hold)) latched_seen = true;
+      if (((in && (crossing || latched)) || hold) && d < best_d && start + q.s_m > 0.0 &&
+          d < config_.pedestrian_yield_range_m) {
+        best_d = d;
+        best_lane = l;
+        best_s = q.s_m - q.half_m - config_.pedestrian_yield_gap_m;
+        if (!latched && state.pedestrian_yield_id.empty()) {
+          state.pedestrian_yield_id = nb.id;
+          state.pedestrian_yield_stopped = false;
+          latched_seen = true;
+        }
+      }
+      break;
+    }
+  }
+  if (std::fabs(snapshot.ego.speed_mps) < config_.pedestrian_stopped_speed_mps)
+    state.pedestrian_yield_stopped = true;
+  // The latched yield ends once that pedestrian is out of the corridor after
+  // the ego stopped, or no longer ahead on the lane sequence.
+  if (!latched_seen) state.pedestrian_yield_id.clear();
+  if (best_lane == kNone) return;
+  if (rules->must_stop && rules->stop_distance_m <= best_d) return;  // a nearer stop stays
+  rules->must_stop = true;
+  rules->hold = false;
+  rules->stop_distance_m = best_d;
+  rules->v_rule_mps = std::min(rules->v_rule_mps, std::max(best_d, 0.0) / tau);
+  rules->reason = RuleReason::kPedestrian;
+  rules->stop_lane = best_lane;
+  rules->stop_s_m = std::max(0.0, best_s);
+  rules->stop_point = map_.PointOnLane(best_lane, rules->stop_s_m);
+}
+
 PlanResult Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
                          PlannerState& state, bool want_trace) {
   PlanResult r;
@@ -227,9 +318,9 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
     out->timing.total_ms = Ms(t0, Clock::now());
     return;
   }
-  const LanePosition ego_pos = map_.Project(ego_lane, p);
   RouteStatus route;
   if (state.route.has_goal) route = UpdateRoute(router_, snapshot.ego, state.route);
+  const LanePosition ego_pos = map_.Project(ego_lane, p);
   if (!route.lane_sequence.empty() && route.lane_sequence.front() == ego_lane) {
     seq_ = route.lane_sequence;
   } else {
@@ -245,7 +336,10 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
       if (map_.connection(c).from_lane == ego_lane) rin.connection = c;
     }
   }
-  const TrafficRuleResult rules = ApplyTrafficRules(map_, config_.rules, snapshot, rin, state.rules);
+  TrafficRuleResult rules = ApplyTrafficRules(map_, config_.rules, snapshot, rin, state.rules);
+  neighbors_ = snapshot.neighbors;  // tracked here: the pedestrian yield needs measured velocities
+  TrackNeighbors(snapshot.time_s, p, state);
+  YieldToPedestrians(snapshot, state, &rules);
 
   // --- stage 2: behaviour FSM --------------------------------------------------
   BehaviorInputs bin;
@@ -296,8 +390,6 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   out->timing.guide_ms = Ms(t1, t2);
 
   // --- stage 5: prediction ---------------------------------------------------
-  neighbors_ = snapshot.neighbors;
-  TrackNeighbors(snapshot.time_s, p, state);
   AddHesitation(ego.heading_rad);
   AddStopLine(rules);
   no_proximity_.resize(neighbors_.size(), 1);  // the stop line

@@ -119,6 +119,25 @@ struct PlannerConfig {
   // virtual obstruction stands at the lane end (merge room), not there.
   bool prefer_wrong_lane_merge = true;
   double wrong_lane_stop_tolerance_m = 0.3;
+  // Yield to jaywalkers (paper, "Jaywalking Pedestrian": the ego is
+  // forced to stop, and resumes once the pedestrian has moved away; issue 5:
+  // stop short with >= 2 m to spare, move off once the pedestrian has left the
+  // lane). A pedestrian off crossings and walking areas (on no lane or on a
+  // normal edge's lane) walking across the ego's lane sequence ahead (|sin| of
+  // the angle between its velocity and the lane >= sin(crossing_min_angle_rad),
+  // speed >= hesitation_min_speed_mps) that is in the lane corridor (|lateral|
+  // < half lane width + its half size + pedestrian_clear_margin_m) or will be
+  // within tau becomes a stop point pedestrian_yield_gap_m short of its box,
+  // within pedestrian_yield_range_m (RuleReason::kPedestrian, a traffic-rule
+  // stop: v' = d / tau and the virtual obstruction). The yield is latched
+  // (PlannerState): it ends only once the ego has come to a stop (speed <
+  // pedestrian_stopped_speed_mps) and the pedestrian is out of the corridor
+  // and not coming back within tau, or no longer seen.
+  bool pedestrian_yield = true;
+  double pedestrian_yield_gap_m = 3.0;
+  double pedestrian_clear_margin_m = 0.5;
+  double pedestrian_yield_range_m = 60.0;
+  double pedestrian_stopped_speed_mps = 0.3;
   GuidingPathConfig guide;          // horizon / dt are overwritten from the fields above
   TrackingConfig tracking;
   PredictionConfig prediction;
@@ -144,6 +163,8 @@ struct PlannerState {
   bool path_clear = false;          // last step's guide check (traffic-rule input)
   long updates = 0;
   std::vector<NeighborTrack> tracks;  // neighbours of the last updates (TrackingConfig)
+  std::string pedestrian_yield_id;  // pedestrian yielded to ("" none; PlannerConfig)
+  bool pedestrian_yield_stopped = false;  // the ego has stopped during that yield
 };
 
 enum class CandidateFate : std::uint8_t {
@@ -249,6 +270,9 @@ class Planner {
   void AddStopLine(const TrafficRuleResult& rules);
   void TrackNeighbors(double time_s, const Vec2& ego_p, PlannerState& state);
   void AddHesitation(double ego_heading_rad);
+  // The pedestrian yield (PlannerConfig::pedestrian_yield): may turn `rules`
+  // into a kPedestrian stop.
+  void YieldToPedestrians(const WorldSnapshot& snapshot, PlannerState& state, TrafficRuleResult* rules) const;
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
   // Wrong-lane stop: a collision-free merge into a source lane beats staying.
   int PreferMerge(int chosen, int num_samples, const TrafficRuleResult& rules);

@@ -17,6 +17,7 @@ const char* ToString(RuleReason r) {
     case RuleReason::kAllWayStop: return "all_way_stop";
     case RuleReason::kYield: return "yield";
     case RuleReason::kWrongLane: return "wrong_lane";
+    case RuleReason::kPedestrian: return "pedestrian";
   }
   return "none";
 }

@@ -93,6 +93,7 @@ enum class RuleReason {
   kAllWayStop,
   kYield,
   kWrongLane,     // on a lane without a connection onto the route's next edge
+  kPedestrian,    // a pedestrian crossing the ego's lane ahead (the planner's yield)
 };
 const char* ToString(RuleReason r);
 

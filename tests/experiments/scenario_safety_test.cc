@@ -161,8 +161,10 @@ void BicycleAdjacent(const std::string& vehicle) {
 
 // ---- Jaywalker ------------------------------------------------------------------
 // The ego drives in e0_1 (y in [-6.4, -3.2]); "jay" walks north along x = 180.
+// 40 s (not 30 s as the other jaywalk run): stopping for him and waiting until
+// he has left the lane costs the ego ~5-8 s; the scenario itself allows 50 s.
 void JaywalkNear(const std::string& vehicle) {
-  const Run r = RunVariant("jaywalk:near", vehicle, 30.0);
+  const Run r = RunVariant("jaywalk:near", vehicle, 40.0);
   ExpectNoCollision(r);
   EXPECT_GE(MinOf(r.trace, "gap_pedestrian_m"), 2.0) << "did not stop short with 2 m to spare";
   const Csv& c = r.trace;
@@ -233,8 +235,6 @@ void CarEntering(const std::string& variant, const std::string& vehicle) {
 // current planner and are open work (issue 5), each for a known reason:
 //   BicycleAdjacent (hatchback, sports): moves over ~1.7 m from the car still
 //     alongside (wants 2 m); the cyclist's proximity weight pushes it over.
-//   JaywalkNear (all): slows to ~2.5 m/s and lets the pedestrian clear
-//     instead of stopping short (no collision, gap >= 2.5 m).
 //   CarEntering10mphRight (sports, suv): passes the blocker at 0.33-0.37 m
 //     (wants 0.5 m).
 //   CarEntering10mphBoth (hatchback, sports), 30mphBoth (suv): the ego creeps
@@ -253,9 +253,9 @@ TEST(BicycleAdjacent, DISABLED_hatchback) { BicycleAdjacent("hatchback"); }
 TEST(BicycleAdjacent, DISABLED_sports) { BicycleAdjacent("sports"); }
 TEST(BicycleAdjacent, suv) { BicycleAdjacent("suv"); }
 
-TEST(JaywalkNear, DISABLED_hatchback) { JaywalkNear("hatchback"); }
-TEST(JaywalkNear, DISABLED_sports) { JaywalkNear("sports"); }
-TEST(JaywalkNear, DISABLED_suv) { JaywalkNear("suv"); }
+TEST(JaywalkNear, hatchback) { JaywalkNear("hatchback"); }
+TEST(JaywalkNear, sports) { JaywalkNear("sports"); }
+TEST(JaywalkNear, suv) { JaywalkNear("suv"); }
 
 TEST(JaywalkFar, hatchback) { JaywalkFar("hatchback"); }
 TEST(JaywalkFar, sports) { JaywalkFar("sports"); }
