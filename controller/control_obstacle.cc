@@ -270,8 +270,9 @@ bool CollisionChecker::OverlapAt(const dynamics::KinematicState& st, int n, int 
 }
 
 void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
-  lateral_extra_m_ = std::clamp(config_.lateral_margin_per_mps * std::fabs(x0.speed_mps), 0.0,
-                                std::max(0.0, config_.max_lateral_extra_m));
+  const double max_extra = std::max(0.0, config_.max_lateral_extra_m);
+  lateral_extra_m_ = std::clamp(config_.lateral_margin_per_mps * std::fabs(x0.speed_mps),
+                                std::clamp(config_.min_lateral_extra_m, 0.0, max_extra), max_extra);
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     double& f = scale_[static_cast<size_t>(n)];
     f = 1.0;

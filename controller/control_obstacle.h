@@ -120,10 +120,14 @@ struct CollisionConfig {
   double front_margin_m = 1.0;       // added ahead of the ego box
   double vulnerable_margin_m = 1.6;  // added around pedestrians and cyclists
   // Extra side margin growing with the ego's speed at the start (StartFrom):
-  // min(lateral_margin_per_mps * v, max_lateral_extra_m) on each side, so a
+  // clamp(lateral_margin_per_mps * v, min_lateral_extra_m, max_lateral_extra_m) on each side, so a
   // swerve past a car at highway speed keeps about a metre.
   double lateral_margin_per_mps = 0.035;
   double max_lateral_extra_m = 0.75;
+  // Floor of that extra side margin (at most max_lateral_extra_m): at town
+  // speeds the PIDs lag the rollout by about a decimetre, and squeezing past
+  // a car stopped across the next lane at 0.3 m is no safe pass.
+  double min_lateral_extra_m = 0.3;
   int first_sample = 1;              // sample 0 is shared by all candidates; not tested
 };
 

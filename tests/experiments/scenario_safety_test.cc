@@ -235,8 +235,6 @@ void CarEntering(const std::string& variant, const std::string& vehicle) {
 // current planner and are open work (issue 5), each for a known reason:
 //   BicycleAdjacent (hatchback, sports): moves over ~1.7 m from the car still
 //     alongside (wants 2 m); the cyclist's proximity weight pushes it over.
-//   CarEntering10mphRight (sports, suv): passes the blocker at 0.33-0.37 m
-//     (wants 0.5 m).
 //   CarEntering10mphBoth (hatchback, sports), 30mphBoth (suv): the ego creeps
 //     into the junction's left internal lane and SUMO's along-lane check
 //     reports a junction collision with the van (geometric gap >= 2.2 m).
@@ -270,8 +268,8 @@ TEST(SuddenStopTraffic, sports) { SuddenStop("traffic", "sports"); }
 TEST(SuddenStopTraffic, suv) { SuddenStop("traffic", "suv"); }
 
 TEST(CarEntering10mphRight, hatchback) { CarEntering("10mph_right", "hatchback"); }
-TEST(CarEntering10mphRight, DISABLED_sports) { CarEntering("10mph_right", "sports"); }
-TEST(CarEntering10mphRight, DISABLED_suv) { CarEntering("10mph_right", "suv"); }
+TEST(CarEntering10mphRight, sports) { CarEntering("10mph_right", "sports"); }
+TEST(CarEntering10mphRight, suv) { CarEntering("10mph_right", "suv"); }
 
 TEST(CarEntering10mphBoth, DISABLED_hatchback) { CarEntering("10mph_both", "hatchback"); }
 TEST(CarEntering10mphBoth, DISABLED_sports) { CarEntering("10mph_both", "sports"); }
