@@ -495,6 +495,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
     return -1;
   }();
   used = used_samples_;
+  if (chosen >= 0) chosen = KeepFollowerGap(chosen, used, changing);
   if (chosen >= 0 && rules.reason == RuleReason::kWrongLane && config_.prefer_wrong_lane_merge)
     chosen = PreferMerge(chosen, used, rules);
   const auto t6 = Clock::now();
@@ -589,6 +590,85 @@ int Planner::SelectCandidate(const BehaviorParams& params, int num_samples, Plan
   return chosen;
 }
 
+bool Planner::CutsInFront(int c, int num_samples) const {
+  const dynamics::KinematicState* tr = candidates_.traj(c);
+  int hint = lane_ref_.ego_index;
+  double lat = 0.0;
+  const int idx0 = lane_ref_.Locate(checker_.ego().BoxCenter(tr[0]), &hint, &lat);
+  for (int i = 1; i < num_samples; ++i) {
+    const Vec2 pe = checker_.ego().BoxCenter(tr[i]);
+    const int idx = lane_ref_.Locate(pe, &hint, &lat);
+    if (idx == idx0) continue;
+    // Sample i enters lane idx: no vehicle comes closer than
+    // lane_change_clearance_m (box to box) over the horizon, and every vehicle
+    // behind in that lane keeps its gap.
+    if (TooCloseWhileEntering(tr, num_samples)) return true;
+    const Vec2 h = HeadingVector(tr[i].heading_rad);
+    for (int n = 0; n < prediction_.num_neighbors(); ++n) {
+      if (prediction_.type(n) != NeighborType::kVehicle || !prediction_.follows_lane(n)) continue;
+      const PredictedPose& q = prediction_.poses_of(n)[i];
+      const Vec2 pn(q.x_m, q.y_m);
+      const double ahead = (pe - pn).dot(h);
+      if (ahead <= 0.0 || ahead > 60.0) continue;  // ahead of the ego: the collision check's
+      int hn = lane_ref_.ego_index;
+      double lat_n = 0.0;
+      if (lane_ref_.Locate(pn, &hn, &lat_n) != idx) continue;
+      const double gap = ahead - 0.5 * (profile_.length_m + prediction_.length_m(n));
+      const double need = config_.follower_gap_m + config_.follower_headway_s * std::max(0.0, q.speed_mps);
+      if (gap < need) return true;
+    }
+    return false;
+  }
+  return false;
+}
+
+bool Planner::TooCloseWhileEntering(const dynamics::KinematicState* tr, int num_samples) const {
+  const double ehl = 0.5 * profile_.length_m, ehw = 0.5 * profile_.width_m;
+  auto dist = [&](int n, int j) {
+    const PredictedPose& q = prediction_.poses_of(n)[j];
+    const Vec2 pe = checker_.ego().BoxCenter(tr[j]);
+    const BoxPair b{q.cos_h, q.sin_h, 0.5 * prediction_.length_m(n), 0.5 * prediction_.width_m(n),
+                    std::cos(tr[j].heading_rad), std::sin(tr[j].heading_rad), ehl, ehw};
+    return BoxDistance(b, pe.x() - q.x_m, pe.y() - q.y_m);
+  };
+  for (int n = 0; n < prediction_.num_neighbors(); ++n) {
+    // Moving traffic only: a swerve past a car stopped across the road is
+    // left to the collision margins.
+    if (prediction_.type(n) != NeighborType::kVehicle || !prediction_.follows_lane(n) ||
+        prediction_.poses_of(n)[0].speed_mps < config_.lane_change_clearance_min_speed_mps)
+      continue;
+    const double d0 = dist(n, 0);
+    for (int j = 1; j < num_samples; ++j) {
+      const double d = dist(n, j);
+      if (d < config_.lane_change_clearance_m && d < d0 - 0.05) return true;  // closing in
+    }
+  }
+  return false;
+}
+
+int Planner::KeepFollowerGap(int chosen, int num_samples, bool changing) {
+  // During a lane change (until centred in the target lane) the clearance
+  // applies to every candidate: the change is still a choice.
+  auto bad = [&](int c) {
+    return CutsInFront(c, num_samples) ||
+           (changing && TooCloseWhileEntering(candidates_.traj(c), num_samples));
+  };
+  if (!bad(chosen)) return chosen;
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < candidates_.size(); ++c) {
+    const CostTerms& t = costs_[static_cast<size_t>(c)];
+    if (fates_[static_cast<size_t>(c)] != CandidateFate::kValid || t.total >= best_cost) continue;
+    if (bad(c)) continue;
+    best_cost = t.total;
+    best = c;
+  }
+  if (best < 0) return chosen;  // nothing else is collision-free: safety first
+  fates_[static_cast<size_t>(chosen)] = CandidateFate::kValid;
+  fates_[static_cast<size_t>(best)] = CandidateFate::kChosen;
+  return best;
+}
+
 bool Planner::EndsInSourceLane(int c, int num_samples) const {
   const dynamics::KinematicState& s = candidates_.traj(c)[num_samples - 1];
   int hint = lane_ref_.ego_index;
@@ -617,7 +697,8 @@ int Planner::PreferMerge(int chosen, int num_samples, const TrafficRuleResult& r
     const CostTerms& t = costs_[static_cast<size_t>(c)];
     const CandidateFate f = fates_[static_cast<size_t>(c)];
     if ((f != CandidateFate::kValid && f != CandidateFate::kChosen) || t.offroad > 0.0) continue;
-    if (t.lane_changed && t.total < best_cost && EndsInSourceLane(c, num_samples)) {
+    if (t.lane_changed && t.total < best_cost && EndsInSourceLane(c, num_samples) &&
+        !CutsInFront(c, num_samples)) {
       best_cost = t.total;
       best = c;
     } else if (t.total < best_short_cost && !PassesStop(c, num_samples, rules)) {

@@ -133,6 +133,22 @@ struct PlannerConfig {
   // (PlannerState): it ends only once the ego has come to a stop (speed <
   // pedestrian_stopped_speed_mps) and the pedestrian is out of the corridor
   // and not coming back within tau, or no longer seen.
+  // Lane changes give way to vehicles behind in the target lane (not in the
+  // paper, whose control obstacles only look at overlap): a candidate whose
+  // first sample in another lane has a vehicle behind there closer than
+  //     follower_gap_m + follower_headway_s * v_follower
+  // (box gap along the ego heading, predicted at that sample) is replaced by
+  // the cheapest collision-free candidate that does not (if any): no cut-in
+  // a metre in front of a car (bicycle:adjacent cut in front of adj0 at 1.7 m).
+  // Only vehicles predicted along their lanes count: a car pulling out across
+  // the road (predicted free) is an evasive case for the collision check.
+  // And over its horizon no vehicle may come closer than
+  // lane_change_clearance_m (box to box; the collision margins let a lane
+  // change pass a car diagonally at ~0.6 m, and a lane change is a choice).
+  double lane_change_clearance_m = 1.2;
+  double lane_change_clearance_min_speed_mps = 2.0;  // ...from vehicles at least this fast
+  double follower_gap_m = 2.5;
+  double follower_headway_s = 0.5;
   bool pedestrian_yield = true;
   double pedestrian_yield_gap_m = 3.0;
   double pedestrian_clear_margin_m = 0.5;
@@ -276,6 +292,10 @@ class Planner {
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
   // Wrong-lane stop: a collision-free merge into a source lane beats staying.
   int PreferMerge(int chosen, int num_samples, const TrafficRuleResult& rules);
+  // Follower gap of lane changes (PlannerConfig::follower_gap_m).
+  bool CutsInFront(int c, int num_samples) const;
+  int KeepFollowerGap(int chosen, int num_samples, bool changing);
+  bool TooCloseWhileEntering(const dynamics::KinematicState* tr, int num_samples) const;
   // Candidate c's front at sample num_samples - 1 is on the rules' stop lane
   // beyond its stop point (by more than wrong_lane_stop_tolerance_m).
   bool PassesStop(int c, int num_samples, const TrafficRuleResult& rules) const;

@@ -233,8 +233,6 @@ void CarEntering(const std::string& variant, const std::string& vehicle) {
 
 // One test per scenario variant x vehicle. The DISABLED_ ones fail on the
 // current planner and are open work (issue 5), each for a known reason:
-//   BicycleAdjacent (hatchback, sports): moves over ~1.7 m from the car still
-//     alongside (wants 2 m); the cyclist's proximity weight pushes it over.
 //   CarEntering10mphBoth (hatchback, sports), 30mphBoth (suv): the ego creeps
 //     into the junction's left internal lane and SUMO's along-lane check
 //     reports a junction collision with the van (geometric gap >= 2.2 m).
@@ -247,8 +245,8 @@ TEST(BicycleFree, hatchback) { BicycleFree("hatchback"); }
 TEST(BicycleFree, sports) { BicycleFree("sports"); }
 TEST(BicycleFree, suv) { BicycleFree("suv"); }
 
-TEST(BicycleAdjacent, DISABLED_hatchback) { BicycleAdjacent("hatchback"); }
-TEST(BicycleAdjacent, DISABLED_sports) { BicycleAdjacent("sports"); }
+TEST(BicycleAdjacent, hatchback) { BicycleAdjacent("hatchback"); }
+TEST(BicycleAdjacent, sports) { BicycleAdjacent("sports"); }
 TEST(BicycleAdjacent, suv) { BicycleAdjacent("suv"); }
 
 TEST(JaywalkNear, hatchback) { JaywalkNear("hatchback"); }
