@@ -98,13 +98,19 @@ void Planner::FollowLane(LaneId lane, double s_m, double ahead_m, std::vector<La
 void Planner::AddStopLine(const TrafficRuleResult& rules) {
   // A static obstruction across the lane just beyond the stop point.
   if (!config_.stop_line_obstacle || !rules.must_stop || rules.stop_lane == kNone) return;
-  if (!(rules.stop_distance_m > 0.2)) return;  // front already at / past the point
+  // The wrong-lane stop (hold / creep point short of the lane end) is a target
+  // of v' only: the obstruction stands at the lane end, so the ego keeps the
+  // road it needs to steer across into the next lane from a standstill.
+  double stop_s = rules.stop_s_m;
+  if (rules.reason == RuleReason::kWrongLane)
+    stop_s = std::max(stop_s, map_.StopLineS(rules.stop_lane) - config_.rules.stop_margin_m);
+  if (!(rules.stop_distance_m + (stop_s - rules.stop_s_m) > 0.2)) return;  // front at / past it
   const Lane& ln = map_.lane(rules.stop_lane);
   Neighbor nb;
   nb.id = kStopLineId;
   nb.type = NeighborType::kObstruction;
   const double depth = config_.stop_line_obstacle_depth_m;
-  const double s = std::min(rules.stop_s_m + 0.5 * depth, map_.lane_length(rules.stop_lane));
+  const double s = std::min(stop_s + 0.5 * depth, map_.lane_length(rules.stop_lane));
   const double h = map_.HeadingOnLane(rules.stop_lane, s);
   nb.box.center = map_.PointOnLane(rules.stop_lane, s) + 0.0 * HeadingVector(h);
   nb.box.heading_rad = h;
@@ -197,6 +203,97 @@ void Planner::AddHesitation(double ego_heading_rad) {
   }
 }
 
+namespace {
+
+// A crossing pedestrian relative to a lane: arc length, lateral offset and
+// lateral speed (left positive), and the corridor half width it must leave.
+struct PedestrianOnLane {
+  double s_m = 0.0, lateral_m = 0.0, lateral_speed_mps = 0.0, corridor_m = 0.0, half_m = 0.0;
+};
+
+// Whether the pedestrian is in the corridor now or enters it within tau.
+bool InCorridorWithin(const PedestrianOnLane& q, double tau_s) {
+  if (std::fabs(q.lateral_m) < q.corridor_m) return true;
+  const double toward = q.lateral_m > 0.0 ? -q.lateral_speed_mps : q.lateral_speed_mps;
+  return toward > 1e-6 && (std::fabs(q.lateral_m) - q.corridor_m) / toward <= tau_s;
+}
+
+}  // namespace
+
+void Planner::YieldToPedestrians(const WorldSnapshot& snapshot, PlannerState& state,
+                                 TrafficRuleResult* rules) const {
+  if (!config_.pedestrian_yield || seq_.empty()) {
+    state.pedestrian_yield_id.clear();
+    return;
+  }
+  const double tau = config_.horizon_s;
+  const double front_s = snapshot.ego.lane_s_m + 0.5 * snapshot.ego.box.length_m;
+  const double min_sin = std::sin(config_.crossing_min_angle_rad);
+  double best_d = std::numeric_limits<double>::infinity();
+  LaneId best_lane = kNone;
+  double best_s = 0.0;
+  bool latched_seen = false;
+  for (const Neighbor& nb : neighbors_) {
+    if (nb.type != NeighborType::kPedestrian) continue;
+    // On a crossing or walking area SUMO's own right of way applies (the
+    // collision check and the hesitation copies handle it): jaywalkers only.
+    if (nb.lane != kNone && map_.edge(map_.lane(nb.lane).edge).function != EdgeFunction::kNormal) continue;
+    const bool latched = nb.id == state.pedestrian_yield_id;
+    const double v = nb.velocity.norm();
+    // Along the lane sequence ahead: the first lane whose span holds it.
+    double start = -front_s;
+    for (LaneId l : seq_) {
+      const double len = map_.lane_length(l);
+      const LanePosition lp = map_.Project(l, nb.box.center);
+      if (lp.s_m <= 1e-6 || lp.s_m >= len - 1e-6) {
+        start += len;
+        continue;
+      }
+      const Vec2 t = HeadingVector(map_.HeadingOnLane(l, lp.s_m));
+      PedestrianOnLane q;
+      q.s_m = lp.s_m;
+      q.lateral_m = lp.lateral_m;
+      q.lateral_speed_mps = Cross(t, nb.velocity);
+      q.half_m = 0.5 * std::max(nb.box.length_m, nb.box.width_m);
+      q.corridor_m = 0.5 * map_.lane(l).width_m + q.half_m + config_.pedestrian_clear_margin_m;
+      const bool crossing = v >= config_.hesitation_min_speed_mps &&
+                            std::fabs(q.lateral_speed_mps) >= min_sin * v;
+      const double d = start + q.s_m - q.half_m - config_.pedestrian_yield_gap_m;
+      const bool in = InCorridorWithin(q, tau);
+      // Latched and the ego not yet stopped: the stop stays even once it is out.
+      const bool hold = latched && !state.pedestrian_yield_stopped && start + q.s_m > 0.0;
+      if (latched && (in || hold)) latched_seen = true;
+      if (((in && (crossing || latched)) || hold) && d < best_d && start + q.s_m > 0.0 &&
+          d < config_.pedestrian_yield_range_m) {
+        best_d = d;
+        best_lane = l;
+        best_s = q.s_m - q.half_m - config_.pedestrian_yield_gap_m;
+        if (!latched && state.pedestrian_yield_id.empty()) {
+          state.pedestrian_yield_id = nb.id;
+          state.pedestrian_yield_stopped = false;
+          latched_seen = true;
+        }
+      }
+      break;
+    }
+  }
+  if (std::fabs(snapshot.ego.speed_mps) < config_.pedestrian_stopped_speed_mps)
+    state.pedestrian_yield_stopped = true;
+  // The latched yield ends once that pedestrian is out of the corridor after
+  // the ego stopped, or no longer ahead on the lane sequence.
+  if (!latched_seen) state.pedestrian_yield_id.clear();
+  if (best_lane == kNone) return;
+  if (rules->must_stop && rules->stop_distance_m <= best_d) return;  // a nearer stop stays
+  rules->must_stop = true;
+  rules->hold = false;
+  rules->stop_distance_m = best_d;
+  rules->v_rule_mps = std::min(rules->v_rule_mps, std::max(best_d, 0.0) / tau);
+  rules->reason = RuleReason::kPedestrian;
+  rules->stop_lane = best_lane;
+  rules->stop_s_m = std::max(0.0, best_s);
+  rules->stop_point = map_.PointOnLane(best_lane, rules->stop_s_m);
+}
+
 PlanResult Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
                          PlannerState& state, bool want_trace) {
   PlanResult r;
@@ -226,9 +323,9 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
     out->timing.total_ms = Ms(t0, Clock::now());
     return;
   }
-  const LanePosition ego_pos = map_.Project(ego_lane, p);
   RouteStatus route;
   if (state.route.has_goal) route = UpdateRoute(router_, snapshot.ego, state.route);
+  const LanePosition ego_pos = map_.Project(ego_lane, p);
   if (!route.lane_sequence.empty() && route.lane_sequence.front() == ego_lane) {
     seq_ = route.lane_sequence;
   } else {
@@ -244,7 +341,10 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
       if (map_.connection(c).from_lane == ego_lane) rin.connection = c;
     }
   }
-  const TrafficRuleResult rules = ApplyTrafficRules(map_, config_.rules, snapshot, rin, state.rules);
+  TrafficRuleResult rules = ApplyTrafficRules(map_, config_.rules, snapshot, rin, state.rules);
+  neighbors_ = snapshot.neighbors;  // tracked here: the pedestrian yield needs measured velocities
+  TrackNeighbors(snapshot.time_s, p, state);
+  YieldToPedestrians(snapshot, state, &rules);
 
   // --- stage 2: behaviour FSM --------------------------------------------------
   BehaviorInputs bin;
@@ -295,8 +395,6 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   out->timing.guide_ms = Ms(t1, t2);
 
   // --- stage 5: prediction ---------------------------------------------------
-  neighbors_ = snapshot.neighbors;
-  TrackNeighbors(snapshot.time_s, p, state);
   AddHesitation(ego.heading_rad);
   AddStopLine(rules);
   no_proximity_.resize(neighbors_.size(), 1);  // the stop line
@@ -330,6 +428,12 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   bias.max_steer_offset_rad = params.steer_range_rad;
   bias.previous_fraction = params.prev_solution_fraction;
   bias.max_speed_mps = std::min(gin.rule_speed_cap_mps, params.max_speed_mps);
+  if (rules.reason == RuleReason::kWrongLane) {  // merge candidates may outrun v' (AddStopLine)
+    const double v_merge = std::min({config_.wrong_lane_merge_speed_mps, params.max_speed_mps,
+                                     config_.cruise_speed_mps});
+    bias.max_speed_mps = std::max(bias.max_speed_mps, v_merge);
+    sin.guide_speed_mps = std::max(sin.guide_speed_mps, v_merge);  // grid centre; c_vel keeps v'
+  }
   SampleCandidates(sin, bias, profile_, config_.sampling, checker_, &candidates_);
   const auto t4 = Clock::now();
   out->timing.sampling_ms = Ms(t3, t4);
@@ -392,7 +496,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   cost_cx_.dt_s = dt;
 
   int used = 0;
-  const int chosen = [&] {
+  int chosen = [&] {
     int best = prune ? SelectPruned(params, ns, out) : SelectCandidate(params, ns, out);
     if (best >= 0) return best;
     // Nothing survives the full horizon: every candidate has been checked.
@@ -405,6 +509,9 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
     return -1;
   }();
   used = used_samples_;
+  if (chosen >= 0) chosen = KeepFollowerGap(chosen, used, changing);
+  if (chosen >= 0 && rules.reason == RuleReason::kWrongLane && config_.prefer_wrong_lane_merge)
+    chosen = PreferMerge(chosen, used, rules);
   const auto t6 = Clock::now();
   // On-demand checks ran inside the selection: their time is collision time.
   out->timing.cost_ms = Ms(t5, t6) - pruned_check_ms_;
@@ -431,7 +538,9 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   out->lane_change = LaneChangeDirection::kNoChange;
   state.lane_change = LaneChangeDirection::kNoChange;
   state.lane_change_target = kNone;
-  if (chosen >= 0 && !changing && out->cost.lane_changed) {
+  // A state that forbids lane changes (turns, waiting) may still fall back on a
+  // candidate over a boundary (SelectCandidate); that starts no lane change.
+  if (chosen >= 0 && !changing && out->cost.lane_changed && params.allow_lane_change) {
     traj_points_.resize(out->trajectory.size());
     for (size_t i = 0; i < out->trajectory.size(); ++i)
       traj_points_[i] = Vec2(out->trajectory[i].x_m, out->trajectory[i].y_m);
@@ -473,6 +582,9 @@ int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanRes
   };
   heap_.clear();
   blocked_.clear();
+  stage_.assign(static_cast<size_t>(nc), kStageDone);
+  all_evaluated_ = false;
+  allow_lane_change_ = params.allow_lane_change;
   for (int c = 0; c < nc; ++c) {
     const Candidate& cand = candidates_[c];
     const size_t k = static_cast<size_t>(c);
@@ -484,6 +596,7 @@ int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanRes
       continue;
     }
     fates_[k] = CandidateFate::kValid;
+    stage_[k] = 0;
     heap_.push_back(HeapEntry{
         SpeedCostBound(cost_cx_, candidates_.rollouts().SpeedProfile(cand.speed_mps), num_samples), c, 0});
   }
@@ -506,6 +619,7 @@ int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanRes
       if (e.stage == 0) {
         candidates_.EnsureRollout(e.c);
         costs_[k] = EvaluateCostWithoutProximity(cost_cx_, candidates_.traj(e.c), num_samples);
+        stage_[k] = 1;
         const bool blocked = !params.allow_lane_change && costs_[k].lane_changed;
         if (blocked) fates_[k] = CandidateFate::kLaneChangeBlocked;
         HeapEntry next{costs_[k].total, e.c, 1};
@@ -525,6 +639,7 @@ int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanRes
         checked_[k] = 1;
         ++out->timing.collision_checked;
       }
+      stage_[k] = kStageDone;
       if (cand.hit.collides() && cand.hit.sample < num_samples) {
         fates_[k] = CandidateFate::kCollides;
         continue;
@@ -541,11 +656,41 @@ int Planner::SelectPruned(const BehaviorParams& params, int num_samples, PlanRes
   return -1;
 }
 
+void Planner::CompleteEvaluation(int num_samples) {
+  // The candidates SelectPruned left behind get what SelectCandidate gives
+  // every one: rollout, collision check, cost terms and fate.
+  if (all_evaluated_) return;
+  all_evaluated_ = true;
+  for (int c = 0; c < candidates_.size(); ++c) {
+    const size_t k = static_cast<size_t>(c);
+    if (k >= stage_.size() || stage_[k] == kStageDone) continue;
+    Candidate& cand = candidates_[c];
+    candidates_.EnsureRollout(c);
+    if (stage_[k] == 0) costs_[k] = EvaluateCostWithoutProximity(cost_cx_, candidates_.traj(c), num_samples);
+    stage_[k] = kStageDone;
+    if (!checked_[k]) {
+      cand.hit = checker_.Check(candidates_.traj(c), num_samples);
+      checked_[k] = 1;
+    }
+    if (cand.hit.collides() && cand.hit.sample < num_samples) {
+      fates_[k] = CandidateFate::kCollides;
+      costs_[k] = CostTerms{};
+      continue;
+    }
+    costs_[k].prox = ProximityCost(cost_cx_, candidates_.traj(c), num_samples);
+    costs_[k].total = costs_[k].Sum();
+    const bool blocked = !allow_lane_change_ && costs_[k].lane_changed;
+    if (fates_[k] != CandidateFate::kChosen)
+      fates_[k] = blocked ? CandidateFate::kLaneChangeBlocked : CandidateFate::kValid;
+  }
+}
+
 int Planner::SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out) {
   // Survivors: feasible and first collision (if any) after sample num_samples - 1.
   const int nc = candidates_.size();
   costs_.resize(static_cast<size_t>(nc));
   fates_.resize(static_cast<size_t>(nc));
+  all_evaluated_ = true;
   const double horizon = (num_samples - 1) * config_.sample_dt_s;
   cost_cx_.target_displacement = guide_.arc.PointAt(guide_.target_speed_mps * horizon) - start_;
   int best = -1, best_any = -1;
@@ -585,6 +730,131 @@ int Planner::SelectCandidate(const BehaviorParams& params, int num_samples, Plan
   if (chosen >= 0) fates_[static_cast<size_t>(chosen)] = CandidateFate::kChosen;
   used_samples_ = num_samples;
   return chosen;
+}
+
+bool Planner::CutsInFront(int c, int num_samples) const {
+  const dynamics::KinematicState* tr = candidates_.traj(c);
+  int hint = lane_ref_.ego_index;
+  double lat = 0.0;
+  const int idx0 = lane_ref_.Locate(checker_.ego().BoxCenter(tr[0]), &hint, &lat);
+  for (int i = 1; i < num_samples; ++i) {
+    const Vec2 pe = checker_.ego().BoxCenter(tr[i]);
+    const int idx = lane_ref_.Locate(pe, &hint, &lat);
+    if (idx == idx0) continue;
+    // Sample i enters lane idx: no vehicle comes closer than
+    // lane_change_clearance_m (box to box) over the horizon, and every vehicle
+    // behind in that lane keeps its gap.
+    if (TooCloseWhileEntering(tr, num_samples)) return true;
+    const Vec2 h = HeadingVector(tr[i].heading_rad);
+    for (int n = 0; n < prediction_.num_neighbors(); ++n) {
+      if (prediction_.type(n) != NeighborType::kVehicle || !prediction_.follows_lane(n)) continue;
+      const PredictedPose& q = prediction_.poses_of(n)[i];
+      const Vec2 pn(q.x_m, q.y_m);
+      const double ahead = (pe - pn).dot(h);
+      if (ahead <= 0.0 || ahead > 60.0) continue;  // ahead of the ego: the collision check's
+      int hn = lane_ref_.ego_index;
+      double lat_n = 0.0;
+      if (lane_ref_.Locate(pn, &hn, &lat_n) != idx) continue;
+      const double gap = ahead - 0.5 * (profile_.length_m + prediction_.length_m(n));
+      const double need = config_.follower_gap_m + config_.follower_headway_s * std::max(0.0, q.speed_mps);
+      if (gap < need) return true;
+    }
+    return false;
+  }
+  return false;
+}
+
+bool Planner::TooCloseWhileEntering(const dynamics::KinematicState* tr, int num_samples) const {
+  const double ehl = 0.5 * profile_.length_m, ehw = 0.5 * profile_.width_m;
+  auto dist = [&](int n, int j) {
+    const PredictedPose& q = prediction_.poses_of(n)[j];
+    const Vec2 pe = checker_.ego().BoxCenter(tr[j]);
+    const BoxPair b{q.cos_h, q.sin_h, 0.5 * prediction_.length_m(n), 0.5 * prediction_.width_m(n),
+                    std::cos(tr[j].heading_rad), std::sin(tr[j].heading_rad), ehl, ehw};
+    return BoxDistance(b, pe.x() - q.x_m, pe.y() - q.y_m);
+  };
+  for (int n = 0; n < prediction_.num_neighbors(); ++n) {
+    // Moving traffic only: a swerve past a car stopped across the road is
+    // left to the collision margins.
+    if (prediction_.type(n) != NeighborType::kVehicle || !prediction_.follows_lane(n) ||
+        prediction_.poses_of(n)[0].speed_mps < config_.lane_change_clearance_min_speed_mps)
+      continue;
+    const double d0 = dist(n, 0);
+    for (int j = 1; j < num_samples; ++j) {
+      const double d = dist(n, j);
+      if (d < config_.lane_change_clearance_m && d < d0 - 0.05) return true;  // closing in
+    }
+  }
+  return false;
+}
+
+int Planner::KeepFollowerGap(int chosen, int num_samples, bool changing) {
+  // During a lane change (until centred in the target lane) the clearance
+  // applies to every candidate: the change is still a choice.
+  auto bad = [&](int c) {
+    return CutsInFront(c, num_samples) ||
+           (changing && TooCloseWhileEntering(candidates_.traj(c), num_samples));
+  };
+  if (!bad(chosen)) return chosen;
+  CompleteEvaluation(num_samples);  // the alternatives need every candidate's cost
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < candidates_.size(); ++c) {
+    const CostTerms& t = costs_[static_cast<size_t>(c)];
+    if (fates_[static_cast<size_t>(c)] != CandidateFate::kValid || t.total >= best_cost) continue;
+    if (bad(c)) continue;
+    best_cost = t.total;
+    best = c;
+  }
+  if (best < 0) return chosen;  // nothing else is collision-free: safety first
+  fates_[static_cast<size_t>(chosen)] = CandidateFate::kValid;
+  fates_[static_cast<size_t>(best)] = CandidateFate::kChosen;
+  return best;
+}
+
+bool Planner::EndsInSourceLane(int c, int num_samples) const {
+  const dynamics::KinematicState& s = candidates_.traj(c)[num_samples - 1];
+  int hint = lane_ref_.ego_index;
+  double lat = 0.0;
+  const int idx = lane_ref_.Locate(Vec2(s.x_m, s.y_m), &hint, &lat);
+  const size_t k = static_cast<size_t>(idx + 1);
+  return idx != 0 && lane_ref_.lanes[k] != kNone && !lane_ref_.wrong_lane[k];
+}
+
+bool Planner::PassesStop(int c, int num_samples, const TrafficRuleResult& rules) const {
+  if (rules.stop_lane == kNone) return false;
+  const dynamics::KinematicState& s = candidates_.traj(c)[num_samples - 1];
+  const Vec2 front = checker_.ego().BoxCenter(s) + 0.5 * profile_.length_m * HeadingVector(s.heading_rad);
+  const LanePosition lp = map_.Project(rules.stop_lane, front);
+  return lp.s_m > rules.stop_s_m + config_.wrong_lane_stop_tolerance_m &&
+         std::fabs(lp.lateral_m) < 0.5 * map_.lane(rules.stop_lane).width_m;
+}
+
+int Planner::PreferMerge(int chosen, int num_samples, const TrafficRuleResult& rules) {
+  if (!lane_ref_.has_maneuver || EndsInSourceLane(chosen, num_samples)) return chosen;
+  CompleteEvaluation(num_samples);  // the alternatives need every candidate's cost
+  // The cheapest valid merge; failing that, the cheapest valid candidate that
+  // stays short of the rule's stop point (the merge room is kept).
+  int best = -1, best_short = -1;
+  double best_cost = std::numeric_limits<double>::infinity(), best_short_cost = best_cost;
+  for (int c = 0; c < candidates_.size(); ++c) {
+    const CostTerms& t = costs_[static_cast<size_t>(c)];
+    const CandidateFate f = fates_[static_cast<size_t>(c)];
+    if ((f != CandidateFate::kValid && f != CandidateFate::kChosen) || t.offroad > 0.0) continue;
+    if (t.lane_changed && t.total < best_cost && EndsInSourceLane(c, num_samples) &&
+        !CutsInFront(c, num_samples)) {
+      best_cost = t.total;
+      best = c;
+    } else if (t.total < best_short_cost && !PassesStop(c, num_samples, rules)) {
+      best_short_cost = t.total;
+      best_short = c;
+    }
+  }
+  if (best < 0 && PassesStop(chosen, num_samples, rules)) best = best_short;
+  if (best < 0 || best == chosen) return chosen;
+  fates_[static_cast<size_t>(chosen)] = CandidateFate::kValid;
+  fates_[static_cast<size_t>(best)] = CandidateFate::kChosen;
+  return best;
 }
 
 void Planner::Emergency(const dynamics::KinematicState& ego, PlanResult* out) {

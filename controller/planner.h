@@ -112,6 +112,58 @@ struct PlannerConfig {
   // (Planner::SelectPruned): the same choice, fewer checks and c_prox terms.
   // A trace always evaluates every candidate.
   bool prune_candidates = true;
+  // While the traffic rules' wrong-lane stop is active (RuleReason::kWrongLane)
+  // candidates may be as fast as this even when v' (the hold point) is lower:
+  // the stop point is then a target of v' only, the virtual obstruction stands
+  // at the lane end, and a merge from a standstill into a queue moving at
+  // 5-6 m/s must match its speed. Staying in the wrong lane still costs c_vel
+  // and ends at the obstruction.
+  double wrong_lane_merge_speed_mps = 6.0;
+  // Not in the paper: while the wrong-lane stop is active, the cheapest
+  // collision-free candidate that ends in a source lane of the maneuver (on the
+  // road) is chosen over any candidate that stays. c_mdist alone cannot do it
+  // from a standstill: a merge leaves the wrong lane only late in the horizon,
+  // so it saves little c_mdist and pays c_vel, c_prog and comfort for moving.
+  // Failing a merge, a candidate that stays in the wrong lane must end short
+  // of the rules' stop point (hold / creep point, within this tolerance): the
+  // virtual obstruction stands at the lane end (merge room), not there.
+  bool prefer_wrong_lane_merge = true;
+  double wrong_lane_stop_tolerance_m = 0.3;
+  // Yield to jaywalkers (paper, "Jaywalking Pedestrian": the ego is
+  // forced to stop, and resumes once the pedestrian has moved away; issue 5:
+  // stop short with >= 2 m to spare, move off once the pedestrian has left the
+  // lane). A pedestrian off crossings and walking areas (on no lane or on a
+  // normal edge's lane) walking across the ego's lane sequence ahead (|sin| of
+  // the angle between its velocity and the lane >= sin(crossing_min_angle_rad),
+  // speed >= hesitation_min_speed_mps) that is in the lane corridor (|lateral|
+  // < half lane width + its half size + pedestrian_clear_margin_m) or will be
+  // within tau becomes a stop point pedestrian_yield_gap_m short of its box,
+  // within pedestrian_yield_range_m (RuleReason::kPedestrian, a traffic-rule
+  // stop: v' = d / tau and the virtual obstruction). The yield is latched
+  // (PlannerState): it ends only once the ego has come to a stop (speed <
+  // pedestrian_stopped_speed_mps) and the pedestrian is out of the corridor
+  // and not coming back within tau, or no longer seen.
+  // Lane changes give way to vehicles behind in the target lane (not in the
+  // paper, whose control obstacles only look at overlap): a candidate whose
+  // first sample in another lane has a vehicle behind there closer than
+  //     follower_gap_m + follower_headway_s * v_follower
+  // (box gap along the ego heading, predicted at that sample) is replaced by
+  // the cheapest collision-free candidate that does not (if any): no cut-in
+  // a metre in front of a car (bicycle:adjacent cut in front of adj0 at 1.7 m).
+  // Only vehicles predicted along their lanes count: a car pulling out across
+  // the road (predicted free) is an evasive case for the collision check.
+  // And over its horizon no vehicle may come closer than
+  // lane_change_clearance_m (box to box; the collision margins let a lane
+  // change pass a car diagonally at ~0.6 m, and a lane change is a choice).
+  double lane_change_clearance_m = 1.2;
+  double lane_change_clearance_min_speed_mps = 2.0;  // ...from vehicles at least this fast
+  double follower_gap_m = 2.5;
+  double follower_headway_s = 0.5;
+  bool pedestrian_yield = true;
+  double pedestrian_yield_gap_m = 3.0;
+  double pedestrian_clear_margin_m = 0.5;
+  double pedestrian_yield_range_m = 60.0;
+  double pedestrian_stopped_speed_mps = 0.3;
   GuidingPathConfig guide;          // horizon / dt are overwritten from the fields above
   TrackingConfig tracking;
   PredictionConfig prediction;
@@ -137,6 +189,8 @@ struct PlannerState {
   bool path_clear = false;          // last step's guide check (traffic-rule input)
   long updates = 0;
   std::vector<NeighborTrack> tracks;  // neighbours of the last updates (TrackingConfig)
+  std::string pedestrian_yield_id;  // pedestrian yielded to ("" none; PlannerConfig)
+  bool pedestrian_yield_stopped = false;  // the ego has stopped during that yield
 };
 
 enum class CandidateFate : std::uint8_t {
@@ -242,8 +296,26 @@ class Planner {
   void AddStopLine(const TrafficRuleResult& rules);
   void TrackNeighbors(double time_s, const Vec2& ego_p, PlannerState& state);
   void AddHesitation(double ego_heading_rad);
+  // The pedestrian yield (PlannerConfig::pedestrian_yield): may turn `rules`
+  // into a kPedestrian stop.
+  void YieldToPedestrians(const WorldSnapshot& snapshot, PlannerState& state, TrafficRuleResult* rules) const;
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
   int SelectPruned(const BehaviorParams& params, int num_samples, PlanResult* out);
+  // After SelectPruned: evaluates the candidates it did not (a re-selection
+  // over all of them follows); no-op after SelectCandidate.
+  void CompleteEvaluation(int num_samples);
+  // Wrong-lane stop: a collision-free merge into a source lane beats staying.
+  int PreferMerge(int chosen, int num_samples, const TrafficRuleResult& rules);
+  // Follower gap of lane changes (PlannerConfig::follower_gap_m).
+  bool CutsInFront(int c, int num_samples) const;
+  int KeepFollowerGap(int chosen, int num_samples, bool changing);
+  bool TooCloseWhileEntering(const dynamics::KinematicState* tr, int num_samples) const;
+  // Candidate c's front at sample num_samples - 1 is on the rules' stop lane
+  // beyond its stop point (by more than wrong_lane_stop_tolerance_m).
+  bool PassesStop(int c, int num_samples, const TrafficRuleResult& rules) const;
+  // Candidate c's sample num_samples - 1 lies in a neighbour lane that is a
+  // source lane of the next maneuver (LaneReference::wrong_lane false).
+  bool EndsInSourceLane(int c, int num_samples) const;
   void Emergency(const dynamics::KinematicState& ego, PlanResult* out);
   void FillTrace(const WorldSnapshot& snapshot, int chosen, int used_samples, PlanResult* out);
 
@@ -270,6 +342,12 @@ class Planner {
     int c, stage;
   };
   std::vector<HeapEntry> heap_, blocked_;
+  // Per candidate: 0 bound only, 1 cost without c_prox, kStageDone evaluated
+  // (or infeasible / colliding).
+  static constexpr char kStageDone = 3;
+  std::vector<char> stage_;
+  bool all_evaluated_ = true;
+  bool allow_lane_change_ = true;
   Vec2 start_ = Vec2::Zero();    // the ego position of this update
   double pruned_check_ms_ = 0.0;
   LaneReference lane_ref_;

@@ -2,12 +2,17 @@ include(GoogleTest)
 
 # Every test binary runs with SUMO_HOME set (SUMO's XML validation needs it).
 set(AUTONOVI_TEST_ENV "SUMO_HOME=/usr/share/sumo")
+# Scratch directory of the tests (AUTONOVI_TEST_TMP_DIR; the scenario tests keep
+# their run directories there) inside this build tree, so two builds testing
+# at once do not share run directories.
+set(AUTONOVI_TEST_TMP_DIR "${CMAKE_BINARY_DIR}/test_tmp")
 
 function(autonovi_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
-  target_compile_definitions(${name} PRIVATE AUTONOVI_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE AUTONOVI_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                               AUTONOVI_TEST_TMP_DIR="${AUTONOVI_TEST_TMP_DIR}")
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
