@@ -11,7 +11,9 @@
 //     sports car's, and the curvature binds (all below the 20 m/s limit). The
 //     three runs are child processes of the autonovi binary (one libsumo
 //     simulation per process), run two at a time.
-//   * city: all goals reached, no red-light or stop-sign violation, no collision.
+//   * city: all goals reached, no red-light or stop-sign violation, no collision,
+//     and it yields on permissive turns (stands for the traffic, then moves
+//     off without cutting in front of it).
 // One TEST per scenario x vehicle (gtest discovery: one process each).
 #include <gtest/gtest.h>
 
@@ -93,6 +95,28 @@ INSTANTIATE_TEST_SUITE_P(Vehicles, DenseTurn, ::testing::ValuesIn(kVehicles));
 
 class City : public ::testing::TestWithParam<std::string> {};
 
+// Times at which the ego moves off (speed > 1 m/s) after standing (< 0.3 m/s)
+// under the yield rule of a permissive turn (ego_log.csv "rule" column).
+std::vector<double> MoveOffsAfterYieldStops(const Csv& log) {
+  const int rule = log.Col("rule"), v = log.Col("speed_mps");
+  std::vector<double> out;
+  bool stopped = false;
+  for (size_t i = 0; i < log.rows.size(); ++i) {
+    const double speed = log.Num(i, v);
+    if (log.Str(i, rule) == "yield" && speed < 0.3) {
+      stopped = true;
+    } else if (stopped && speed > 1.0) {
+      out.push_back(log.Num(i, 0));
+      stopped = false;
+    }
+  }
+  return out;
+}
+
+// Also "yields on unprotected turns" (issue 5): the ego stands at least once
+// for cross or oncoming traffic under the yield rule, and each time it moves
+// off it does not cut in front of that traffic: over the next 8 s no vehicle
+// comes within 1 m (box to box) and the time to collision stays >= 1 s.
 TEST_P(City, ReachesAllGoalsObeyingSignalsAndStopSigns) {
   const fs::path dir = RunDir("city", GetParam());
   const RunOutcome out = RunVariant("city", GetParam(), dir);
@@ -100,6 +124,23 @@ TEST_P(City, ReachesAllGoalsObeyingSignalsAndStopSigns) {
   EXPECT_EQ(out.metrics.red_light_violations, 0);
   EXPECT_EQ(out.metrics.stop_sign_violations, 0);
   EXPECT_EQ(out.metrics.collisions, 0);
+  const std::vector<double> offs = MoveOffsAfterYieldStops(ReadCsv(dir / "ego_log.csv"));
+  EXPECT_FALSE(offs.empty()) << "never stood for traffic at a permissive turn";
+  const Csv trace = ReadCsv(dir / "trace.csv");
+  const int gap = trace.Col("gap_vehicle_m"), ttc = trace.Col("ttc_s");
+  for (double t0 : offs) {
+    for (size_t i = 0; i < trace.rows.size(); ++i) {
+      const double t = trace.Num(i, 0);
+      if (t < t0 || t > t0 + 8.0) continue;
+      const double g = trace.Num(i, gap), c = trace.Num(i, ttc);
+      if (!std::isnan(g)) {
+        EXPECT_GE(g, 1.0) << "t=" << t << " after the yield stop left at " << t0;
+      }
+      if (!std::isnan(c)) {
+        EXPECT_GE(c, 1.0) << "t=" << t << " after the yield stop left at " << t0;
+      }
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Vehicles, City, ::testing::ValuesIn(kVehicles));
