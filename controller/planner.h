@@ -96,11 +96,12 @@ struct PlannerConfig {
   std::vector<double> hesitation_speed_fractions{0.0, 0.5};
   double hesitation_min_speed_mps = 0.3;
   double crossing_min_angle_rad = 0.7853981633974483;  // 45 degrees
-  // Off by default: on, it removes the real collisions of car_entering
-  // 50mph_both (the ego stops 2.3 m short) but the ego then creeps into the
+  // Off by default: on, it removed the real collisions of car_entering
+  // 50mph_both (the ego stopped 2.3 m short) but the ego then creeps into the
   // junction's left internal lane, where SUMO's 1-D along-lane check reports
   // a collision with the van placed across it (SUMO maps the van onto
-  // :J_1_1 with its back at pos 3.15; the ego front passes that).
+  // :J_1_1 with its back at pos 3.15; the ego front passes that). With the
+  // current planner it also breaks 10/30mph_both and 30mph_right (suv).
   bool hesitate_crossing_vehicles = false;
   // While the traffic rules' wrong-lane stop is active (RuleReason::kWrongLane)
   // candidates may be as fast as this even when v' (the hold point) is lower:

@@ -114,6 +114,31 @@ TEST(Planner, PedestrianSteppingIntoTheLaneStopsShort) {
   EXPECT_LT(sim.ego.speed_mps, 0.3);  // stopped short of them
 }
 
+TEST(Planner, JaywalkerIsYieldedToUntilHeHasLeftTheLane) {
+  // Lane in_0 spans y in [0, 3.2]; he crosses it at 1.4 m/s from y = -1.
+  Sim sim(MakeStraightRoad(1, 400.0, 13.89));
+  sim.ego = MakeEgo(20.0, 1.6, 0.0, 12.0);
+  sim.snap.neighbors.push_back(
+      MakeNeighbor("jay", NeighborType::kPedestrian, Vec2(70.0, -1.0), kPi / 2, 1.4, 0.3, 0.5));
+  bool stopped = false, went = false;
+  double y_at_go = -1e9;
+  for (int i = 0; i < 200 && !went; ++i) {
+    sim.Step();
+    if (sim.last.rule == RuleReason::kPedestrian) {
+      EXPECT_LE(sim.ego.x_m + 0.5 * sim.profile.length_m, 70.0 - 0.25 - 2.0) << "step " << i;
+    }
+    if (sim.ego.speed_mps < 0.3) stopped = true;
+    if (stopped && sim.ego.speed_mps > 1.0) {
+      went = true;
+      y_at_go = sim.snap.neighbors[0].box.center.y();
+    }
+  }
+  EXPECT_TRUE(stopped) << "never stopped for the jaywalker";
+  EXPECT_TRUE(went) << "never moved off again";
+  EXPECT_GT(y_at_go, 3.2) << "moved off with him still in the lane";
+  EXPECT_GE(sim.min_gap_m, 2.0);
+}
+
 TEST(Planner, RedLightStopsBeforeTheLineGreenMovesOff) {
   Sim sim(MakeStraightRoad(1, 200.0, 13.89));
   sim.ego = MakeEgo(100.0, 1.6, 0.0, 12.0);
