@@ -94,6 +94,9 @@ void Planner::FollowLane(LaneId lane, double s_m, double ahead_m, std::vector<La
 void Planner::AddStopLine(const TrafficRuleResult& rules) {
   // A static obstruction across the lane just beyond the stop point.
   if (!config_.stop_line_obstacle || !rules.must_stop || rules.stop_lane == kNone) return;
+  // The blocker stop shapes v' only: the vehicle itself is the obstacle, and a
+  // wall short of it would leave no swerve when it stops close ahead.
+  if (rules.reason == RuleReason::kBlocked) return;
   // The wrong-lane stop (hold / creep point short of the lane end) is a target
   // of v' only: the obstruction stands at the lane end, so the ego keeps the
   // road it needs to steer across into the next lane from a standstill.
@@ -290,6 +293,57 @@ void Planner::YieldToPedestrians(const WorldSnapshot& snapshot, PlannerState& st
   rules->stop_point = map_.PointOnLane(best_lane, rules->stop_s_m);
 }
 
+void Planner::StopForBlockers(const WorldSnapshot& snapshot, TrafficRuleResult* rules) const {
+  if (!(config_.blocker_standoff_m > 0.0) || seq_.empty()) return;
+  const double front_s = snapshot.ego.lane_s_m + 0.5 * snapshot.ego.box.length_m;
+  double best_d = std::numeric_limits<double>::infinity();
+  LaneId best_lane = kNone;
+  double best_s = 0.0;
+  for (const Neighbor& nb : neighbors_) {
+    if (nb.type != NeighborType::kVehicle || nb.velocity.norm() > config_.blocker_max_speed_mps) continue;
+    const auto corners = RectangleAtOrigin(nb.box.heading_rad, nb.box.length_m, nb.box.width_m);
+    double start = -front_s;
+    for (LaneId l : seq_) {
+      const double len = map_.lane_length(l), half = 0.5 * map_.lane(l).width_m;
+      // Its box spans part of this lane's corridor (corner offsets straddle it)
+      // within the lane's length: s_min the nearest corner's arc length.
+      double s_min = std::numeric_limits<double>::infinity(), lo = s_min, hi = -s_min;
+      bool on_lane = false;
+      for (const Vec2& c : corners) {
+        const LanePosition lp = map_.Project(l, nb.box.center + c);
+        lo = std::min(lo, lp.lateral_m);
+        hi = std::max(hi, lp.lateral_m);
+        s_min = std::min(s_min, lp.s_m);
+        on_lane = on_lane || (lp.s_m > 1e-6 && lp.s_m < len - 1e-6);
+      }
+      if (!on_lane || lo >= half || hi <= -half) s_min = std::numeric_limits<double>::infinity();
+      // Across the lane only (a car queued along it is the collision check's).
+      const double rel = nb.box.heading_rad - map_.HeadingOnLane(l, std::min(s_min, len));
+      if (std::isfinite(s_min) && std::fabs(std::sin(rel)) < std::sin(config_.crossing_min_angle_rad)) break;
+      if (std::isfinite(s_min)) {
+        const double d = start + s_min - config_.blocker_standoff_m;
+        if (start + s_min > 0.0 && d < best_d && d < config_.pedestrian_yield_range_m) {
+          best_d = d;
+          best_lane = l;
+          best_s = s_min - config_.blocker_standoff_m;
+        }
+        break;
+      }
+      start += len;
+    }
+  }
+  if (best_lane == kNone) return;
+  if (rules->must_stop && rules->stop_distance_m <= best_d) return;  // a nearer stop stays
+  rules->must_stop = true;
+  rules->hold = false;
+  rules->stop_distance_m = best_d;
+  rules->v_rule_mps = std::min(rules->v_rule_mps, std::max(best_d, 0.0) / config_.horizon_s);
+  rules->reason = RuleReason::kBlocked;
+  rules->stop_lane = best_lane;
+  rules->stop_s_m = std::max(0.0, best_s);
+  rules->stop_point = map_.PointOnLane(best_lane, rules->stop_s_m);
+}
+
 PlanResult Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
                          PlannerState& state, bool want_trace) {
   PlanResult r;
@@ -340,6 +394,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   neighbors_ = snapshot.neighbors;  // tracked here: the pedestrian yield needs measured velocities
   TrackNeighbors(snapshot.time_s, p, state);
   YieldToPedestrians(snapshot, state, &rules);
+  StopForBlockers(snapshot, &rules);
 
   // --- stage 2: behaviour FSM --------------------------------------------------
   BehaviorInputs bin;

@@ -150,6 +150,17 @@ struct PlannerConfig {
   double lane_change_clearance_min_speed_mps = 2.0;  // ...from vehicles at least this fast
   double follower_gap_m = 2.5;
   double follower_headway_s = 0.5;
+  // A vehicle standing across the ego's lane (heading off the lane's by at
+  // least crossing_min_angle_rad, slower than blocker_max_speed_mps: a car
+  // pulled out across the road) in its corridor ahead is a
+  // stop blocker_standoff_m short of its nearest corner in that lane
+  // (RuleReason::kBlocked; v' = d / tau, no virtual obstruction: the car
+  // itself is the obstacle, and a wall short of it would leave no swerve when
+  // it stops close ahead). 4 m: SUMO's along-lane collision check puts such a
+  // vehicle onto an internal lane as if it were aligned with it, so the ego
+  // must stay about half its length plus 2 m back.
+  double blocker_standoff_m = 4.0;
+  double blocker_max_speed_mps = 0.5;
   bool pedestrian_yield = true;
   double pedestrian_yield_gap_m = 3.0;
   double pedestrian_clear_margin_m = 0.5;
@@ -290,6 +301,8 @@ class Planner {
   // The pedestrian yield (PlannerConfig::pedestrian_yield): may turn `rules`
   // into a kPedestrian stop.
   void YieldToPedestrians(const WorldSnapshot& snapshot, PlannerState& state, TrafficRuleResult* rules) const;
+  // The blocker stop (PlannerConfig::blocker_standoff_m).
+  void StopForBlockers(const WorldSnapshot& snapshot, TrafficRuleResult* rules) const;
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
   // Wrong-lane stop: a collision-free merge into a source lane beats staying.
   int PreferMerge(int chosen, int num_samples, const TrafficRuleResult& rules);

@@ -18,6 +18,7 @@ const char* ToString(RuleReason r) {
     case RuleReason::kYield: return "yield";
     case RuleReason::kWrongLane: return "wrong_lane";
     case RuleReason::kPedestrian: return "pedestrian";
+    case RuleReason::kBlocked: return "blocked";
   }
   return "none";
 }

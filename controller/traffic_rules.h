@@ -94,6 +94,7 @@ enum class RuleReason {
   kYield,
   kWrongLane,     // on a lane without a connection onto the route's next edge
   kPedestrian,    // a pedestrian crossing the ego's lane ahead (the planner's yield)
+  kBlocked,       // a vehicle standing across the ego's lane ahead (the planner's stop)
 };
 const char* ToString(RuleReason r);
 

@@ -233,21 +233,19 @@ void CarEntering(const std::string& variant, const std::string& vehicle) {
 
 // One test per scenario variant x vehicle. The DISABLED_ ones fail on the
 // current planner and are open work (issue 5), each for a known reason:
-//   CarEntering10mphBoth (hatchback, sports): the ego creeps into the
-//     junction's left internal lane :J_1_1 and SUMO's 1-D along-lane check
-//     reports a junction collision with the van mapped onto it (geometric gap
-//     2.1 m; the van's back is at pos ~3.2 on :J_1_1, the ego's front passes
-//     it). A fix is a "do not enter a junction blocked by a stopped vehicle"
-//     stop at the junction entrance.
-//   CarEntering30mphBoth (suv): with both lanes blocked the SUV tries to
-//     escape right into the side road (:J_0_0) and stops 0.41 m from the van
-//     (wants 0.5 m): the collision margins allow 0.55 m, the PIDs lose the rest.
+//   CarEntering30mphBoth (suv): the van stops only ~14 m ahead of the SUV
+//     (12 m/s), inside the blocker standoff (PlannerConfig::blocker_standoff_m);
+//     braking and steering right towards the side road (:J_0_0) it ends within
+//     the junction's internal lanes, and SUMO's 1-D along-lane check reports a
+//     junction collision with the van mapped onto them (without the blocker
+//     stop it stopped 0.41 m from the van instead; the test wants 0.5 m).
 //   CarEntering50mphBoth (all): the van is predicted to keep moving and clear
 //     the road; it stops across both lanes and the ego, braking too late,
-//     hits it at ~13.6 m/s. PlannerConfig::hesitate_crossing_vehicles (the
-//     van may stop anywhere on its path) is the fix in principle, but on it
-//     the ego creeps into the junction as above and the right-lane variants
-//     get worse (30mph_right suv 0.46 m, 10/30mph_both fail).
+//     hits it at ~13.6 m/s (the blocker stop only applies once the van stands).
+//     PlannerConfig::hesitate_crossing_vehicles (the van may stop anywhere on
+//     its path) is the fix in principle, but on it the ego creeps into the
+//     junction and SUMO's along-lane check reports collisions, and the
+//     right-lane variants get worse (30mph_right suv 0.46 m).
 // Run them with --gtest_also_run_disabled_tests.
 TEST(BicycleFree, hatchback) { BicycleFree("hatchback"); }
 TEST(BicycleFree, sports) { BicycleFree("sports"); }
@@ -277,8 +275,8 @@ TEST(CarEntering10mphRight, hatchback) { CarEntering("10mph_right", "hatchback")
 TEST(CarEntering10mphRight, sports) { CarEntering("10mph_right", "sports"); }
 TEST(CarEntering10mphRight, suv) { CarEntering("10mph_right", "suv"); }
 
-TEST(CarEntering10mphBoth, DISABLED_hatchback) { CarEntering("10mph_both", "hatchback"); }
-TEST(CarEntering10mphBoth, DISABLED_sports) { CarEntering("10mph_both", "sports"); }
+TEST(CarEntering10mphBoth, hatchback) { CarEntering("10mph_both", "hatchback"); }
+TEST(CarEntering10mphBoth, sports) { CarEntering("10mph_both", "sports"); }
 TEST(CarEntering10mphBoth, suv) { CarEntering("10mph_both", "suv"); }
 
 TEST(CarEntering30mphRight, hatchback) { CarEntering("30mph_right", "hatchback"); }
