@@ -102,11 +102,12 @@ struct PlannerConfig {
   std::vector<double> hesitation_speed_fractions{0.0, 0.5};
   double hesitation_min_speed_mps = 0.3;
   double crossing_min_angle_rad = 0.7853981633974483;  // 45 degrees
-  // Off by default: on, it removes the real collisions of car_entering
-  // 50mph_both (the ego stops 2.3 m short) but the ego then creeps into the
+  // Off by default: on, it removed the real collisions of car_entering
+  // 50mph_both (the ego stopped 2.3 m short) but the ego then creeps into the
   // junction's left internal lane, where SUMO's 1-D along-lane check reports
   // a collision with the van placed across it (SUMO maps the van onto
-  // :J_1_1 with its back at pos 3.15; the ego front passes that).
+  // :J_1_1 with its back at pos 3.15; the ego front passes that). With the
+  // current planner it also breaks 10/30mph_both and 30mph_right (suv).
   bool hesitate_crossing_vehicles = false;
   // Without a trace, check and cost the candidates by branch and bound
   // (Planner::SelectPruned): the same choice, fewer checks and c_prox terms.
@@ -159,6 +160,17 @@ struct PlannerConfig {
   double lane_change_clearance_min_speed_mps = 2.0;  // ...from vehicles at least this fast
   double follower_gap_m = 2.5;
   double follower_headway_s = 0.5;
+  // A vehicle standing across the ego's lane (heading off the lane's by at
+  // least crossing_min_angle_rad, slower than blocker_max_speed_mps: a car
+  // pulled out across the road) in its corridor ahead is a
+  // stop blocker_standoff_m short of its nearest corner in that lane
+  // (RuleReason::kBlocked; v' = d / tau, no virtual obstruction: the car
+  // itself is the obstacle, and a wall short of it would leave no swerve when
+  // it stops close ahead). 4 m: SUMO's along-lane collision check puts such a
+  // vehicle onto an internal lane as if it were aligned with it, so the ego
+  // must stay about half its length plus 2 m back.
+  double blocker_standoff_m = 4.0;
+  double blocker_max_speed_mps = 0.5;
   bool pedestrian_yield = true;
   double pedestrian_yield_gap_m = 3.0;
   double pedestrian_clear_margin_m = 0.5;
@@ -299,6 +311,8 @@ class Planner {
   // The pedestrian yield (PlannerConfig::pedestrian_yield): may turn `rules`
   // into a kPedestrian stop.
   void YieldToPedestrians(const WorldSnapshot& snapshot, PlannerState& state, TrafficRuleResult* rules) const;
+  // The blocker stop (PlannerConfig::blocker_standoff_m).
+  void StopForBlockers(const WorldSnapshot& snapshot, TrafficRuleResult* rules) const;
   int SelectCandidate(const BehaviorParams& params, int num_samples, PlanResult* out);
   int SelectPruned(const BehaviorParams& params, int num_samples, PlanResult* out);
   // After SelectPruned: evaluates the candidates it did not (a re-selection
