@@ -303,8 +303,11 @@ void Planner::StopForBlockers(const WorldSnapshot& snapshot, TrafficRuleResult* 
   double best_d = std::numeric_limits<double>::infinity();
   LaneId best_lane = kNone;
   double best_s = 0.0;
-  for (const Neighbor& nb : neighbors_) {
-    if (nb.type != NeighborType::kVehicle || nb.velocity.norm() > config_.blocker_max_speed_mps) continue;
+  // Where a vehicle's box at `center` first spans the corridor of the lane
+  // sequence ahead, heading across it: the stop's distance along the sequence
+  // from the ego front and its lane / arc length; false if it does not.
+  auto blocks = [&](const Neighbor& nb, const Vec2& center, double* d_out, LaneId* lane_out,
+                    double* s_out) {
     const auto corners = RectangleAtOrigin(nb.box.heading_rad, nb.box.length_m, nb.box.width_m);
     double start = -front_s;
     for (LaneId l : seq_) {
@@ -314,7 +317,7 @@ void Planner::StopForBlockers(const WorldSnapshot& snapshot, TrafficRuleResult* 
       double s_min = std::numeric_limits<double>::infinity(), lo = s_min, hi = -s_min;
       bool on_lane = false;
       for (const Vec2& c : corners) {
-        const LanePosition lp = map_.Project(l, nb.box.center + c);
+        const LanePosition lp = map_.Project(l, center + c);
         lo = std::min(lo, lp.lateral_m);
         hi = std::max(hi, lp.lateral_m);
         s_min = std::min(s_min, lp.s_m);
@@ -323,17 +326,39 @@ void Planner::StopForBlockers(const WorldSnapshot& snapshot, TrafficRuleResult* 
       if (!on_lane || lo >= half || hi <= -half) s_min = std::numeric_limits<double>::infinity();
       // Across the lane only (a car queued along it is the collision check's).
       const double rel = nb.box.heading_rad - map_.HeadingOnLane(l, std::min(s_min, len));
-      if (std::isfinite(s_min) && std::fabs(std::sin(rel)) < std::sin(config_.crossing_min_angle_rad)) break;
+      if (std::isfinite(s_min) && std::fabs(std::sin(rel)) < std::sin(config_.crossing_min_angle_rad)) return false;
       if (std::isfinite(s_min)) {
-        const double d = start + s_min - config_.blocker_standoff_m;
-        if (start + s_min > 0.0 && d < best_d && d < config_.pedestrian_yield_range_m) {
-          best_d = d;
-          best_lane = l;
-          best_s = s_min - config_.blocker_standoff_m;
-        }
-        break;
+        if (!(start + s_min > 0.0)) return false;
+        *d_out = start + s_min - config_.blocker_standoff_m;
+        *lane_out = l;
+        *s_out = s_min - config_.blocker_standoff_m;
+        return true;
       }
       start += len;
+    }
+    return false;
+  };
+  for (const Neighbor& nb : neighbors_) {
+    if (nb.type != NeighborType::kVehicle) continue;
+    const double v = nb.velocity.norm();
+    const bool standing = v <= config_.blocker_max_speed_mps;
+    // A vehicle moving across the road off any lane (a car pulling out of a
+    // driveway) may stop anywhere on its path: the first place over the
+    // horizon where it would block the lane counts as if it stood there.
+    if (!standing && (!config_.anticipate_crossing_blockers || FollowsLane(map_, nb, config_.prediction)))
+      continue;
+    const double step = config_.blocker_path_step_s;
+    const int n_t = standing ? 1 : std::max(1, static_cast<int>(config_.horizon_s / step) + 1);
+    for (int k = 0; k < n_t; ++k) {
+      double d = 0.0, s_stop = 0.0;
+      LaneId lane = kNone;
+      if (!blocks(nb, nb.box.center + (k * step) * nb.velocity, &d, &lane, &s_stop)) continue;
+      if (d < best_d && d < config_.pedestrian_yield_range_m) {
+        best_d = d;
+        best_lane = lane;
+        best_s = s_stop;
+      }
+      break;
     }
   }
   if (best_lane == kNone) return;

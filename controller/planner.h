@@ -171,6 +171,13 @@ struct PlannerConfig {
   // must stay about half its length plus 2 m back.
   double blocker_standoff_m = 4.0;
   double blocker_max_speed_mps = 0.5;
+  // ... and a vehicle moving across the road off any lane (not predicted along
+  // a lane: a car pulling out of a driveway) is treated as standing at the
+  // first point of its straight path over the horizon (every
+  // blocker_path_step_s) where it would block the lane: it may stop there,
+  // and from 50 mph the ego cannot wait to see it stop.
+  bool anticipate_crossing_blockers = true;
+  double blocker_path_step_s = 0.25;
   bool pedestrian_yield = true;
   double pedestrian_yield_gap_m = 3.0;
   double pedestrian_clear_margin_m = 0.5;

@@ -231,22 +231,8 @@ void CarEntering(const std::string& variant, const std::string& vehicle) {
   }
 }
 
-// One test per scenario variant x vehicle. The DISABLED_ ones fail on the
-// current planner and are open work (issue 5), each for a known reason:
-//   CarEntering30mphBoth (suv): the van stops only ~14 m ahead of the SUV
-//     (12 m/s), inside the blocker standoff (PlannerConfig::blocker_standoff_m);
-//     braking and steering right towards the side road (:J_0_0) it ends within
-//     the junction's internal lanes, and SUMO's 1-D along-lane check reports a
-//     junction collision with the van mapped onto them (without the blocker
-//     stop it stopped 0.41 m from the van instead; the test wants 0.5 m).
-//   CarEntering50mphBoth (all): the van is predicted to keep moving and clear
-//     the road; it stops across both lanes and the ego, braking too late,
-//     hits it at ~13.6 m/s (the blocker stop only applies once the van stands).
-//     PlannerConfig::hesitate_crossing_vehicles (the van may stop anywhere on
-//     its path) is the fix in principle, but on it the ego creeps into the
-//     junction and SUMO's along-lane check reports collisions, and the
-//     right-lane variants get worse (30mph_right suv 0.46 m).
-// Run them with --gtest_also_run_disabled_tests.
+// One test per scenario variant x vehicle (one simulation per process: run
+// them through ctest, or one --gtest_filter at a time).
 TEST(BicycleFree, hatchback) { BicycleFree("hatchback"); }
 TEST(BicycleFree, sports) { BicycleFree("sports"); }
 TEST(BicycleFree, suv) { BicycleFree("suv"); }
@@ -285,15 +271,15 @@ TEST(CarEntering30mphRight, suv) { CarEntering("30mph_right", "suv"); }
 
 TEST(CarEntering30mphBoth, hatchback) { CarEntering("30mph_both", "hatchback"); }
 TEST(CarEntering30mphBoth, sports) { CarEntering("30mph_both", "sports"); }
-TEST(CarEntering30mphBoth, DISABLED_suv) { CarEntering("30mph_both", "suv"); }
+TEST(CarEntering30mphBoth, suv) { CarEntering("30mph_both", "suv"); }
 
 TEST(CarEntering50mphRight, hatchback) { CarEntering("50mph_right", "hatchback"); }
 TEST(CarEntering50mphRight, sports) { CarEntering("50mph_right", "sports"); }
 TEST(CarEntering50mphRight, suv) { CarEntering("50mph_right", "suv"); }
 
-TEST(CarEntering50mphBoth, DISABLED_hatchback) { CarEntering("50mph_both", "hatchback"); }
-TEST(CarEntering50mphBoth, DISABLED_sports) { CarEntering("50mph_both", "sports"); }
-TEST(CarEntering50mphBoth, DISABLED_suv) { CarEntering("50mph_both", "suv"); }
+TEST(CarEntering50mphBoth, hatchback) { CarEntering("50mph_both", "hatchback"); }
+TEST(CarEntering50mphBoth, sports) { CarEntering("50mph_both", "sports"); }
+TEST(CarEntering50mphBoth, suv) { CarEntering("50mph_both", "suv"); }
 
 }  // namespace
 }  // namespace autonovi::experiments
