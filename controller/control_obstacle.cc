@@ -32,8 +32,9 @@ void MinkowskiSum(const Vec2* a, int na, const Vec2* b, int nb, ConvexPolygon* o
   int i = 0, j = 0;
   while (i < na || j < nb) {
     out->v[static_cast<size_t>(out->n++)] = pa[static_cast<size_t>(i)] + pb[static_cast<size_t>(j)];
-    const Vec2 ea = pa[static_cast<size_t>(i + 1)] - pa[static_cast<size_t>(i)];
-    const Vec2 eb = pb[static_cast<size_t>(j + 1)] - pb[static_cast<size_t>(j)];
+    // An exhausted polygon has no next edge (pa[na + 1] does not exist).
+    const Vec2 ea = i < na ? Vec2(pa[static_cast<size_t>(i + 1)] - pa[static_cast<size_t>(i)]) : Vec2::Zero();
+    const Vec2 eb = j < nb ? Vec2(pb[static_cast<size_t>(j + 1)] - pb[static_cast<size_t>(j)]) : Vec2::Zero();
     double c = Cross(ea, eb);
     if (i >= na) c = -1.0;  // only b's edges remain
     if (j >= nb) c = 1.0;   // only a's edges remain
