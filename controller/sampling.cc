@@ -62,20 +62,7 @@ void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, in
 
 namespace {
 double Clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
-
-// The last argument and value of a pure function of one double: a profile
-// reaches its target within a few steps and then repeats its argument.
-struct EnvelopeMemo {
-  double arg = std::numeric_limits<double>::quiet_NaN(), value = 0.0;
-  template <typename F>
-  double Get(double x, F f) {
-    if (!(x == arg)) {
-      arg = x;
-      value = f();
-    }
-    return value;
-  }
-};
+using dynamics::LastValue;
 }  // namespace
 
 const double* SeparableRollout::SpeedProfile(double speed_mps) {
@@ -90,7 +77,7 @@ const double* SeparableRollout::SpeedProfile(double speed_mps) {
   const double vmax = p_->max_speed_mps;
   const double v_t = Clamp(speed_mps, 0.0, vmax);
   v[0] = x0_.speed_mps;
-  EnvelopeMemo up, down;  // once the target is reached v repeats: A is not re-evaluated
+  LastValue up, down;  // once the target is reached v repeats: A is not re-evaluated
   for (int i = 1; i <= k_; ++i) {
     const double vi = v[i - 1];
     const double a_need = (v_t - vi) / dt_;
@@ -120,7 +107,7 @@ const double* SeparableRollout::SteerProfile(double steer_rad, const double** ta
   const double phi_t = Clamp(steer_rad, -pmax, pmax);
   phi[0] = x0_.steer_rad;
   tn[0] = 0.0;  // unused
-  EnvelopeMemo up, down, tangent;  // once the target is reached phi repeats
+  LastValue up, down, tangent;  // once the target is reached phi repeats
   for (int i = 1; i <= k_; ++i) {
     const double pi = phi[i - 1];
     const double r_need = (phi_t - pi) / dt_;

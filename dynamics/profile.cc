@@ -39,19 +39,6 @@ constexpr double kEps = 1e-9;
 
 double Clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
 
-// The last argument and value of a pure function of one double (the speed
-// and steering of a transition repeat once they reach their target).
-struct LastValue {
-  double arg = std::numeric_limits<double>::quiet_NaN(), value = 0.0;
-  template <typename F>
-  double Get(double x, F f) {
-    if (!(x == arg)) {
-      arg = x;
-      value = f();
-    }
-    return value;
-  }
-};
 
 // Index of the piece holding x (end pieces extrapolate). Linear scan: the
 // profiles have a handful of pieces, so this beats a binary search.

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,21 @@ struct DynamicsProfile {
   // exceeds A's envelope.
   bool Feasible(const KinematicState& x, double target_speed_mps, double target_steer_rad,
                 double horizon_s) const;
+};
+
+// The last argument and value of a pure function of one double: the speed
+// and steering of a transition (S, rollouts) repeat their argument once they
+// reach their target, so A, Phi and tan are evaluated once per repeat.
+struct LastValue {
+  double arg = std::numeric_limits<double>::quiet_NaN(), value = 0.0;
+  template <typename F>
+  double Get(double x, F f) {
+    if (!(x == arg)) {
+      arg = x;
+      value = f();
+    }
+    return value;
+  }
 };
 
 // S for many targets from one state and horizon: the speed half and the
