@@ -10,6 +10,12 @@ add_library(autonovi_controller
   control_obstacle.cc
   sampling.cc
   cost.cc
+  lane_sequence.cc
+  tracking.cc
+  stop_point.cc
+  stop_sources.cc
+  world_model.cc
+  selection.cc
   planner.cc
   route.cc
   behavior.cc

@@ -149,7 +149,7 @@ double ThreePointCurvature(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double speed_mps,
                          const dynamics::DynamicsProfile& profile, const GuidingPathConfig& config,
-                         double* min_radius_m) {
+                         double* min_radius_m, double horizon_s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (min_radius_m != nullptr) *min_radius_m = kInf;
   const double b = config.preview_decel_mps2;
@@ -157,7 +157,7 @@ double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double spee
   if (!config.curve_preview || !(b > 0.0) || !(step > 0.0)) return kInf;
   const double v = std::max(0.0, speed_mps);
   const double reach = std::min(config.preview_max_distance_m,
-                                v * config.horizon_s + v * v / (2.0 * b) + config.preview_margin_m);
+                                v * horizon_s + v * v / (2.0 * b) + config.preview_margin_m);
   const int m = std::max(1, static_cast<int>(std::lround(config.preview_chord_m / step)));
   const int n = static_cast<int>(std::ceil(reach / step));
   double best = kInf, tightest = kInf;
@@ -188,16 +188,16 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
   CheckTrack(map, in.departure, "departure");
   const bool changing = in.destination.lanes != nullptr;
   if (changing) CheckTrack(map, in.destination, "destination");
-  if (!(config.horizon_s > 0.0) || !(config.waypoint_dt_s > 0.0)) {
+  if (!(in.grid.horizon_s > 0.0) || !(in.grid.dt_s > 0.0)) {
     throw std::invalid_argument("controller/guiding_path.cc: horizon and dt must be positive");
   }
-  const int k = std::max(2, static_cast<int>(std::lround(config.horizon_s / config.waypoint_dt_s)));
+  const int k = std::max(2, in.grid.intervals());
   const double v_ref = std::max(in.speed_mps, config.min_lookahead_speed_mps);
   const double a0 = changing ? LaneChangeProgress(map, in) : 0.0;
   const double ramp_k = std::max(1e-9, k * config.lane_change_ramp_fraction);
   out->waypoints.resize(static_cast<size_t>(k));
   for (int j = 1; j <= k; ++j) {
-    const double ahead = v_ref * j * config.waypoint_dt_s;
+    const double ahead = v_ref * j * in.grid.dt_s;
     Vec2 w = map.PointAlong(*in.departure.lanes, in.departure.s0_m, ahead).point;
     if (changing) {
       const Vec2 wd = map.PointAlong(*in.destination.lanes, in.destination.s0_m, ahead).point;
@@ -212,7 +212,7 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
   out->speed_limit_mps = map.lane(in.departure.lanes->front()).speed_limit_mps;
   // Steering point q: the waypoint at steer_lookahead_s (>= min_steer_lookahead_m ahead).
   const double t_look = std::max(config.steer_lookahead_s, config.min_steer_lookahead_m / v_ref);
-  const int jq = std::clamp(static_cast<int>(std::lround(t_look / config.waypoint_dt_s)), 1, k / 2);
+  const int jq = std::clamp(static_cast<int>(std::lround(t_look / in.grid.dt_s)), 1, k / 2);
   out->steer_curvature_1pm =
       TangentCircleCurvature(in.position, in.heading_rad, out->waypoints[static_cast<size_t>(jq - 1)]);
   const double kappa = std::abs(out->arc.curvature_1pm);
@@ -220,7 +220,7 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
       kappa > 1e-12 ? profile.MaxSpeedForRadius(1.0 / kappa) : profile.max_speed_mps;
   const LaneTrack& ahead = changing ? in.destination : in.departure;
   out->preview_speed_mps = CurvePreviewSpeed(map, ahead, in.speed_mps, profile, config,
-                                             &out->preview_min_radius_m);
+                                             &out->preview_min_radius_m, in.grid.horizon_s);
   out->curve_speed_mps = std::min(out->curve_speed_mps, out->preview_speed_mps);
   out->rule_speed_cap_mps = in.rule_speed_cap_mps;
   out->target_speed_mps =

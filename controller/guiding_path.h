@@ -57,14 +57,13 @@
 #include <vector>
 
 #include "controller/geometry.h"
+#include "controller/planning_grid.h"
 #include "controller/road_map.h"
 #include "dynamics/profile.h"
 
 namespace autonovi {
 
 struct GuidingPathConfig {
-  double horizon_s = 3.0;               // tau
-  double waypoint_dt_s = 0.1;           // spacing in time of w_1..w_k
   double min_lookahead_speed_mps = 4.0;  // v_ref floor (look-ahead >= 12 m at tau = 3 s)
   double lane_change_ramp_fraction = 1.0;  // a_j reaches 1 at j = k * this
   double straight_radius_m = 1e5;       // radius above which the arc is a straight line
@@ -122,6 +121,7 @@ struct GuidingPathInput {
   LaneTrack departure;           // the current lane and its continuation
   LaneTrack destination;         // lanes != nullptr: lane change towards them
   double rule_speed_cap_mps = std::numeric_limits<double>::infinity();  // traffic rules
+  PlanningGrid grid;             // tau and the waypoint spacing dt (w_j at j dt, j = 1..k)
 };
 
 struct GuidingPath {
@@ -146,9 +146,10 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
 
 // v_preview of the header along `track` (the centre line ahead of s0_m) for a
 // vehicle at speed_mps; `min_radius_m` (optional) receives the tightest radius.
+// The preview reaches v tau + v^2 / (2 b) + margin ahead (tau: horizon_s).
 double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double speed_mps,
                          const dynamics::DynamicsProfile& profile, const GuidingPathConfig& config,
-                         double* min_radius_m = nullptr);
+                         double* min_radius_m = nullptr, double horizon_s = 3.0);
 
 // Curvature of the circle through p tangent to heading_rad and through q
 // (2 y / (x^2 + y^2) in the frame of p; 0 when q == p).

@@ -6,23 +6,6 @@
 
 namespace autonovi {
 
-const char* ToString(RuleReason r) {
-  switch (r) {
-    case RuleReason::kNoRule: return "none";
-    case RuleReason::kRedLight: return "red_light";
-    case RuleReason::kYellowStop: return "yellow_stop";
-    case RuleReason::kYellowGo: return "yellow_go";
-    case RuleReason::kGreen: return "green";
-    case RuleReason::kStopSign: return "stop_sign";
-    case RuleReason::kAllWayStop: return "all_way_stop";
-    case RuleReason::kYield: return "yield";
-    case RuleReason::kWrongLane: return "wrong_lane";
-    case RuleReason::kPedestrian: return "pedestrian";
-    case RuleReason::kBlocked: return "blocked";
-  }
-  return "none";
-}
-
 double SpeedToReachStop(double distance_m, double horizon_s) {
   if (!(horizon_s > 0.0) || !std::isfinite(distance_m)) {
     throw std::invalid_argument("traffic_rules: SpeedToReachStop needs finite distance and tau > 0");
@@ -221,22 +204,22 @@ struct Ctx {
   const TrafficRuleInputs& in;
   TrafficRuleState& state;
   TrafficRuleResult& out;
+  RuleReason note = RuleReason::kNoRule;  // what the rules saw when nothing stops the ego (log)
+
+  double tau() const { return in.grid.horizon_s; }
+  bool any_stop() const { return !out.stops.empty(); }
+  // The binding proposal so far (nullptr: none).
+  const StopPoint* binding() const { return Arbitrate(out.stops); }
 };
 
-// Caps v_rule by the stop at a line `line_distance_m` ahead on `lane`.
-void CapToStop(Ctx& c, LaneId lane, double line_distance_m, RuleReason reason) {
+// Proposes the stop at a line `line_distance_m` ahead on `lane` (the stop
+// point stop_margin_m before it), capped at d / tau.
+StopPoint& CapToStop(Ctx& c, LaneId lane, double line_distance_m, RuleReason reason) {
   const double d = line_distance_m - c.cfg.stop_margin_m;
-  const double v = SpeedToReachStop(d, c.cfg.horizon_s);
-  if (v >= c.out.v_rule_mps && c.out.must_stop) return;
-  c.out.v_rule_mps = std::min(c.out.v_rule_mps, v);
-  c.out.must_stop = true;
-  c.out.stop_distance_m = d;
-  c.out.reason = reason;
-  c.out.stop_lane = lane;
-  if (lane != kNone) {
-    c.out.stop_s_m = std::max(0.0, c.map.StopLineS(lane) - c.cfg.stop_margin_m);
-    c.out.stop_point = c.map.PointOnLane(lane, c.out.stop_s_m);
-  }
+  const double s = lane != kNone ? std::max(0.0, c.map.StopLineS(lane) - c.cfg.stop_margin_m) : 0.0;
+  SpeedToReachStop(d, c.tau());  // checks d and tau
+  c.out.stops.push_back(MakeStop(c.map, lane, s, d, c.tau(), reason));
+  return c.out.stops.back_mut();
 }
 
 void SignalRule(Ctx& c) {
@@ -259,13 +242,13 @@ void SignalRule(Ctx& c) {
       }
       if (c.state.yellow_stop) {
         CapToStop(c, s.lane, s.distance_m, RuleReason::kYellowStop);
-      } else if (!c.out.must_stop) {
-        c.out.reason = RuleReason::kYellowGo;
+      } else if (!c.any_stop()) {
+        c.note = RuleReason::kYellowGo;
       }
       return;
     }
     case SignalState::kGreenPriority:
-      if (c.out.reason == RuleReason::kNoRule) c.out.reason = RuleReason::kGreen;
+      if (c.note == RuleReason::kNoRule) c.note = RuleReason::kGreen;
       return;
     default: return;  // green-minor is a yield (junction rule), off: junction rule applies
   }
@@ -279,14 +262,16 @@ bool FullStop(Ctx& c, const Approach& a, RuleReason reason) {
     c.state.full_stop_done = true;
     c.state.ego_arrival_time_s = c.snap.time_s;
   }
-  if (!c.state.full_stop_done) CapToStop(c, a.lane, a.distance_m, reason);
+  if (!c.state.full_stop_done) CapToStop(c, a.lane, a.distance_m, reason).release = StopRelease::kGap;
   return c.state.full_stop_done;
 }
 
+// Holds the ego at the line (cap 0) until a gap is accepted.
 void Hold(Ctx& c, const Approach& a, RuleReason reason) {
-  CapToStop(c, a.lane, a.distance_m, reason);
-  c.out.v_rule_mps = 0.0;
-  c.out.hold = true;
+  StopPoint& p = CapToStop(c, a.lane, a.distance_m, reason);
+  p.speed_cap_mps = 0.0;
+  p.hold = true;
+  p.release = StopRelease::kGap;
 }
 
 // Fills the yield request (region and lanes the planner checks) from the foes.
@@ -306,25 +291,30 @@ void FillYield(Ctx& c, const Approach& a, const std::vector<FoePath>& foes) {
   }
 }
 
+double CapSoFar(const Ctx& c) {
+  const StopPoint* b = c.binding();
+  return b != nullptr ? b->speed_cap_mps : kNoSpeedCap;
+}
+
 void StopSignRule(Ctx& c, const Approach& a) {
   // The crossing traffic the planner must see clear (FoeArrivesWithin).
   const std::vector<FoePath> foes = FindFoePaths(c.map, a.connection);
   if (!foes.empty()) FillYield(c, a, foes);
   c.out.yield.committed = c.state.go;
   if (c.state.go) {
-    c.out.reason = RuleReason::kStopSign;
+    c.note = RuleReason::kStopSign;
     return;
   }
   if (FullStop(c, a, RuleReason::kStopSign)) {
     if (c.in.path_clear) {
       c.state.go = true;
       c.out.yield.committed = true;
-      c.out.reason = RuleReason::kStopSign;
+      c.note = RuleReason::kStopSign;
       return;
     }
     Hold(c, a, RuleReason::kStopSign);
   }
-  c.out.yield.max_speed_mps = c.out.v_rule_mps;
+  c.out.yield.max_speed_mps = CapSoFar(c);
 }
 
 bool InsideJunction(const RoadMap& map, JunctionId j, LaneId lane) {
@@ -362,7 +352,7 @@ bool UpdateQueue(Ctx& c, JunctionId j) {
 void AllWayRule(Ctx& c, const Approach& a) {
   const bool moving_inside = UpdateQueue(c, a.junction);
   if (c.state.go) {
-    c.out.reason = RuleReason::kAllWayStop;
+    c.note = RuleReason::kAllWayStop;
     c.out.queue_position = 0;
     return;
   }
@@ -374,7 +364,7 @@ void AllWayRule(Ctx& c, const Approach& a) {
   c.out.queue_position = ahead;
   if (ahead == 0 && !moving_inside) {
     c.state.go = true;
-    c.out.reason = RuleReason::kAllWayStop;
+    c.note = RuleReason::kAllWayStop;
   } else {
     Hold(c, a, RuleReason::kAllWayStop);  // not our turn, or someone goes out of turn
   }
@@ -403,15 +393,15 @@ void YieldRule(Ctx& c, const Approach& a) {
   if (c.in.path_clear && cannot_stop) c.state.go = true;
   y.committed = c.state.go;
   if (c.state.go || c.in.path_clear) {
-    if (!c.out.must_stop) c.out.reason = RuleReason::kYield;
+    if (!c.any_stop()) c.note = RuleReason::kYield;
     return;
   }
   if (std::abs(c.snap.ego.speed_mps) < c.cfg.stopped_speed_mps && d <= c.cfg.stop_zone_m) {
     Hold(c, a, RuleReason::kYield);
   } else {
-    CapToStop(c, a.lane, a.distance_m, RuleReason::kYield);
+    CapToStop(c, a.lane, a.distance_m, RuleReason::kYield).release = StopRelease::kGap;
   }
-  y.max_speed_mps = c.out.v_rule_mps;
+  y.max_speed_mps = CapSoFar(c);
 }
 
 void JunctionRule(Ctx& c, const Approach& a) {
@@ -450,13 +440,18 @@ bool OnWrongLane(const RoadMap& map, LaneId lane, ConnectionId connection) {
   return true;
 }
 
-// CapToStop at `distance_m` ahead of the front on `lane` (front at front_s),
-// with the stop point there rather than at the stop line.
-void CapToStopShort(Ctx& c, LaneId lane, double front_s, double distance_m) {
-  CapToStop(c, lane, distance_m, RuleReason::kWrongLane);
-  if (c.out.reason != RuleReason::kWrongLane) return;  // a stricter stop stays
-  c.out.stop_s_m = std::max(0.0, front_s + distance_m - c.cfg.stop_margin_m);
-  c.out.stop_point = c.map.PointOnLane(lane, std::min(c.out.stop_s_m, c.map.lane_length(lane)));
+// The wrong-lane stop `distance_m` ahead of the front on `lane` (front at
+// front_s): released by leaving the lane; its virtual obstruction stands at
+// the lane end (less the stop margin), so the ego keeps the road it needs to
+// steer across into the next lane from a standstill.
+StopPoint& WrongLaneStop(Ctx& c, LaneId lane, double front_s, double distance_m) {
+  StopPoint& p = CapToStop(c, lane, distance_m, RuleReason::kWrongLane);
+  p.s_m = std::max(0.0, front_s + distance_m - c.cfg.stop_margin_m);
+  p.point = c.map.PointOnLane(lane, std::min(p.s_m, c.map.lane_length(lane)));
+  p.wall_s_m = std::max(p.s_m, c.map.StopLineS(lane) - c.cfg.stop_margin_m);
+  p.release = StopRelease::kLaneChange;
+  p.leave_speed_mps = c.cfg.wrong_lane_merge_speed_mps;
+  return p;
 }
 
 void WrongLaneRule(Ctx& c) {
@@ -467,12 +462,9 @@ void WrongLaneRule(Ctx& c) {
   const double hold = to_end - c.cfg.wrong_lane_merge_room_m;  // to the hold point
   if (hold - c.cfg.stop_margin_m > c.cfg.wrong_lane_activation_m) return;
   // Another stop (red, stop sign) active, or short of the hold point: stop there.
-  if (c.out.must_stop || hold - c.cfg.stop_margin_m > c.cfg.stop_zone_m) {
-    if (hold - c.cfg.stop_margin_m < 0.0) {  // past it: the lane end
-      CapToStop(c, lane, to_end, RuleReason::kWrongLane);
-      return;
-    }
-    CapToStopShort(c, lane, front_s, hold);
+  if (c.any_stop() || hold - c.cfg.stop_margin_m > c.cfg.stop_zone_m) {
+    // Past it: the lane end.
+    WrongLaneStop(c, lane, front_s, hold - c.cfg.stop_margin_m < 0.0 ? to_end : hold);
     return;
   }
   // At or past the hold point with no other stop: creep on, merging when a gap
@@ -480,12 +472,12 @@ void WrongLaneRule(Ctx& c) {
   // stopped car needs that much road to steer across into the next lane);
   // already closer, it stops where it is (going on would only lose room).
   const double creep_to = to_end - c.cfg.wrong_lane_min_room_m;
-  CapToStopShort(c, lane, front_s, std::max(creep_to, c.cfg.stop_margin_m));
-  c.out.v_rule_mps = std::min(c.out.v_rule_mps, c.cfg.wrong_lane_creep_speed_mps);
+  StopPoint& p = WrongLaneStop(c, lane, front_s, std::max(creep_to, c.cfg.stop_margin_m));
+  p.speed_cap_mps = std::min(p.speed_cap_mps, c.cfg.wrong_lane_creep_speed_mps);
 }
 
 void CheckInputs(const TrafficRuleConfig& cfg, const WorldSnapshot& snap) {
-  if (!(cfg.horizon_s > 0.0)) throw std::invalid_argument("traffic_rules: horizon_s must be > 0");
+  (void)cfg;
   if (!std::isfinite(snap.ego.speed_mps) || !std::isfinite(snap.time_s))
     throw std::invalid_argument("traffic_rules: non-finite ego speed or time");
   if (snap.signal && std::isnan(snap.signal->distance_m))
@@ -499,12 +491,25 @@ void CheckInputs(const TrafficRuleConfig& cfg, const WorldSnapshot& snap) {
 TrafficRuleResult ApplyTrafficRules(const RoadMap& map, const TrafficRuleConfig& config, const WorldSnapshot& snapshot,
                                     const TrafficRuleInputs& inputs, TrafficRuleState& state) {
   CheckInputs(config, snapshot);
+  if (!(inputs.grid.horizon_s > 0.0)) throw std::invalid_argument("traffic_rules: horizon_s must be > 0");
   TrafficRuleResult out;
   Ctx c{map, config, snapshot, inputs, state, out};
   if (snapshot.signal) SignalRule(c);
   const Approach a = FindApproach(map, snapshot, inputs);
   JunctionRule(c, a);
   WrongLaneRule(c);
+  // The rules' own binding stop, for callers that look at the rules alone.
+  const StopPoint* b = Arbitrate(out.stops);
+  out.reason = b != nullptr ? b->reason : c.note;
+  if (b != nullptr) {
+    out.must_stop = true;
+    out.hold = b->hold;
+    out.v_rule_mps = b->speed_cap_mps;
+    out.stop_distance_m = b->distance_m;
+    out.stop_lane = b->lane;
+    out.stop_s_m = b->s_m;
+    out.stop_point = b->point;
+  }
   return out;
 }
 

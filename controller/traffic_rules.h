@@ -55,7 +55,9 @@
 #include <vector>
 
 #include "controller/geometry.h"
+#include "controller/planning_grid.h"
 #include "controller/road_map.h"
+#include "controller/stop_point.h"
 #include "controller/world_snapshot.h"
 
 namespace autonovi {
@@ -63,7 +65,6 @@ namespace autonovi {
 constexpr double kNoSpeedCap = std::numeric_limits<double>::infinity();
 
 struct TrafficRuleConfig {
-  double horizon_s = 3.0;                // tau (s): v_rule = d / tau
   double stop_margin_m = 1.0;            // stop point this far before the stop line
   double comfortable_decel_mps2 = 3.0;   // yellow: stop if v^2/(2d) <= this
   double stopped_speed_mps = 0.1;        // full stop threshold
@@ -80,23 +81,11 @@ struct TrafficRuleConfig {
   double wrong_lane_activation_m = 60.0;  // ...once the stop point is this close
   double wrong_lane_creep_speed_mps = 3.0;  // past the hold point: creep on...
   double wrong_lane_min_room_m = 8.0;     // ...to this far before the lane end
+  // Candidates leaving the wrong lane may be this fast even when v' (the hold
+  // point) is lower (StopPoint::leave_speed_mps): a merge from a standstill
+  // into a queue must match the queue's speed.
+  double wrong_lane_merge_speed_mps = 6.0;
 };
-
-// Why the cap is what it is.
-enum class RuleReason {
-  kNoRule,
-  kRedLight,
-  kYellowStop,
-  kYellowGo,      // yellow, cannot stop comfortably: proceed (no cap)
-  kGreen,
-  kStopSign,
-  kAllWayStop,
-  kYield,
-  kWrongLane,     // on a lane without a connection onto the route's next edge
-  kPedestrian,    // a pedestrian crossing the ego's lane ahead (the planner's yield)
-  kBlocked,       // a vehicle standing across the ego's lane ahead (the planner's stop)
-};
-const char* ToString(RuleReason r);
 
 // One foe connection of a permissive turn and where it meets the ego's path.
 struct FoePath {
@@ -149,9 +138,14 @@ struct TrafficRuleInputs {
   // snapshot.junction->connection, else the approach lane's straight (or first)
   // connection.
   ConnectionId connection = kNone;
+  PlanningGrid grid;  // tau: a stop d ahead caps v' at d / tau
 };
 
 struct TrafficRuleResult {
+  // Every stop the rules propose (signal, stop sign, all-way stop, yield,
+  // wrong lane); the planner arbitrates them together with its other stop
+  // sources. The fields below are the rules' own binding stop (Arbitrate).
+  StopList stops;
   double v_rule_mps = kNoSpeedCap;   // speed cap on v'
   bool must_stop = false;            // a stop point is active (v_rule from it)
   bool hold = false;                 // held at the stop point waiting for clearance/turn
@@ -159,7 +153,7 @@ struct TrafficRuleResult {
   LaneId stop_lane = kNone;          // lane holding the stop point
   double stop_s_m = 0.0;             // its arc length on that lane
   Vec2 stop_point = Vec2::Zero();
-  RuleReason reason = RuleReason::kNoRule;
+  RuleReason reason = RuleReason::kNoRule;  // the binding stop's, else what was seen (log)
   bool has_yield = false;
   YieldRequest yield;                // valid when has_yield
   int queue_position = -1;           // all-way: vehicles ahead of the ego in the queue

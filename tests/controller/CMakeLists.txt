@@ -17,3 +17,10 @@ autonovi_add_test(traffic_rules_test SOURCES traffic_rules_test.cc LIBS autonovi
 autonovi_add_test(route_network_test SOURCES route_network_test.cc LIBS autonovi_controller autonovi_bridge TIMEOUT 120)
 autonovi_add_test(rollout_equivalence_test SOURCES rollout_equivalence_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
 autonovi_add_test(planner_alloc_test SOURCES planner_alloc_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+# One unit-test file per planner stage (controller/planner.h lists them).
+autonovi_add_test(stop_point_test SOURCES stop_point_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(stop_sources_test SOURCES stop_sources_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(tracking_test SOURCES tracking_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(world_model_test SOURCES world_model_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(lane_sequence_test SOURCES lane_sequence_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(selection_test SOURCES selection_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)

@@ -241,7 +241,7 @@ TEST(Planner, RejectsNonFiniteEgo) {
   WorldSnapshot snap;
   EXPECT_THROW(planner.Plan(snap, MakeEgo(NAN, 0, 0, 0), st), std::invalid_argument);
   PlannerConfig bad;
-  bad.horizon_s = 3.05;
+  bad.grid.horizon_s = 3.05;
   EXPECT_THROW(Planner(map, TestProfile(), bad), std::invalid_argument);
 }
 

@@ -63,11 +63,13 @@ class Rules : public ::testing::Test {
   TrafficRuleResult Apply(const WorldSnapshot& w, bool path_clear = false) {
     TrafficRuleInputs in;
     in.path_clear = path_clear;
+    in.grid = grid_;
     return ApplyTrafficRules(map_, cfg_, w, in, state_);
   }
 
   RoadMap map_;
   TrafficRuleConfig cfg_;
+  PlanningGrid grid_;
   TrafficRuleState state_;
 };
 
@@ -88,7 +90,7 @@ TEST_F(Rules, RedStopsBeforeTheLineWithSpeedReachingItAtTau) {
   EXPECT_EQ(r.reason, RuleReason::kRedLight);
   const double d = 100.0 - 52.0 - cfg_.stop_margin_m;  // front bumper to the stop point
   EXPECT_NEAR(r.stop_distance_m, d, 1e-9);
-  EXPECT_NEAR(r.v_rule_mps * cfg_.horizon_s, d, 1e-9);  // reaches the stop point at tau
+  EXPECT_NEAR(r.v_rule_mps * grid_.horizon_s, d, 1e-9);  // reaches the stop point at tau
   EXPECT_NEAR(r.stop_point.x(), -10.0 - cfg_.stop_margin_m, 1e-9);
   // Closed loop with perfect speed tracking: the front never passes the stop
   // point and the ego ends up stopped just before it.
@@ -364,7 +366,7 @@ TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge) {
   EXPECT_TRUE(r.must_stop);
   EXPECT_FALSE(r.hold);
   EXPECT_EQ(r.reason, RuleReason::kWrongLane);
-  EXPECT_NEAR(r.v_rule_mps, hold / cfg_.horizon_s, 1e-9);
+  EXPECT_NEAR(r.v_rule_mps, hold / grid_.horizon_s, 1e-9);
   EXPECT_NEAR(r.stop_distance_m, hold, 1e-9);
   EXPECT_NEAR(r.stop_s_m, 50.0 + 0.5 * kEgoLength + hold, 1e-9);
   EXPECT_EQ(r.stop_lane, map_.FindLane("W_in_1"));
@@ -392,7 +394,7 @@ TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge) {
   w = Snap("W_in_1", len - 6.0, 1.0, 3.0);
   r = apply(w);
   EXPECT_TRUE(r.must_stop);
-  EXPECT_LE(r.v_rule_mps, (FrontToLine(w) - cfg_.stop_margin_m) / cfg_.horizon_s + 1e-9);
+  EXPECT_LE(r.v_rule_mps, (FrontToLine(w) - cfg_.stop_margin_m) / grid_.horizon_s + 1e-9);
   // On a source lane, or with the rule off: nothing.
   EXPECT_FALSE(apply(Snap("W_in_0", 50.0, 13.0, 4.0)).must_stop);
   cfg_.wrong_lane_rule = false;
@@ -403,9 +405,9 @@ TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge) {
 TEST_F(Rules, RejectsBadInput) {
   UseMap(JunctionType::kTrafficLight);
   WorldSnapshot w = Snap("W_in_0", 50.0, 10.0, 0.0);
-  cfg_.horizon_s = 0.0;
+  grid_.horizon_s = 0.0;
   EXPECT_THROW(Apply(w), std::invalid_argument);
-  cfg_.horizon_s = 3.0;
+  grid_.horizon_s = 3.0;
   w.ego.speed_mps = std::nan("");
   EXPECT_THROW(Apply(w), std::invalid_argument);
 }

@@ -1,0 +1,24 @@
+// The lanes the ego drives along (paper, "Route Planning": the guiding path
+// follows the route's lanes; without a route the current lane is followed).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "controller/road_map.h"
+#include "controller/world_snapshot.h"
+#include "dynamics/profile.h"
+
+namespace autonovi {
+
+// The ego's lane: the snapshot's when it is a lane of the map, else the lane
+// at the ego's position and heading (within 10 m, internal lanes included);
+// kNone when off every lane.
+LaneId LocateEgoLane(const RoadMap& map, const WorldSnapshot& snapshot,
+                     const dynamics::KinematicState& ego, const std::string& vclass);
+
+// `lane` and its continuation ahead_m beyond s_m: straight (else first)
+// successors through their internal lanes. Reuses `seq`'s storage.
+void FollowLane(const RoadMap& map, LaneId lane, double s_m, double ahead_m, std::vector<LaneId>* seq);
+
+}  // namespace autonovi

@@ -1,0 +1,316 @@
+#include "controller/selection.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "controller/control_obstacle.h"
+
+namespace autonovi {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+constexpr char kStageDone = 3;
+constexpr int kTierBlocked = 6, kTierFollower = 3;  // tier = 6 blocked + 3 follower + merge rank
+
+bool Collides(const Candidate& c, int num_samples) {
+  return c.hit.collides() && c.hit.sample < num_samples;
+}
+
+// Sample num_samples - 1 of traj lies in a neighbour lane that is a source
+// lane of the next maneuver (LaneReference::wrong_lane false).
+bool EndsInSourceLane(const SelectionInput& in, const dynamics::KinematicState* traj, int num_samples) {
+  const dynamics::KinematicState& s = traj[num_samples - 1];
+  const LaneReference& ref = *in.lanes;
+  int hint = ref.ego_index;
+  double lat = 0.0;
+  const int idx = ref.Locate(Vec2(s.x_m, s.y_m), &hint, &lat);
+  const size_t k = static_cast<size_t>(idx + 1);
+  return idx != 0 && ref.lanes[k] != kNone && !ref.wrong_lane[k];
+}
+
+// The front at sample num_samples - 1 is on the stop's lane beyond its point.
+bool PassesStop(const SelectionInput& in, const SelectionConfig& config,
+                const dynamics::KinematicState* traj, int num_samples) {
+  const StopPoint& stop = *in.stop;
+  if (stop.lane == kNone) return false;
+  const dynamics::KinematicState& s = traj[num_samples - 1];
+  const Vec2 front = in.checker->ego().BoxCenter(s) + 0.5 * in.ego_length_m * HeadingVector(s.heading_rad);
+  const LanePosition lp = in.map->Project(stop.lane, front);
+  return lp.s_m > stop.s_m + config.passes_stop_tolerance_m &&
+         std::fabs(lp.lateral_m) < 0.5 * in.map->lane(stop.lane).width_m;
+}
+
+bool MergeRankActive(const SelectionInput& in, const SelectionConfig& config) {
+  return config.prefer_leaving_wrong_lane && in.stop != nullptr &&
+         in.stop->release == StopRelease::kLaneChange && in.lanes->has_maneuver;
+}
+
+}  // namespace
+
+const char* ToString(CandidateFate f) {
+  switch (f) {
+    case CandidateFate::kInfeasible: return "infeasible";
+    case CandidateFate::kCollides: return "collides";
+    case CandidateFate::kLaneChangeBlocked: return "lane_change_blocked";
+    case CandidateFate::kFollowerGap: return "follower_gap";
+    case CandidateFate::kStaysInWrongLane: return "stays_in_wrong_lane";
+    case CandidateFate::kPassesStop: return "passes_stop";
+    case CandidateFate::kValid: return "valid";
+    case CandidateFate::kChosen: return "chosen";
+  }
+  return "infeasible";
+}
+
+bool TooCloseToMovingTraffic(const SelectionInput& in, const SelectionConfig& config,
+                             const dynamics::KinematicState* tr, int num_samples) {
+  const NeighborPrediction& pred = *in.prediction;
+  const double ehl = 0.5 * in.ego_length_m, ehw = 0.5 * in.ego_width_m;
+  auto dist = [&](int n, int j) {
+    const PredictedPose& q = pred.poses_of(n)[j];
+    const Vec2 pe = in.checker->ego().BoxCenter(tr[j]);
+    const BoxPair b{q.cos_h, q.sin_h, 0.5 * pred.length_m(n), 0.5 * pred.width_m(n),
+                    std::cos(tr[j].heading_rad), std::sin(tr[j].heading_rad), ehl, ehw};
+    return BoxDistance(b, pe.x() - q.x_m, pe.y() - q.y_m);
+  };
+  for (int n = 0; n < pred.num_neighbors(); ++n) {
+    // Moving traffic only: a swerve past a car stopped across the road is
+    // left to the collision margins.
+    if (pred.type(n) != NeighborType::kVehicle || !pred.follows_lane(n) ||
+        pred.poses_of(n)[0].speed_mps < config.lane_change_clearance_min_speed_mps)
+      continue;
+    const double d0 = dist(n, 0);
+    for (int j = 1; j < num_samples; ++j) {
+      const double d = dist(n, j);
+      if (d < config.lane_change_clearance_m && d < d0 - 0.05) return true;  // closing in
+    }
+  }
+  return false;
+}
+
+bool CutsInFront(const SelectionInput& in, const SelectionConfig& config,
+                 const dynamics::KinematicState* tr, int num_samples) {
+  const LaneReference& ref = *in.lanes;
+  const NeighborPrediction& pred = *in.prediction;
+  int hint = ref.ego_index;
+  double lat = 0.0;
+  const int idx0 = ref.Locate(in.checker->ego().BoxCenter(tr[0]), &hint, &lat);
+  for (int i = 1; i < num_samples; ++i) {
+    const Vec2 pe = in.checker->ego().BoxCenter(tr[i]);
+    const int idx = ref.Locate(pe, &hint, &lat);
+    if (idx == idx0) continue;
+    // Sample i enters lane idx: no moving vehicle comes too close over the
+    // horizon, and every vehicle behind in that lane keeps its gap.
+    if (TooCloseToMovingTraffic(in, config, tr, num_samples)) return true;
+    const Vec2 h = HeadingVector(tr[i].heading_rad);
+    for (int n = 0; n < pred.num_neighbors(); ++n) {
+      if (pred.type(n) != NeighborType::kVehicle || !pred.follows_lane(n)) continue;
+      const PredictedPose& q = pred.poses_of(n)[i];
+      const Vec2 pn(q.x_m, q.y_m);
+      const double ahead = (pe - pn).dot(h);
+      if (ahead <= 0.0 || ahead > config.follower_range_m) continue;  // ahead: the collision check's
+      int hn = ref.ego_index;
+      double lat_n = 0.0;
+      if (ref.Locate(pn, &hn, &lat_n) != idx) continue;
+      const double gap = ahead - 0.5 * (in.ego_length_m + pred.length_m(n));
+      const double need = config.follower_gap_m + config.follower_headway_s * std::max(0.0, q.speed_mps);
+      if (gap < need) return true;
+    }
+    return false;
+  }
+  return false;
+}
+
+int CandidateSelector::Tier(const SelectionInput& in, const SelectionConfig& config, int c,
+                            int num_samples) {
+  const size_t k = static_cast<size_t>(c);
+  const dynamics::KinematicState* tr = in.candidates->traj(c);
+  const CostTerms& t = costs_[k];
+  int tier = 0;
+  CandidateFate fate = CandidateFate::kValid;
+  if (MergeRankActive(in, config)) {
+    if (!(t.lane_changed && t.offroad <= 0.0 && EndsInSourceLane(in, tr, num_samples))) {
+      const bool passes = PassesStop(in, config, tr, num_samples);
+      tier += passes ? 2 : 1;
+      fate = passes ? CandidateFate::kPassesStop : CandidateFate::kStaysInWrongLane;
+    }
+  }
+  if (CutsInFront(in, config, tr, num_samples) ||
+      (in.changing_lanes && TooCloseToMovingTraffic(in, config, tr, num_samples))) {
+    tier += kTierFollower;
+    fate = CandidateFate::kFollowerGap;
+  }
+  if (!in.allow_lane_change && t.lane_changed) {
+    tier += kTierBlocked;
+    fate = CandidateFate::kLaneChangeBlocked;
+  }
+  tier_[k] = tier;
+  fates_[k] = fate;
+  return tier;
+}
+
+int CandidateSelector::ArgminDeferred() {
+  int best = -1;
+  for (int c : deferred_) {
+    const size_t k = static_cast<size_t>(c), b = static_cast<size_t>(best);
+    if (best < 0 || tier_[k] < tier_[b] ||
+        (tier_[k] == tier_[b] && (costs_[k].total < costs_[b].total ||
+                                  (costs_[k].total == costs_[b].total && c < best)))) {
+      best = c;
+    }
+  }
+  return best;
+}
+
+void CandidateSelector::CheckAll(const SelectionInput& in, SelectionCounts* counts) {
+  CandidateSet& cs = *in.candidates;
+  const int nc = cs.size(), ns = cs.num_samples();
+  checked_.assign(static_cast<size_t>(nc), 0);
+  for (int c = 0; c < nc; ++c) {
+    Candidate& cand = cs[c];
+    if (!cand.feasible) continue;
+    ++counts->feasible;
+    if (cand.source == CandidateSource::kGuide) {  // checked by the forward projection
+      checked_[static_cast<size_t>(c)] = 1;
+      continue;
+    }
+    if (in.prune) continue;  // on demand
+    const auto t0 = Clock::now();
+    cand.hit = in.checker->Check(cs.traj(c), ns);
+    counts->check_ms += Ms(t0, Clock::now());
+    checked_[static_cast<size_t>(c)] = 1;
+    ++counts->collision_checked;
+  }
+}
+
+int CandidateSelector::Select(const SelectionInput& in, const SelectionConfig& config,
+                              SelectionCounts* counts) {
+  CheckAll(in, counts);
+  const int ns = in.candidates->num_samples();
+  const int k = ns - 1;
+  const double dt = in.grid.dt_s;
+  int best = in.prune ? SelectPruned(in, config, ns, counts) : SelectFull(in, config, ns, counts);
+  if (best >= 0) return best;
+  // Nothing survives the full horizon: every candidate has been checked.
+  for (double f : config.shrink_fractions) {
+    const int kk = static_cast<int>(std::lround(k * f));
+    if (kk * dt < config.min_horizon_s - 1e-9 || kk < 1) continue;
+    best = SelectFull(in, config, kk + 1, counts);
+    if (best >= 0) return best;
+  }
+  return -1;
+}
+
+int CandidateSelector::SelectFull(const SelectionInput& in, const SelectionConfig& config,
+                                  int num_samples, SelectionCounts* counts) {
+  CandidateSet& cs = *in.candidates;
+  const int nc = cs.size();
+  costs_.resize(static_cast<size_t>(nc));
+  fates_.resize(static_cast<size_t>(nc));
+  tier_.assign(static_cast<size_t>(nc), 0);
+  deferred_.clear();
+  deferred_.reserve(static_cast<size_t>(nc));
+  used_samples_ = num_samples;
+  const double horizon = (num_samples - 1) * in.grid.dt_s;
+  in.cost->target_displacement = in.arc->PointAt(in.guide_speed_mps * horizon) - in.start;
+  counts->collision_free = 0;
+  for (int c = 0; c < nc; ++c) {
+    const size_t k = static_cast<size_t>(c);
+    const Candidate& cand = cs[c];
+    costs_[k] = CostTerms{};
+    fates_[k] = !cand.feasible ? CandidateFate::kInfeasible : CandidateFate::kCollides;
+    if (!cand.feasible || Collides(cand, num_samples)) continue;
+    costs_[k] = EvaluateCost(*in.cost, cs.traj(c), num_samples);
+    ++counts->costed;
+    ++counts->collision_free;
+    Tier(in, config, c, num_samples);
+    deferred_.push_back(c);
+  }
+  const int chosen = ArgminDeferred();
+  if (chosen >= 0) fates_[static_cast<size_t>(chosen)] = CandidateFate::kChosen;
+  return chosen;
+}
+
+int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionConfig& config,
+                                    int num_samples, SelectionCounts* counts) {
+  CandidateSet& cs = *in.candidates;
+  const int nc = cs.size();
+  costs_.resize(static_cast<size_t>(nc));
+  fates_.resize(static_cast<size_t>(nc));
+  tier_.assign(static_cast<size_t>(nc), 0);
+  stage_.assign(static_cast<size_t>(nc), kStageDone);
+  deferred_.clear();
+  deferred_.reserve(static_cast<size_t>(nc));
+  heap_.clear();
+  used_samples_ = num_samples;
+  const double horizon = (num_samples - 1) * in.grid.dt_s;
+  CostContext& cx = *in.cost;
+  cx.target_displacement = in.arc->PointAt(in.guide_speed_mps * horizon) - in.start;
+  // std heaps are max-heaps: "greater" puts the smallest (bound, index) on top.
+  auto later = [](const HeapEntry& a, const HeapEntry& b) {
+    return a.bound > b.bound || (a.bound == b.bound && a.c > b.c);
+  };
+  for (int c = 0; c < nc; ++c) {
+    const Candidate& cand = cs[c];
+    const size_t k = static_cast<size_t>(c);
+    costs_[k] = CostTerms{};
+    fates_[k] = !cand.feasible ? CandidateFate::kInfeasible : CandidateFate::kCollides;
+    if (!cand.feasible || (checked_[k] && Collides(cand, num_samples))) continue;
+    fates_[k] = CandidateFate::kValid;
+    stage_[k] = 0;
+    heap_.push_back(HeapEntry{SpeedCostBound(cx, cs.rollouts().SpeedProfile(cand.speed_mps), num_samples), c, 0});
+  }
+  std::make_heap(heap_.begin(), heap_.end(), later);
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const HeapEntry e = heap_.back();
+    heap_.pop_back();
+    const size_t k = static_cast<size_t>(e.c);
+    Candidate& cand = cs[e.c];
+    if (e.stage == 2) {  // evaluated: the argmin if tier 0, else set aside
+      if (Tier(in, config, e.c, num_samples) == 0) {
+        fates_[k] = CandidateFate::kChosen;
+        return e.c;
+      }
+      deferred_.push_back(e.c);
+      continue;
+    }
+    if (e.stage == 0) {
+      cs.EnsureRollout(e.c);
+      costs_[k] = EvaluateCostWithoutProximity(cx, cs.traj(e.c), num_samples);
+      stage_[k] = 1;
+      heap_.push_back(HeapEntry{costs_[k].total, e.c, 1});
+      std::push_heap(heap_.begin(), heap_.end(), later);
+      continue;
+    }
+    if (!checked_[k]) {  // stage 1 -> 2
+      const auto t0 = Clock::now();
+      cand.hit = in.checker->Check(cs.traj(e.c), num_samples);
+      counts->check_ms += Ms(t0, Clock::now());
+      checked_[k] = 1;
+      ++counts->collision_checked;
+    }
+    stage_[k] = kStageDone;
+    if (Collides(cand, num_samples)) {
+      fates_[k] = CandidateFate::kCollides;
+      continue;
+    }
+    costs_[k].prox = ProximityCost(cx, cs.traj(e.c), num_samples);
+    costs_[k].total = costs_[k].Sum();
+    ++counts->costed;
+    ++counts->collision_free;
+    heap_.push_back(HeapEntry{costs_[k].total, e.c, 2});
+    std::push_heap(heap_.begin(), heap_.end(), later);
+  }
+  const int chosen = ArgminDeferred();
+  if (chosen >= 0) fates_[static_cast<size_t>(chosen)] = CandidateFate::kChosen;
+  return chosen;
+}
+
+}  // namespace autonovi

@@ -1,0 +1,159 @@
+// Candidate selection (paper, "Control Selection" and "Optimization Based
+// Maneuvering"): the chosen control is the argmin, over the candidates that
+// pass the validators, of a lexicographic key
+//
+//     (tier, total cost, index),
+//
+// where the validators reject
+//   * kInfeasible: S(u_c, X) rejects the control (sampling);
+//   * kCollides:   its rollout enters a control obstacle within the horizon
+//                  used (CollisionChecker);
+// and the tier ranks what is still allowed but not preferred, most
+// significant first:
+//   1. kLaneChangeBlocked: it crosses a lane boundary in a behaviour state
+//      that forbids lane changes (turning, waiting) -- allowed only if
+//      nothing else is free;
+//   2. kFollowerGap: it enters another lane ahead of a vehicle there closer
+//      than follower_gap_m + follower_headway_s * v_follower (the follower
+//      must not have to brake for the cut-in: a time gap of the kind traffic
+//      codes ask for, plus a standstill gap), or while entering another lane
+//      (or anywhere during a lane change) comes closer than
+//      lane_change_clearance_m to a moving vehicle: a lane change is a
+//      choice, and is made with room;
+//   3. while the binding stop is released by leaving the lane (the wrong-lane
+//      stop, StopRelease::kLaneChange) and a maneuver lies ahead: a
+//      candidate that merges into a source lane of the maneuver (on the road)
+//      ranks first, one staying short of the stop point second
+//      (kStaysInWrongLane), one passing it last (kPassesStop). c_mdist alone
+//      cannot rank them from a standstill: a merge leaves the wrong lane only
+//      late in the horizon and pays c_vel, c_prog and comfort for moving.
+// The trace records each candidate's fate (the reason it was rejected or
+// ranked down). There is no second choice after the argmin.
+//
+// Without a trace (prune) the argmin is found by best-first branch and bound:
+// each candidate carries a lower bound of its total that tightens in three
+// stages (SpeedCostBound from the speed profile; the cost without c_prox after
+// the rollout; the total after the collision check and c_prox), CostTerms::Sum
+// making each a bound of the next. The entry with the smallest (bound, index)
+// is advanced one stage at a time; one coming out at the last stage with tier
+// 0 is the argmin. Others are set aside and, once every candidate is
+// evaluated, compared by the full key. The choice equals the full
+// evaluation's (tests/controller/rollout_equivalence_test.cc).
+//
+// If nothing is collision-free over tau, the horizon is shrunk to each of
+// shrink_fractions (not below min_horizon_s); the candidates' first
+// collision times are known, so this is a re-selection over shorter
+// horizons, not a re-run.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "controller/cost.h"
+#include "controller/guiding_path.h"
+#include "controller/planning_grid.h"
+#include "controller/road_map.h"
+#include "controller/sampling.h"
+#include "controller/stop_point.h"
+
+namespace autonovi {
+
+struct SelectionConfig {
+  std::vector<double> shrink_fractions{0.67, 0.5, 0.33};
+  double min_horizon_s = 0.5;  // below this a plan is no plan: the emergency brake
+  // Follower gap: a standstill gap and half a second of the follower's speed
+  // (pinned by selection_test FollowerGapRanksACutInDown).
+  double follower_gap_m = 2.5;
+  double follower_headway_s = 0.5;
+  double follower_range_m = 60.0;  // followers farther back are not affected
+  // Box-to-box clearance from moving vehicles while entering another lane:
+  // the collision margins let a lane change pass a car diagonally at ~0.6 m.
+  double lane_change_clearance_m = 1.2;
+  double lane_change_clearance_min_speed_mps = 2.0;  // ...from vehicles at least this fast
+  bool prefer_leaving_wrong_lane = true;
+  double passes_stop_tolerance_m = 0.3;  // front past the stop point by more than this
+};
+
+enum class CandidateFate : std::uint8_t {
+  kInfeasible,         // S rejected it
+  kCollides,           // overlaps a neighbour within the horizon used
+  kLaneChangeBlocked,  // tier: crosses a lane boundary in a state that forbids it
+  kFollowerGap,        // tier: cuts in front of a follower / too close while changing lanes
+  kStaysInWrongLane,   // tier: does not leave the wrong lane (stays short of its stop)
+  kPassesStop,         // tier: drives past the wrong-lane stop point
+  kValid,              // collision-free, tier 0: costed
+  kChosen,
+};
+const char* ToString(CandidateFate f);
+
+// What selection needs from the earlier stages of one update.
+struct SelectionInput {
+  const RoadMap* map = nullptr;
+  CandidateSet* candidates = nullptr;
+  const CollisionChecker* checker = nullptr;
+  const NeighborPrediction* prediction = nullptr;
+  const LaneReference* lanes = nullptr;
+  CostContext* cost = nullptr;      // target_displacement is set per horizon
+  const GuidingArc* arc = nullptr;  // p_tar = arc point at v' * horizon
+  double guide_speed_mps = 0.0;
+  Vec2 start = Vec2::Zero();        // the ego position
+  double ego_length_m = 0.0, ego_width_m = 0.0;
+  bool allow_lane_change = true;    // behaviour state
+  bool changing_lanes = false;      // a lane change under way: clearance for every candidate
+  const StopPoint* stop = nullptr;  // the binding stop point (nullptr: none)
+  PlanningGrid grid;
+  bool prune = true;                // branch and bound (no trace)
+};
+
+struct SelectionCounts {
+  int feasible = 0;
+  int collision_checked = 0;
+  int collision_free = 0;
+  int costed = 0;
+  double check_ms = 0.0;  // collision checks inside the selection
+};
+
+class CandidateSelector {
+ public:
+  // The chosen candidate (-1: nothing collision-free even at min_horizon_s).
+  int Select(const SelectionInput& in, const SelectionConfig& config, SelectionCounts* counts);
+  // Of the last Select: fates and cost terms per candidate, samples used.
+  const std::vector<CandidateFate>& fates() const { return fates_; }
+  const std::vector<CostTerms>& costs() const { return costs_; }
+  int used_samples() const { return used_samples_; }
+
+ private:
+  struct HeapEntry {
+    double bound;
+    int c, stage;
+  };
+  void CheckAll(const SelectionInput& in, SelectionCounts* counts);
+  int SelectPruned(const SelectionInput& in, const SelectionConfig& config, int num_samples,
+                   SelectionCounts* counts);
+  int SelectFull(const SelectionInput& in, const SelectionConfig& config, int num_samples,
+                 SelectionCounts* counts);
+  // Tier of candidate c (see the header); sets its fate when > 0.
+  int Tier(const SelectionInput& in, const SelectionConfig& config, int c, int num_samples);
+  int ArgminDeferred();
+
+  std::vector<CostTerms> costs_;
+  std::vector<CandidateFate> fates_;
+  std::vector<char> checked_;  // per candidate: hit is known
+  std::vector<char> stage_;
+  std::vector<int> tier_;
+  std::vector<HeapEntry> heap_;
+  std::vector<int> deferred_;
+  int used_samples_ = 0;
+};
+
+// Validators used by the tiers, exposed for tests.
+// Candidate trajectory `traj` enters another lane of `lanes` ahead of a
+// vehicle there closer than the follower gap, or comes too close while
+// entering (SelectionConfig).
+bool CutsInFront(const SelectionInput& in, const SelectionConfig& config,
+                 const dynamics::KinematicState* traj, int num_samples);
+// Comes closer than lane_change_clearance_m to a moving vehicle (closing in).
+bool TooCloseToMovingTraffic(const SelectionInput& in, const SelectionConfig& config,
+                             const dynamics::KinematicState* traj, int num_samples);
+
+}  // namespace autonovi

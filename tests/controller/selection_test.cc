@@ -1,0 +1,157 @@
+// Candidate selection on a hand-built two-lane scene: the follower-gap
+// validator, the lexicographic tiers, and branch and bound equal to the full
+// evaluation.
+#include "controller/selection.h"
+
+#include <gtest/gtest.h>
+
+#include "controller/control_obstacle.h"
+#include "controller/prediction.h"
+#include "tests/controller/planner_fixtures.h"
+
+namespace autonovi {
+namespace {
+
+using testing::MakeNeighbor;
+
+struct Scene {
+  RoadMap map = testing::MakeStraightRoad(2, 600.0, 20.0);
+  dynamics::DynamicsProfile profile = testing::TestProfile();
+  PlanningGrid grid;
+  dynamics::KinematicState ego = testing::MakeEgo(100.0, 1.6, 0.0, 14.0);
+  std::vector<Neighbor> neighbors;
+  NeighborPrediction prediction;
+  CollisionChecker checker;
+  CandidateSet candidates;
+  LaneReference lanes;
+  std::vector<CostWeights::Proximity> proximity;
+  CostContext cost;
+  GuidingArc arc;
+  std::vector<LaneId> seq;
+
+  // Candidates: straight on, and steering left into lane in_1 (both at 14 m/s).
+  void Build() {
+    const int k = grid.intervals();
+    prediction.Predict(map, neighbors, grid.dt_s, k, PredictionConfig{});
+    const EgoShape shape{profile.length_m, profile.width_m, 0.0};
+    checker.Prepare(&prediction, shape, CollisionConfig{});
+    checker.StartFrom(ego);
+    candidates.Reset(k + 1, 4);
+    candidates.rollouts().Reset(ego, grid.dt_s, k, &profile);
+    for (double steer : {0.0, 0.02, 0.04}) {
+      Candidate c;
+      c.speed_mps = 14.0;
+      c.steer_rad = steer;
+      c.feasible = true;
+      c.rolled_out = true;
+      const int idx = candidates.Add(c);
+      Rollout(ego, 14.0, steer, grid.dt_s, k, profile, candidates.traj(idx));
+    }
+    seq = {map.FindLane("in_0")};
+    BuildLaneReference(map, seq, 100.0, 5.0, 120.0, 1.0, "passenger", &lanes);
+    CostWeights w;
+    proximity.assign(neighbors.size(), w.ProximityFor(w.TypeConstant(NeighborType::kVehicle)));
+    cost.lanes = &lanes;
+    cost.prediction = &prediction;
+    cost.proximity = &proximity;
+    cost.ego = shape;
+    cost.weights = w;
+    cost.target_speed_mps = 14.0;
+    cost.dt_s = grid.dt_s;
+    arc = ArcThroughPoints(Vec2(100.0, 1.6), Vec2(121.0, 1.6), Vec2(142.0, 1.6));
+  }
+  SelectionInput Input(bool prune) {
+    SelectionInput in;
+    in.map = &map;
+    in.candidates = &candidates;
+    in.checker = &checker;
+    in.prediction = &prediction;
+    in.lanes = &lanes;
+    in.cost = &cost;
+    in.arc = &arc;
+    in.guide_speed_mps = 14.0;
+    in.start = Vec2(ego.x_m, ego.y_m);
+    in.ego_length_m = profile.length_m;
+    in.ego_width_m = profile.width_m;
+    in.grid = grid;
+    in.prune = prune;
+    return in;
+  }
+};
+
+TEST(Selection, FollowerGapRanksACutInDown) {
+  Scene s;
+  // A car in the left lane 6 m behind the ego's centre at the same speed:
+  // box gap ~1.5 m, far below 2.5 m + 0.5 s * 14 m/s.
+  const LaneId left = s.map.FindLane("in_1");
+  s.neighbors.push_back(MakeNeighbor("f", NeighborType::kVehicle, Vec2(94.0, 4.8), 0.0, 14.0, 4.5, 1.8, left));
+  s.neighbors.back().lane_s_m = 94.0;
+  s.Build();
+  SelectionConfig cfg;
+  const SelectionInput in = s.Input(false);
+  EXPECT_FALSE(CutsInFront(in, cfg, s.candidates.traj(0), s.candidates.num_samples()));
+  EXPECT_TRUE(CutsInFront(in, cfg, s.candidates.traj(2), s.candidates.num_samples()));
+  CandidateSelector sel;
+  SelectionCounts counts;
+  const int chosen = sel.Select(in, cfg, &counts);
+  EXPECT_EQ(chosen, 0);
+  EXPECT_EQ(sel.fates()[2], CandidateFate::kFollowerGap);
+  // The same choice by branch and bound.
+  CandidateSelector pruned;
+  SelectionCounts pc;
+  EXPECT_EQ(pruned.Select(s.Input(true), cfg, &pc), chosen);
+}
+
+TEST(Selection, WithoutAFollowerTheCutInIsNoLongerRankedDown) {
+  Scene s;
+  s.Build();
+  SelectionConfig cfg;
+  const SelectionInput in = s.Input(false);
+  EXPECT_FALSE(CutsInFront(in, cfg, s.candidates.traj(2), s.candidates.num_samples()));
+  CandidateSelector sel;
+  SelectionCounts counts;
+  sel.Select(in, cfg, &counts);
+  EXPECT_NE(sel.fates()[2], CandidateFate::kFollowerGap);
+}
+
+TEST(Selection, ForbiddenLaneChangeIsTheLastResort) {
+  Scene s;
+  s.Build();
+  SelectionConfig cfg;
+  SelectionInput in = s.Input(false);
+  in.allow_lane_change = false;
+  CandidateSelector sel;
+  SelectionCounts counts;
+  const int chosen = sel.Select(in, cfg, &counts);
+  ASSERT_GE(chosen, 0);
+  EXPECT_FALSE(sel.costs()[static_cast<size_t>(chosen)].lane_changed);
+  EXPECT_EQ(sel.fates()[2], CandidateFate::kLaneChangeBlocked);
+}
+
+TEST(Selection, NothingFreeShrinksTheHorizonThenGivesUp) {
+  Scene s;
+  // A wall of stopped cars across the road 30 m ahead (and beyond its left
+  // edge): every candidate hits it after ~1.8 s, so the horizon shrinks.
+  for (double y : {1.6, 4.8, 8.0, 11.2})
+    s.neighbors.push_back(MakeNeighbor("w" + std::to_string(y), NeighborType::kVehicle, Vec2(130.0, y), 0.0, 0.0));
+  s.Build();
+  for (int c = 0; c < s.candidates.size(); ++c)
+    s.candidates[c].hit = s.checker.Check(s.candidates.traj(c), s.candidates.num_samples());
+
+  SelectionConfig cfg;
+  CandidateSelector sel;
+  SelectionCounts counts;
+  const int chosen = sel.Select(s.Input(false), cfg, &counts);
+  ASSERT_GE(chosen, 0);
+  EXPECT_LT(sel.used_samples(), s.candidates.num_samples());
+  cfg.shrink_fractions.clear();
+  EXPECT_EQ(sel.Select(s.Input(false), cfg, &counts), -1);
+}
+
+TEST(Selection, FateNames) {
+  EXPECT_STREQ(ToString(CandidateFate::kFollowerGap), "follower_gap");
+  EXPECT_STREQ(ToString(CandidateFate::kChosen), "chosen");
+}
+
+}  // namespace
+}  // namespace autonovi
