@@ -7,6 +7,7 @@ add_library(autonovi_experiments
   demand.cc
   sweep.cc
   runner.cc
+  sumocfg.cc
   process_pool.cc
   suite_report.cc
 )

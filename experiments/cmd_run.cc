@@ -5,6 +5,7 @@
 //   autonovi run --sumocfg FILE.sumocfg --from EDGE --to EDGE [--depart T] ...
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -25,8 +26,9 @@ struct RunArgs {
   bool gui = false;
   std::string backend = "libsumo";
   std::string sumocfg, from, to;
-  double depart_s = 0.0;
-  double end_s = -1.0;
+  std::optional<double> depart_s;
+  std::optional<double> end_s;
+  bool no_ssm = false;
   int control_substeps = 5;
   int candidates = 0;
   bool full_evaluation = false;
@@ -37,7 +39,16 @@ int Run(const RunArgs& a) {
   if (!a.sumocfg.empty()) {
     if (!a.scenario.empty()) throw UserError("give either SCENARIO or --sumocfg, not both");
     if (a.from.empty() || a.to.empty()) throw UserError("--sumocfg needs --from EDGE and --to EDGE");
-    sc = ScenarioFromSumocfg(a.sumocfg, a.from, a.to, a.depart_s, a.end_s > 0 ? a.end_s : 3600.0);
+    SumocfgRequest req;
+    req.sumocfg = a.sumocfg;
+    req.from_edge = a.from;
+    req.to_edge = a.to;
+    req.depart_s = a.depart_s;
+    req.end_s = a.end_s;
+    req.scratch_dir = !a.out.empty() ? a.out
+                                     : fmt::format("out/{}-{}-{}-s{}", std::filesystem::path(a.sumocfg).stem().string(),
+                                                   a.vehicle, a.driver, a.seed);
+    sc = ScenarioFromSumocfg(req);
   } else {
     if (a.scenario.empty()) {
       throw UserError(fmt::format("no scenario given (valid: {})", fmt::join(ScenarioNames(DataDir()), ", ")));
@@ -63,7 +74,11 @@ int Run(const RunArgs& a) {
   if (a.candidates < 0) throw UserError("--candidates must be positive");
   o.candidates = a.candidates;
   o.full_evaluation = a.full_evaluation;
-  if (a.end_s > 0) o.end_time_s = a.end_s;
+  if (a.end_s) {
+    if (!(*a.end_s > 0.0)) throw UserError(fmt::format("--end must be positive, got {}", *a.end_s));
+    o.end_time_s = *a.end_s;
+  }
+  o.ssm = !a.no_ssm;
   o.out_dir = !a.out.empty() ? a.out
                              : fmt::format("out/{}-{}-{}-s{}", sc.RunId(), a.vehicle, a.driver, a.seed);
   const RunOutcome r = RunScenario(sc, o);
@@ -92,8 +107,11 @@ const CommandRegistrar kRegistrar(
       app.add_option("--sumocfg", a->sumocfg, "Drive the ego in your own SUMO configuration");
       app.add_option("--from", a->from, "With --sumocfg: the ego's departure edge");
       app.add_option("--to", a->to, "With --sumocfg: the ego's destination edge");
-      app.add_option("--depart", a->depart_s, "With --sumocfg: departure time (s)")->capture_default_str();
-      app.add_option("--end", a->end_s, "End time (s); default: the scenario's");
+      app.add_option("--depart", a->depart_s, "With --sumocfg: departure time (s; default: the configuration's begin)");
+      app.add_option("--end", a->end_s,
+                     "End time (s); default: the scenario's, or the configuration's end, or (neither) a "
+                     "default derived from the route, printed and recorded in config.json");
+      app.add_flag("--no-ssm", a->no_ssm, "Switch SUMO's SSM device (ssm.xml, the TTC cross-check) off");
       app.add_option("--candidates", a->candidates,
                      "Candidate controls per planning update (default: the planner's, 150)");
       app.add_flag("--full-evaluation", a->full_evaluation,

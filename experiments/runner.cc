@@ -20,6 +20,7 @@
 #include "dynamics/vehicle_params.h"
 #include "experiments/cli_registry.h"
 #include "experiments/events.h"
+#include "experiments/sumocfg.h"
 
 namespace autonovi::experiments {
 
@@ -196,10 +197,11 @@ bridge::SessionConfig MakeSessionConfig(const RunContext& cx) {
   c.route_files = cx.sc.route_files;
   c.additional_files = cx.sc.additional_files;
   c.step_s = cx.sc.step_length_s;
+  c.begin_s = cx.sc.begin_s;
   c.seed = cx.opt.seed;
   c.run_dir = cx.opt.out_dir;
   c.road_mu = cx.sc.mu;
-  c.ssm_for_ego = true;
+  c.ssm_for_ego = cx.opt.ssm;
   c.extra_args = cx.sc.sumo_options;
   c.ego_log_extra_columns = {"target_speed_mps", "target_steer_rad", "u_t", "u_phi", "rule",
                              "emergency", "goal_index"};
@@ -211,7 +213,10 @@ bridge::SessionConfig MakeSessionConfig(const RunContext& cx) {
                 {"candidates", cx.opt.candidates},
                 {"full_evaluation", cx.opt.full_evaluation},
                 {"mu", cx.sc.mu},
-                {"end_time_s", cx.opt.end_time_s.value_or(cx.sc.end_time_s)}};
+                {"end_time_s", cx.opt.end_time_s.value_or(cx.sc.end_time_s)},
+                {"end_time_source", cx.opt.end_time_s ? "--end" : cx.sc.end_time_source},
+                {"step_length_s", cx.sc.step_length_s}};
+  if (!cx.sc.step_length_note.empty()) c.run_info["step_length_note"] = cx.sc.step_length_note;
   return c;
 }
 
@@ -404,10 +409,61 @@ void RunSumoDriver(RunContext& cx, double end_time_s) {
   }
 }
 
+// The ego's start lane and position for a --sumocfg run: the rightmost lane of
+// the departure edge that allows passenger cars, the front bumper one vehicle
+// length (plus 0.5 m) into it, so the whole footprint is on the lane.
+void ResolveAutoStart(const RoadMap& map, const dynamics::VehicleParams& v, Scenario* sc) {
+  const EdgeId e = map.FindEdge(sc->ego.edge);
+  if (e == kNone) {
+    throw UserError(fmt::format("--from edge '{}' is not in the network {}", sc->ego.edge, sc->network));
+  }
+  if (map.edge(e).function == EdgeFunction::kInternal) {
+    throw UserError(fmt::format("--from edge '{}' is an internal (junction) edge; give a normal edge", sc->ego.edge));
+  }
+  for (LaneId l : map.edge(e).lanes) {
+    if (!map.lane(l).Allows("passenger")) continue;
+    sc->ego.lane = map.lane(l).index;
+    sc->ego.pos_m = std::min(v.length_m + 0.5, map.lane_length(l));
+    return;
+  }
+  throw UserError(fmt::format("--from edge '{}' has no lane that allows passenger cars", sc->ego.edge));
+}
+
+// Free-flow time of a route: each edge's length at its first lane's speed limit.
+double FreeFlowTime(const RoadMap& map, const RoutePlan& plan) {
+  double t = 0.0;
+  for (EdgeId e : plan.edges) {
+    const LaneId l = map.edge(e).lanes.front();
+    t += map.lane_length(l) / std::max(1.0, map.lane(l).speed_limit_mps);
+  }
+  return t;
+}
+
+// With no end time given anywhere, a run lasts until the ego arrives, at most
+// 3 x the route's free-flow time (an average of a third of the speed limit,
+// the level of service of congested urban streets) plus 120 s (two signal
+// cycles of waiting).
+double DefaultEndTime(const RoadMap& map, const Scenario& sc, const dynamics::VehicleParams& v,
+                      double* free_flow_s) {
+  const EdgeId e = map.FindEdge(sc.ego.edge);
+  const LaneId l = map.edge(e).lanes.at(static_cast<size_t>(std::max(0, sc.ego.lane)));
+  const Vec2 p = map.PointOnLane(l, std::max(0.0, sc.ego.pos_m - 0.5 * v.length_m));
+  Router router(map);
+  const std::optional<RoutePlan> plan =
+      router.Plan(map.Project(l, p), ToRouteGoal(map, sc.goals.front(), sc.source_file));
+  if (!plan) {
+    throw UserError(fmt::format("{}: '{}' is unreachable from '{}' for a passenger car", sc.source_file,
+                                sc.goals.front().edge, sc.ego.edge));
+  }
+  *free_flow_s = FreeFlowTime(map, *plan);
+  return sc.ego.depart_s + 3.0 * *free_flow_s + 120.0;
+}
+
 }  // namespace
 
-RunOutcome RunScenario(const Scenario& sc, const RunOptions& opt) {
+RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
   if (opt.out_dir.empty()) throw std::invalid_argument("RunScenario: out_dir is required");
+  Scenario sc = scenario;
   if (sc.goals.empty()) throw UserError(fmt::format("{}: the scenario has no goals", sc.source_file));
   const dynamics::VehicleParams& vehicle = dynamics::VehicleByName(opt.vehicle);
   const auto wall0 = Clock::now();
@@ -416,6 +472,16 @@ RunOutcome RunScenario(const Scenario& sc, const RunOptions& opt) {
   RunContext cx(sc, opt, vehicle);
   try {
     cx.map = bridge::ReadNet(sc.network);
+    if (sc.ego.auto_lane_and_pos) ResolveAutoStart(cx.map, vehicle, &sc);
+    if (!opt.end_time_s && sc.end_time_source == "default") {
+      double free_flow_s = 0.0;
+      sc.end_time_s = DefaultEndTime(cx.map, sc, vehicle, &free_flow_s);
+      fmt::print(stderr,
+                 "autonovi run: {} sets no end time: the run ends when the ego arrives, at the latest at "
+                 "t = {:.0f} s (3 x the route's free-flow time {:.0f} s + 120 s after departure)\n",
+                 sc.source_file, sc.end_time_s, free_flow_s);
+    }
+    if (!sc.step_length_note.empty()) fmt::print(stderr, "autonovi run: {}\n", sc.step_length_note);
     cx.session = std::make_unique<bridge::Session>(MakeSessionConfig(cx), &cx.map);
     if (!sc.events.empty()) cx.events = std::make_unique<EventScheduler>(sc.events);
     // Background traffic runs alone until the ego departs.
@@ -457,34 +523,44 @@ RunOutcome RunScenario(const Scenario& sc, const RunOptions& opt) {
   return out;
 }
 
-Scenario ScenarioFromSumocfg(const std::string& sumocfg, const std::string& from_edge,
-                             const std::string& to_edge, double depart_s, double end_time_s) {
-  tinyxml2::XMLDocument doc;
-  if (!fs::exists(sumocfg)) throw UserError(fmt::format("{}: no such file", sumocfg));
-  if (doc.LoadFile(sumocfg.c_str()) != tinyxml2::XML_SUCCESS) {
-    throw UserError(fmt::format("{}:{}: malformed XML: {}", sumocfg, doc.ErrorLineNum(), doc.ErrorStr()));
-  }
-  const tinyxml2::XMLElement* root = doc.RootElement();
-  const tinyxml2::XMLElement* input = root != nullptr ? root->FirstChildElement("input") : nullptr;
-  const tinyxml2::XMLElement* net = input != nullptr ? input->FirstChildElement("net-file") : nullptr;
-  const char* value = net != nullptr ? net->Attribute("value") : nullptr;
-  if (value == nullptr) {
-    throw UserError(fmt::format("{}: no <input><net-file value=.../></input> in the configuration", sumocfg));
-  }
-  const fs::path base = fs::absolute(sumocfg).parent_path();
+Scenario ScenarioFromSumocfg(const SumocfgRequest& req) {
+  const SumoConfig cfg = ReadSumoConfig(req.sumocfg, req.scratch_dir);
   Scenario sc;
-  sc.name = fs::path(sumocfg).stem().string();
-  sc.source_file = sumocfg;
-  sc.sumocfg = fs::absolute(sumocfg).string();
-  sc.network = (base / value).lexically_normal().string();
-  if (!fs::exists(sc.network)) {
-    throw UserError(fmt::format("{}: net-file '{}' does not exist", sumocfg, sc.network));
+  sc.name = fs::path(req.sumocfg).stem().string();
+  sc.source_file = cfg.file;
+  sc.sumocfg = cfg.file;
+  sc.network = cfg.net_file;
+  sc.begin_s = cfg.begin_s.value_or(0.0);
+  const double depart = req.depart_s.value_or(sc.begin_s);
+  if (depart + 1e-9 < sc.begin_s) {
+    throw UserError(fmt::format("--depart {} is before the configuration's begin ({} s, {})", depart,
+                                sc.begin_s, cfg.file));
   }
-  sc.end_time_s = end_time_s;
-  sc.ego.edge = from_edge;
-  sc.ego.depart_s = depart_s;
+  if (req.end_s) {
+    sc.end_time_s = *req.end_s;
+    sc.end_time_source = "--end";
+  } else if (cfg.end_s) {
+    sc.end_time_s = *cfg.end_s;
+    sc.end_time_source = "configuration";
+  } else {
+    sc.end_time_s = 0.0;  // set by the runner once the route is known
+    sc.end_time_source = "default";
+  }
+  if (sc.end_time_source != "default" && !(sc.end_time_s > depart)) {
+    throw UserError(fmt::format("the end time {} s ({}) is not after the departure at {} s", sc.end_time_s,
+                                sc.end_time_source == "--end" ? "--end" : cfg.file, depart));
+  }
+  // The controller's PID and physics run at the project's step; SUMO follows it.
+  if (cfg.step_length_s && std::abs(*cfg.step_length_s - sc.step_length_s) > 1e-9) {
+    sc.step_length_note = fmt::format(
+        "the configuration's step-length {} s is overridden by the controller's {} s", *cfg.step_length_s,
+        sc.step_length_s);
+  }
+  sc.ego.edge = req.from_edge;
+  sc.ego.depart_s = depart;
+  sc.ego.auto_lane_and_pos = true;
   Goal g;
-  g.edge = to_edge;
+  g.edge = req.to_edge;
   sc.goals.push_back(g);
   return sc;
 }

@@ -46,6 +46,10 @@ struct RunOptions {
   // Cost and check every candidate (PlannerConfig::prune_candidates off): the
   // paper's per-update work, for timing experiments. The choice is the same.
   bool full_evaluation = false;
+  // SUMO's SSM device on the ego (ssm.xml, ssm_min_ttc_s). On by default: it is
+  // the independent cross-check of the TTC metric; a SUMO abort inside it is
+  // survived like any other (RunScenarioSupervised).
+  bool ssm = true;
 };
 
 struct RunOutcome {
@@ -60,9 +64,18 @@ struct RunOutcome {
 // goal, SUMO failing); status.json then says "failed" with the message.
 RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options);
 
-// A scenario built from a user's own SUMO configuration: the ego departs on
-// `from_edge` at `depart_s` and drives to the end of `to_edge`.
-Scenario ScenarioFromSumocfg(const std::string& sumocfg, const std::string& from_edge,
-                             const std::string& to_edge, double depart_s, double end_time_s);
+// A scenario built from a user's own SUMO configuration (experiments/sumocfg.h:
+// any form SUMO accepts): the ego departs on `from_edge` at `depart_s`
+// (default: the configuration's begin) on the rightmost lane that allows
+// passenger cars, and drives to the end of `to_edge`. End time: `end_s`, else
+// the configuration's end, else a default the runner derives from the route
+// (RunScenario prints it and records it in config.json). The configuration's
+// step-length, if different, is overridden by the controller's (recorded).
+struct SumocfgRequest {
+  std::string sumocfg, from_edge, to_edge;
+  std::optional<double> depart_s, end_s;
+  std::string scratch_dir;  // where SUMO writes the normalized copy (the run directory)
+};
+Scenario ScenarioFromSumocfg(const SumocfgRequest& request);
 
 }  // namespace autonovi::experiments

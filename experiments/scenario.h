@@ -47,6 +47,9 @@ struct EgoStart {
   double speed_mps = 0.0;
   double depart_s = 0.0;
   std::optional<double> desired_speed_mps;  // cruise speed cap, else lane limits
+  // Set for --sumocfg runs: the rightmost lane of `edge` that allows passenger
+  // cars, front bumper one vehicle length into it (lane and pos_m ignored).
+  bool auto_lane_and_pos = false;
 };
 
 // A goal is an edge (reached on entering it) or a point (reached within radius_m).
@@ -67,7 +70,12 @@ struct Scenario {
   std::vector<std::string> additional_files;
   std::vector<std::string> sumo_options;
   double step_length_s = 0.05;
+  double begin_s = 0.0;           // SUMO's begin (a configuration's), the run's t_0
   double end_time_s = 60.0;
+  // Where end_time_s comes from: "scenario", "configuration", "--end", or
+  // "default" (the runner derives it from the route; see RunScenario).
+  std::string end_time_source = "scenario";
+  std::string step_length_note;   // why the step differs from a configuration's, if it does
   double mu = 1.0;
   EgoStart ego;
   std::vector<Goal> goals;

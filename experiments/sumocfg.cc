@@ -1,0 +1,236 @@
+#include "experiments/sumocfg.h"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <tinyxml2.h>
+
+#include "experiments/cli_registry.h"
+
+namespace autonovi::experiments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A configuration is a few dozen lines; anything far larger is not one.
+constexpr size_t kMaxConfigBytes = 1 << 20;
+
+std::vector<std::string> SplitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',' || c == ' ' || c == '\t' || c == '\n') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(c);
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+// SUMO time values: seconds ("100", "0.5") or h:m:s / d:h:m:s.
+std::optional<double> ParseTime(const std::string& v) {
+  std::vector<double> parts;
+  std::stringstream ss(v);
+  std::string tok;
+  while (std::getline(ss, tok, ':')) {
+    char* end = nullptr;
+    const double x = std::strtod(tok.c_str(), &end);
+    if (tok.empty() || end == tok.c_str() || *end != '\0' || !std::isfinite(x)) return std::nullopt;
+    parts.push_back(x);
+  }
+  if (parts.empty() || parts.size() > 4) return std::nullopt;
+  static const double kScale[] = {1.0, 60.0, 3600.0, 86400.0};
+  double t = 0.0;
+  for (size_t i = 0; i < parts.size(); ++i) t += parts[parts.size() - 1 - i] * kScale[i];
+  return t;
+}
+
+std::string Resolve(const std::string& base_dir, const std::string& p) {
+  fs::path path(p);
+  if (path.is_relative()) path = fs::path(base_dir) / path;
+  return path.lexically_normal().string();
+}
+
+// The line of `file` where option `name` is set, 0 when not found.
+int LineOfOption(const std::string& file, const std::string& name) {
+  std::ifstream f(file);
+  std::string line;
+  int n = 0;
+  while (std::getline(f, line)) {
+    ++n;
+    if (line.find("<" + name) != std::string::npos) return n;
+  }
+  return 0;
+}
+
+std::string ReadSmallFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string s;
+  char buf[4096];
+  while (f.read(buf, sizeof buf) || f.gcount() > 0) {
+    s.append(buf, static_cast<size_t>(f.gcount()));
+    if (s.size() > kMaxConfigBytes) break;
+  }
+  return s;
+}
+
+// SUMO's first error message in its output, and the user-file line it points at.
+std::string SumoRejection(const std::string& cfg, const std::string& log) {
+  std::vector<std::string> errors;
+  std::stringstream ss(log);
+  std::string line;
+  while (std::getline(ss, line)) {
+    if (line.rfind("Error: ", 0) == 0) errors.push_back(line.substr(7));
+  }
+  int line_no = 0;
+  static const std::regex kAt(R"(At line/column (\d+)/(\d+))");
+  static const std::regex kNoOption(R"(No option with the name '([^']+)' exists)");
+  std::smatch m;
+  std::string problem;
+  for (const std::string& e : errors) {
+    if (std::regex_search(e, m, kAt)) {
+      line_no = std::stoi(m[1].str());
+      continue;
+    }
+    if (e.rfind("Could not load configuration", 0) == 0 || e.empty()) continue;
+    if (problem.empty()) problem = e;
+    if (std::regex_search(e, m, kNoOption)) line_no = LineOfOption(cfg, m[1].str());
+  }
+  if (problem.empty()) problem = errors.empty() ? "SUMO rejects the configuration" : errors.front();
+  return fmt::format("{}:{}: {}", cfg, line_no, problem);
+}
+
+}  // namespace
+
+SumoConfig ParseSumoConfigXml(const std::string& xml_text, const std::string& file,
+                              const std::string& base_dir) {
+  if (xml_text.size() > kMaxConfigBytes) {
+    throw UserError(fmt::format("{}:0: larger than {} bytes; not a SUMO configuration", file, kMaxConfigBytes));
+  }
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml_text.data(), xml_text.size()) != tinyxml2::XML_SUCCESS) {
+    throw UserError(fmt::format("{}:{}: malformed XML: {}", file, doc.ErrorLineNum(), doc.ErrorStr()));
+  }
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::strcmp(root->Name(), "configuration") != 0) {
+    throw UserError(fmt::format("{}:{}: the root element is not <configuration>", file,
+                                root != nullptr ? root->GetLineNum() : 1));
+  }
+  SumoConfig c;
+  c.file = file;
+  int net_line = 0;
+  // Options are either sections' children or (flat style) the root's children.
+  auto take = [&](const tinyxml2::XMLElement* opt) {
+    const std::string name = opt->Name();
+    const char* v = opt->Attribute("value");
+    if (v == nullptr) return;
+    const std::string value = v;
+    auto need_time = [&](std::optional<double>* out) {
+      const std::optional<double> t = ParseTime(value);
+      if (!t) {
+        throw UserError(fmt::format("{}:{}: <{}> value '{}' is not a time", file, opt->GetLineNum(), name, value));
+      }
+      *out = *t;
+    };
+    if (name == "net-file") {
+      c.net_file = Resolve(base_dir, value);
+      net_line = opt->GetLineNum();
+    } else if (name == "route-files") {
+      for (const auto& p : SplitList(value)) c.route_files.push_back(Resolve(base_dir, p));
+    } else if (name == "additional-files") {
+      for (const auto& p : SplitList(value)) c.additional_files.push_back(Resolve(base_dir, p));
+    } else if (name == "begin") {
+      need_time(&c.begin_s);
+    } else if (name == "end") {
+      need_time(&c.end_s);
+    } else if (name == "step-length") {
+      need_time(&c.step_length_s);
+      if (!(*c.step_length_s > 0.0)) {
+        throw UserError(fmt::format("{}:{}: <step-length> must be positive, got '{}'", file, opt->GetLineNum(), value));
+      }
+    } else if (name == "seed") {
+      char* end = nullptr;
+      const long s = std::strtol(value.c_str(), &end, 10);
+      if (value.empty() || *end != '\0' || s < 0 || s > 2147483647L) {
+        throw UserError(fmt::format("{}:{}: <seed> value '{}' is not a seed", file, opt->GetLineNum(), value));
+      }
+      c.seed = static_cast<int>(s);
+    }
+  };
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e != nullptr; e = e->NextSiblingElement()) {
+    if (e->Attribute("value") != nullptr) {
+      take(e);
+      continue;
+    }
+    for (const tinyxml2::XMLElement* o = e->FirstChildElement(); o != nullptr; o = o->NextSiblingElement()) take(o);
+  }
+  if (c.net_file.empty()) {
+    throw UserError(fmt::format("{}:{}: the configuration names no net-file", file, root->GetLineNum()));
+  }
+  if (!fs::exists(c.net_file)) {
+    throw UserError(fmt::format("{}:{}: net-file '{}' does not exist", file, net_line, c.net_file));
+  }
+  for (const auto* list : {&c.route_files, &c.additional_files}) {
+    for (const std::string& p : *list) {
+      if (!fs::exists(p)) throw UserError(fmt::format("{}:0: file '{}' does not exist", file, p));
+    }
+  }
+  return c;
+}
+
+SumoConfig ReadSumoConfig(const std::string& path, const std::string& scratch_dir,
+                          const std::string& sumo_binary) {
+  if (!fs::exists(path)) throw UserError(fmt::format("{}: no such file", path));
+  if (fs::file_size(path) > kMaxConfigBytes) {
+    throw UserError(fmt::format("{}:0: larger than {} bytes; not a SUMO configuration", path, kMaxConfigBytes));
+  }
+  const std::string cfg = fs::absolute(path).lexically_normal().string();
+  fs::create_directories(scratch_dir);
+  const std::string copy = (fs::absolute(scratch_dir) / "normalized.sumocfg").string();
+  const std::string log = (fs::absolute(scratch_dir) / "normalize.log").string();
+  fs::remove(copy);
+  const std::vector<std::string> args = {sumo_binary, "-c", cfg, "--save-configuration", copy};
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", log, std::strerror(errno)));
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fd);
+    throw std::runtime_error(fmt::format("fork failed: {}", std::strerror(errno)));
+  }
+  if (pid == 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  close(fd);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (rc == 127) throw std::runtime_error(fmt::format("cannot run '{}' to read {}", sumo_binary, cfg));
+  if (rc != 0 || !fs::exists(copy)) throw UserError(SumoRejection(cfg, ReadSmallFile(log)));
+  // SUMO rewrote every path relative to the copy; errors still name the user's file.
+  SumoConfig c = ParseSumoConfigXml(ReadSmallFile(copy), cfg, fs::path(copy).parent_path().string());
+  c.file = cfg;
+  return c;
+}
+
+}  // namespace autonovi::experiments
