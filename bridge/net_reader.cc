@@ -38,6 +38,7 @@ class NetParser {
     return v ? Number(el, name, v) : def;
   }
   int OptionalInt(const XMLElement* el, const char* name, int def) const;
+  std::vector<LinkRequest> Requests(const XMLElement* junction) const;
   std::vector<Vec2> Shape(const XMLElement* el, const char* name, bool required) const;
   std::vector<std::string> Words(const std::string& s) const;
 
@@ -221,8 +222,40 @@ void NetParser::ReadJunctions(const XMLElement* net) {
     jn.shape = Shape(j, "shape", /*required=*/false);
     for (const std::string& l : Words(Optional(j, "incLanes"))) jn.incoming_lanes.push_back(LaneRef(j, l));
     for (const std::string& l : Words(Optional(j, "intLanes"))) jn.internal_lanes.push_back(LaneRef(j, l));
+    jn.requests = Requests(j);
     map_.AddJunction(std::move(jn));
   }
+}
+
+// The junction's logic: one <request index response foes cont> per link.
+// SUMO writes bit j of response / foes at string position n - 1 - j.
+std::vector<LinkRequest> NetParser::Requests(const XMLElement* j) const {
+  std::vector<LinkRequest> out;
+  std::vector<const XMLElement*> els;
+  for (const XMLElement* r = j->FirstChildElement("request"); r; r = r->NextSiblingElement("request")) els.push_back(r);
+  out.resize(els.size());
+  std::vector<char> seen(els.size(), 0);
+  for (const XMLElement* r : els) {
+    const int index = OptionalInt(r, "index", -1);
+    if (index < 0 || static_cast<size_t>(index) >= els.size() || seen[static_cast<size_t>(index)])
+      Fail(r, fmt::format("<request> index '{}' is missing, out of range or repeated", Optional(r, "index")));
+    seen[static_cast<size_t>(index)] = 1;
+    LinkRequest& q = out[static_cast<size_t>(index)];
+    auto bits = [&](const char* name) {
+      const std::string text = Required(r, name);
+      if (text.size() != els.size() || text.find_first_not_of("01") != std::string::npos)
+        Fail(r, fmt::format("<request> '{}' must be {} characters 0/1: '{}'", name, els.size(), text));
+      std::vector<char> v(text.size());
+      for (size_t k = 0; k < text.size(); ++k) v[k] = text[text.size() - 1 - k] == '1';
+      return v;
+    };
+    q.response = bits("response");
+    q.foes = bits("foes");
+    const std::string cont = Optional(r, "cont", "0");
+    if (cont != "0" && cont != "1") Fail(r, fmt::format("<request> 'cont' must be 0 or 1: '{}'", cont));
+    q.cont = cont == "1";
+  }
+  return out;
 }
 
 void NetParser::ReadConnections(const XMLElement* net) {

@@ -3,7 +3,9 @@
 //
 // What is read:
 //   * <junction>: id, type, x/y, shape, incLanes, intLanes (all junctions,
-//     internal ones included; they are referred to by internal edges);
+//     internal ones included; they are referred to by internal edges), and
+//     its logic: <request index response foes cont> per link (RoadMap::
+//     Finalize maps link i to the connection through intLanes[i]);
 //   * <edge>: id, function (normal / internal / crossing / walkingarea /
 //     connector), from/to (internal edges: the junction named by the id prefix
 //     ":J_..."), priority, and its <lane>s: id, index, shape (centre line in the

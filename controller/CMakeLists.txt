@@ -20,6 +20,7 @@ add_library(autonovi_controller
   route.cc
   behavior.cc
   traffic_rules.cc
+  right_of_way.cc
 )
 target_include_directories(autonovi_controller PUBLIC ${AUTONOVI_SOURCE_ROOT})
 target_link_libraries(autonovi_controller PUBLIC autonovi_dynamics Eigen3::Eigen fmt::fmt)

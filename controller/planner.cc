@@ -304,8 +304,11 @@ void Planner::UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state
   state.path_clear = candidates_[0].feasible && !candidates_[0].hit.collides() &&
                      candidates_[0].speed_mps >= guide_.target_speed_mps - 1e-9;
   if (rules_.has_yield && state.path_clear) {
-    state.path_clear = !FoeArrivesWithin(map_, rules_.yield, snapshot.neighbors,
-                                         config_.rules.conflict_time_gap_s);
+    EgoAtJunction ego;
+    ego.line_distance_m = rules_.yield.ego_line_distance_m;
+    ego.speed_mps = snapshot.ego.speed_mps;
+    ego.length_m = profile_.length_m;
+    state.path_clear = GapAccepted(map_, config_.rules.gap, rules_.yield, snapshot.neighbors, ego);
   }
 }
 

@@ -120,6 +120,57 @@ void RoadMap::Finalize() {
   }
   for (size_t i = 0; i < junctions_.size(); ++i)
     junction_by_id_[junctions_[i].id] = static_cast<JunctionId>(i);
+  LinkConnections();
+}
+
+void RoadMap::SetJunctionLogic(JunctionId j, std::vector<LinkRequest> requests) {
+  junctions_.at(static_cast<size_t>(j)).requests = std::move(requests);
+  for (Connection& c : connections_) c.junction_link = -1;
+  LinkConnections();
+}
+
+void RoadMap::LinkConnections() {
+  // Link i of a junction is the connection whose internal lanes include
+  // internal_lanes[i] (SUMO lists one internal lane per link, in link order).
+  std::unordered_map<LaneId, int> link_of_lane;
+  for (Junction& j : junctions_) {
+    j.link_connections.assign(j.internal_lanes.size(), kNone);
+    if (j.requests.empty()) continue;
+    link_of_lane.clear();
+    for (size_t i = 0; i < j.internal_lanes.size(); ++i) link_of_lane[j.internal_lanes[i]] = static_cast<int>(i);
+    for (LaneId in : j.incoming_lanes) {
+      if (in < 0 || static_cast<size_t>(in) >= lanes_.size() || lanes_[static_cast<size_t>(in)].internal) continue;
+      for (ConnectionId c : lanes_[static_cast<size_t>(in)].outgoing) {
+        for (LaneId v : ViaChain(c)) {
+          auto it = link_of_lane.find(v);
+          if (it == link_of_lane.end()) continue;
+          connections_[static_cast<size_t>(c)].junction_link = it->second;
+          j.link_connections[static_cast<size_t>(it->second)] = c;
+          break;
+        }
+      }
+    }
+  }
+}
+
+JunctionId RoadMap::LinkJunction(ConnectionId c) const {
+  const Connection& con = connection(c);
+  if (con.junction_link < 0) return kNone;
+  return edge(lane(con.from_lane).edge).to;
+}
+
+std::vector<int> RoadMap::MustYieldTo(ConnectionId c) const {
+  std::vector<int> out;
+  const JunctionId j = LinkJunction(c);
+  if (j == kNone) return out;
+  const Junction& jn = junction(j);
+  const size_t i = static_cast<size_t>(connection(c).junction_link);
+  if (i >= jn.requests.size()) return out;
+  const std::vector<char>& r = jn.requests[i].response;
+  for (size_t k = 0; k < r.size(); ++k) {
+    if (r[k] && k != i) out.push_back(static_cast<int>(k));
+  }
+  return out;
 }
 
 LaneId RoadMap::FindLane(const std::string& id) const {

@@ -87,6 +87,20 @@ struct Connection {
   std::string state;         // SUMO link state: M, m, =, s, w, o, O ...
   std::string tl_id;         // traffic light controlling it, empty if none
   int link_index = -1;       // index into that light's state string
+  // Index of this connection in its junction's logic (Junction::requests),
+  // -1 when the junction has none or the connection is not one of its links
+  // (set by RoadMap::Finalize from Junction::internal_lanes).
+  int junction_link = -1;
+};
+
+// SUMO's junction logic for one link of a junction (a connection through it,
+// or a pedestrian crossing), the .net.xml's <request index response foes
+// cont>. Entry j refers to link j of the same junction (SUMO writes the bit
+// strings with link 0 last; the reader reverses them).
+struct LinkRequest {
+  std::vector<char> response;  // 1: this link must yield to link j
+  std::vector<char> foes;      // 1: link j conflicts with this link (crosses or merges)
+  bool cont = false;           // the link may wait inside the junction (internal stop)
 };
 
 struct Junction {
@@ -95,7 +109,13 @@ struct Junction {
   Vec2 position = Vec2::Zero();
   std::vector<Vec2> shape;          // polygon, may be empty
   std::vector<LaneId> incoming_lanes;
+  // SUMO's intLanes: internal_lanes[i] is an internal lane of link i (the
+  // lane after the internal stop for links with cont), crossings included.
   std::vector<LaneId> internal_lanes;
+  std::vector<LinkRequest> requests;  // by link index; empty: no logic in the network
+  // By link index: the connection from a normal lane that is link i (kNone for
+  // a crossing); filled by RoadMap::Finalize.
+  std::vector<ConnectionId> link_connections;
 };
 
 // A lane position: lane and arc length along its centre line.
@@ -115,6 +135,9 @@ class RoadMap {
   ConnectionId AddConnection(Connection c);  // links into the lanes' in/out lists
   // Sorts edge lane lists by index and builds lookup tables; call once after adding.
   void Finalize();
+  // Replaces a junction's logic (one request per entry of its internal_lanes)
+  // and links the connections to it again (tests building maps by hand).
+  void SetJunctionLogic(JunctionId j, std::vector<LinkRequest> requests);
 
   // --- access ---
   const std::vector<Lane>& lanes() const { return lanes_; }
@@ -168,11 +191,18 @@ class RoadMap {
                                      double max_distance_m = 5.0) const;
   // Arc length of the stop line of a lane that ends at a junction: the lane's end.
   double StopLineS(LaneId lane) const { return lane_length(lane); }
+  // The links connection `c` must yield to at its junction (its request's
+  // response bits), as link indices; empty when it has priority or the
+  // junction carries no logic.
+  std::vector<int> MustYieldTo(ConnectionId c) const;
+  // The junction whose logic holds connection c's link (kNone: none).
+  JunctionId LinkJunction(ConnectionId c) const;
   // Junction at the end of a normal lane (kNone for internal lanes).
   JunctionId JunctionAtEnd(LaneId lane) const;
   double lane_length(LaneId lane) const;
 
  private:
+  void LinkConnections();  // Connection::junction_link, Junction::link_connections
   std::vector<Lane> lanes_;
   std::vector<Edge> edges_;
   std::vector<Junction> junctions_;

@@ -19,63 +19,7 @@ double RequiredDecel(double speed_mps, double distance_m) {
   return speed_mps * speed_mps / (2.0 * distance_m);
 }
 
-// ------------------------------------------------------------ foe paths ---
-
 namespace {
-
-// The polyline a connection drives through the junction: its via lanes, or
-// the straight segment from the stop line to the destination lane's start.
-std::vector<Vec2> ConnectionPath(const RoadMap& map, ConnectionId c, std::vector<LaneId>* via) {
-  const Connection& con = map.connection(c);
-  *via = map.ViaChain(c);
-  std::vector<Vec2> pts;
-  for (LaneId l : *via) {
-    for (const Vec2& p : map.lane(l).center.points()) {
-      if (pts.empty() || (pts.back() - p).norm() > 1e-9) pts.push_back(p);
-    }
-  }
-  if (pts.size() < 2) {
-    pts = {map.PointOnLane(con.from_lane, map.lane_length(con.from_lane)), map.PointOnLane(con.to_lane, 0.0)};
-  }
-  return pts;
-}
-
-// First crossing of two polylines (in a's order): arc lengths on both and the point.
-bool FirstCrossing(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double* sa, double* sb, Vec2* pt) {
-  double acc_a = 0.0;
-  for (size_t i = 0; i + 1 < a.size(); ++i) {
-    const Vec2 p = a[i], r = a[i + 1] - a[i];
-    double best_t = 2.0, best_sb = 0.0;
-    double acc_b = 0.0;
-    for (size_t j = 0; j + 1 < b.size(); ++j) {
-      const Vec2 q = b[j], s = b[j + 1] - b[j];
-      const double den = Cross(r, s);
-      if (std::abs(den) > 1e-12) {
-        const double t = Cross(q - p, s) / den;
-        const double u = Cross(q - p, r) / den;
-        if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0 && t < best_t) {
-          best_t = t;
-          best_sb = acc_b + u * s.norm();
-        }
-      }
-      acc_b += s.norm();
-    }
-    if (best_t <= 1.0) {
-      *sa = acc_a + best_t * r.norm();
-      *sb = best_sb;
-      *pt = p + best_t * r;
-      return true;
-    }
-    acc_a += r.norm();
-  }
-  return false;
-}
-
-double PathLength(const std::vector<Vec2>& pts) {
-  double len = 0.0;
-  for (size_t i = 0; i + 1 < pts.size(); ++i) len += (pts[i + 1] - pts[i]).norm();
-  return len;
-}
 
 std::vector<LaneId> IncomingLanes(const RoadMap& map, JunctionId j) {
   std::vector<LaneId> lanes = map.junction(j).incoming_lanes;
@@ -89,65 +33,6 @@ std::vector<LaneId> IncomingLanes(const RoadMap& map, JunctionId j) {
 }
 
 }  // namespace
-
-std::vector<FoePath> FindFoePaths(const RoadMap& map, ConnectionId ego_connection) {
-  std::vector<FoePath> foes;
-  const Connection& ec = map.connection(ego_connection);
-  const EdgeId ego_from = map.lane(ec.from_lane).edge;
-  const JunctionId j = map.edge(ego_from).to;
-  if (j == kNone) return foes;
-  std::vector<LaneId> ego_via;
-  const std::vector<Vec2> ego_path = ConnectionPath(map, ego_connection, &ego_via);
-  for (LaneId l : IncomingLanes(map, j)) {
-    const Lane& ln = map.lane(l);
-    // Foes are vehicles and cyclists; sidewalks (pedestrian-only) are not approaches.
-    if (ln.edge == ego_from || ln.internal || !(ln.Allows("passenger") || ln.Allows("bicycle"))) continue;
-    for (ConnectionId c : ln.outgoing) {
-      if (map.edge(map.lane(map.connection(c).to_lane).edge).function != EdgeFunction::kNormal) continue;
-      FoePath f;
-      f.connection = c;
-      f.approach_lane = l;
-      const std::vector<Vec2> path = ConnectionPath(map, c, &f.via);
-      f.merge = map.connection(c).to_lane == ec.to_lane;
-      if (f.merge) {
-        f.conflict_point = path.back();
-        f.conflict_s_m = PathLength(path);
-        f.ego_conflict_s_m = PathLength(ego_path);
-      } else if (!FirstCrossing(ego_path, path, &f.ego_conflict_s_m, &f.conflict_s_m, &f.conflict_point)) {
-        continue;
-      }
-      foes.push_back(std::move(f));
-    }
-  }
-  return foes;
-}
-
-bool FoeArrivesWithin(const RoadMap& map, const YieldRequest& yield, const std::vector<Neighbor>& neighbors,
-                      double time_gap_s) {
-  constexpr double kInsideZoneM = 3.0;
-  for (const FoePath& f : yield.foes) {
-    for (const Neighbor& n : neighbors) {
-      if (n.lane == kNone) continue;
-      const double front = n.lane_s_m + 0.5 * n.box.length_m;
-      double dist = 0.0;
-      if (n.lane == f.approach_lane) {
-        dist = map.lane_length(n.lane) - front + f.conflict_s_m;
-      } else {
-        auto it = std::find(f.via.begin(), f.via.end(), n.lane);
-        if (it == f.via.end()) continue;
-        double before = 0.0;
-        for (auto k = f.via.begin(); k != it; ++k) before += map.lane_length(*k);
-        dist = f.conflict_s_m - (before + front);
-        if (dist <= 0.0) {
-          if (dist >= -(kInsideZoneM + n.box.length_m)) return true;  // in the conflict area now
-          continue;                                                   // already past it
-        }
-      }
-      if (dist / std::max(n.speed_mps, 0.1) <= time_gap_s) return true;
-    }
-  }
-  return false;
-}
 
 // ---------------------------------------------------------------- rules ---
 
@@ -278,6 +163,7 @@ void Hold(Ctx& c, const Approach& a, RuleReason reason) {
 void FillYield(Ctx& c, const Approach& a, const std::vector<FoePath>& foes) {
   c.out.has_yield = true;
   YieldRequest& y = c.out.yield;
+  y.ego_line_distance_m = a.distance_m;
   y.junction = a.junction;
   y.ego_connection = a.connection;
   y.foes = foes;
@@ -296,9 +182,15 @@ double CapSoFar(const Ctx& c) {
   return b != nullptr ? b->speed_cap_mps : kNoSpeedCap;
 }
 
+// The foes the ego yields to: the junction's logic when the network has it,
+// else every crossing or merging connection.
+std::vector<FoePath> FoesOf(const RoadMap& map, ConnectionId c) {
+  return HasJunctionLogic(map, c) ? YieldFoes(map, c) : FindFoePaths(map, c);
+}
+
 void StopSignRule(Ctx& c, const Approach& a) {
-  // The crossing traffic the planner must see clear (FoeArrivesWithin).
-  const std::vector<FoePath> foes = FindFoePaths(c.map, a.connection);
+  // The traffic the planner must see a gap in (GapAccepted).
+  const std::vector<FoePath> foes = FoesOf(c.map, a.connection);
   if (!foes.empty()) FillYield(c, a, foes);
   c.out.yield.committed = c.state.go;
   if (c.state.go) {
@@ -372,6 +264,9 @@ void AllWayRule(Ctx& c, const Approach& a) {
 
 bool IsPermissive(const RoadMap& map, const Approach& a, const WorldSnapshot& snap, const std::vector<FoePath>& foes) {
   if (snap.signal && snap.signal->state == SignalState::kGreenMinor) return true;
+  // With the junction's logic: the ego has foes to yield to (`foes`); at a
+  // signal only a minor green yields (a major green is open).
+  if (HasJunctionLogic(map, a.connection)) return !(a.type == JunctionType::kTrafficLight && snap.signal);
   if (a.type == JunctionType::kTrafficLight && snap.signal) return false;  // the light decides
   const Connection& con = map.connection(a.connection);
   if (con.state == "m" || con.state == "=" || con.state == "Z") return true;
@@ -384,7 +279,7 @@ bool IsPermissive(const RoadMap& map, const Approach& a, const WorldSnapshot& sn
 }
 
 void YieldRule(Ctx& c, const Approach& a) {
-  const std::vector<FoePath> foes = FindFoePaths(c.map, a.connection);
+  const std::vector<FoePath> foes = FoesOf(c.map, a.connection);
   if (foes.empty() || !IsPermissive(c.map, a, c.snap, foes)) return;
   FillYield(c, a, foes);
   YieldRequest& y = c.out.yield;

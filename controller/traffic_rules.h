@@ -15,9 +15,9 @@
 //     stopped_speed_mps within stop_zone_m of the stop point), then hold at 0
 //     until the planner reports the path clear (inputs.path_clear, from its
 //     collision check of the guiding path), then go (latched per junction).
-//     The result carries a YieldRequest with the crossing foes (has_yield) so
-//     the planner's clear check can include FoeArrivesWithin: with v_rule = 0
-//     the guiding path itself is trivially collision-free.
+//     The result carries a YieldRequest with the foes (has_yield) so the
+//     planner's clear check includes the gap acceptance (GapAccepted): with
+//     v_rule = 0 the guiding path itself is trivially collision-free.
 //   * all-way stop (kAllwayStop or link state 'w'): full stop as above; a queue
 //     of arrival order at the junction's approaches: a neighbour counts as
 //     arrived when it is on an incoming lane of the junction, within
@@ -25,10 +25,13 @@
 //     allway_arrival_speed_mps; it leaves the queue when no longer seen there.
 //     The ego goes when no queued neighbour arrived before it and no neighbour
 //     moves inside the junction (a driver going out of turn is deferred to).
-//   * yield (permissive turns: link state 'm', '=', 'Z', green-minor 'g', or a
-//     left turn across oncoming straight traffic): "limit the speed controls
-//     until the guiding path is safe": a YieldRequest names the foe lanes whose
-//     connections cross or merge into the ego's via lanes; until
+//   * yield: "limit the speed controls until the guiding path is safe". Whom
+//     the ego yields to comes from the junction's logic (right_of_way.h:
+//     the links its request's response names; at a signal only on a
+//     green-minor 'g'); a network without logic falls back on link states
+//     ('m', '=', 'Z', 'g') and a left turn across oncoming straight traffic,
+//     with every crossing or merging connection as a foe. A YieldRequest
+//     names the foes and their conflict areas; until
 //     inputs.path_clear the cap is the red-light stop at the line (waiting
 //     there once stopped). Once clear, or once the ego can no longer stop
 //     comfortably / its front is past the line, it commits and goes.
@@ -56,6 +59,7 @@
 
 #include "controller/geometry.h"
 #include "controller/planning_grid.h"
+#include "controller/right_of_way.h"
 #include "controller/road_map.h"
 #include "controller/stop_point.h"
 #include "controller/world_snapshot.h"
@@ -74,7 +78,7 @@ struct TrafficRuleConfig {
   double inside_junction_speed_mps = 0.5;  // neighbour on an internal lane faster than this
                                            // is "moving inside the junction"
   double arrival_tie_s = 0.05;           // arrivals within this of the ego's count as earlier
-  double conflict_time_gap_s = 4.0;      // FoeArrivesWithin default gap
+  GapAcceptanceConfig gap;               // when a yielding ego may go (right_of_way.h)
   double lookahead_m = 150.0;            // signals / junctions farther than this are ignored
   bool wrong_lane_rule = true;           // the wrong-lane stop (see above)
   double wrong_lane_merge_room_m = 20.0;  // stop this far before the end of a wrong lane
@@ -85,27 +89,6 @@ struct TrafficRuleConfig {
   // point) is lower (StopPoint::leave_speed_mps): a merge from a standstill
   // into a queue must match the queue's speed.
   double wrong_lane_merge_speed_mps = 6.0;
-};
-
-// One foe connection of a permissive turn and where it meets the ego's path.
-struct FoePath {
-  ConnectionId connection = kNone;
-  LaneId approach_lane = kNone;        // the foe's normal lane entering the junction
-  std::vector<LaneId> via;             // its internal lanes
-  Vec2 conflict_point = Vec2::Zero();  // first crossing / merge point with the ego's path
-  double conflict_s_m = 0.0;           // foe's arc length along via from the stop line to it
-  double ego_conflict_s_m = 0.0;       // ego's arc length along its via from its stop line
-  bool merge = false;                  // shares the destination lane instead of crossing
-};
-
-// Region and lanes the planner must see clear before a permissive turn.
-struct YieldRequest {
-  JunctionId junction = kNone;
-  ConnectionId ego_connection = kNone;
-  std::vector<FoePath> foes;
-  std::vector<LaneId> foe_lanes;        // all approach + internal lanes of the foes
-  double max_speed_mps = kNoSpeedCap;   // cap until the path is clear
-  bool committed = false;               // the ego goes regardless (cannot stop / clear seen)
 };
 
 // A vehicle stopped at an all-way stop approach.
@@ -168,19 +151,5 @@ double RequiredDecel(double speed_mps, double distance_m);
 TrafficRuleResult ApplyTrafficRules(const RoadMap& map, const TrafficRuleConfig& config,
                                     const WorldSnapshot& snapshot, const TrafficRuleInputs& inputs,
                                     TrafficRuleState& state);
-
-// Foe connections of `ego_connection` at its junction: connections from other
-// approach edges (lanes open to passenger cars or bicycles, not sidewalks) onto
-// normal edges, whose via lanes cross the ego's via lanes, or that end on the
-// ego's destination lane (merge). Works on the via centre lines (or on the
-// straight segment stop line -> destination start when a connection has none).
-std::vector<FoePath> FindFoePaths(const RoadMap& map, ConnectionId ego_connection);
-
-// True when a neighbour on a foe's approach or via lane reaches that foe's
-// conflict point within time_gap_s at its current speed (distance / max(speed,
-// 0.1)); neighbours already inside the conflict area (within 3 m past it on the
-// via) count as arriving now.
-bool FoeArrivesWithin(const RoadMap& map, const YieldRequest& yield,
-                      const std::vector<Neighbor>& neighbors, double time_gap_s);
 
 }  // namespace autonovi

@@ -2,6 +2,7 @@
 // networks/demo/demo.net.xml) and broken files with "FILE:LINE: problem" errors.
 #include "bridge/net_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -101,6 +102,26 @@ TEST_F(DemoNet, ClosestPointAndArcLength) {
   EXPECT_NEAR(map().HeadingOnLane(L("C_W_1"), 10.0), kPi, 1e-9);
   EXPECT_NEAR(map().StopLineS(L("W_C_1")), 242.8, 1e-9);
   EXPECT_EQ(map().junction(map().JunctionAtEnd(L("W_C_1"))).id, "C");
+}
+
+TEST_F(DemoNet, ReadsTheJunctionLogic) {
+  const Junction& c = map().junction(map().FindJunction("C"));
+  ASSERT_EQ(c.requests.size(), 18u);  // 14 connections and 4 crossings
+  ASSERT_EQ(c.requests[11].response.size(), 18u);
+  // <request index="11" response="101000001010000100" ...>: link 0 is the
+  // last character, so link 11 (W_C_1 -> C_E_1) yields to links 2, 7, 9, 15, 17.
+  const ConnectionId cid = map().FindConnection(L("W_C_1"), L("C_E_1"));
+  EXPECT_EQ(map().connection(cid).junction_link, 11);
+  EXPECT_EQ(map().MustYieldTo(cid), (std::vector<int>{2, 7, 9, 15, 17}));
+  EXPECT_EQ(c.link_connections[11], cid);
+  EXPECT_TRUE(c.requests[0].cont);   // cont="1"
+  EXPECT_FALSE(c.requests[1].cont);
+  // Link 0 (N_C_1 -> C_W_1) is listed by its second internal lane :C_14_0.
+  EXPECT_EQ(map().connection(map().FindConnection(L("N_C_1"), L("C_W_1"))).junction_link, 0);
+  // Links 14-17 are the crossings: no connection; they yield to no one.
+  EXPECT_EQ(c.link_connections[14], kNone);
+  EXPECT_EQ(std::count(c.requests[14].response.begin(), c.requests[14].response.end(), 1), 0);
+  EXPECT_EQ(map().edge(map().lane(c.internal_lanes[14]).edge).function, EdgeFunction::kCrossing);
 }
 
 TEST_F(DemoNet, PointAlongCrossesTheInternalLane) {
@@ -228,6 +249,20 @@ TEST_F(BrokenNet, MalformedNumberAndShape) {
               "malformed shape point '100'");
   ExpectError(MiniNet(R"(index="0" speed="13.89" length="100.00" shape="0,0")"), 3,
               "fewer than two points");
+}
+
+TEST_F(BrokenNet, MalformedJunctionLogic) {
+  const std::string junction =
+      "<junction id=\"C\" type=\"priority\" x=\"50\" y=\"0\" incLanes=\"\" intLanes=\"\">\n";  // 7
+  ExpectError(MiniNet("index=\"0\" speed=\"13.89\" length=\"100.00\" shape=\"0,0 100,0\"",
+                      junction + "<request index=\"0\" response=\"01\" foes=\"0\" cont=\"0\"/>\n</junction>\n"),
+              8, "'response' must be 1 characters 0/1");
+  ExpectError(MiniNet("index=\"0\" speed=\"13.89\" length=\"100.00\" shape=\"0,0 100,0\"",
+                      junction + "<request index=\"3\" response=\"0\" foes=\"0\" cont=\"0\"/>\n</junction>\n"),
+              8, "index '3' is missing, out of range or repeated");
+  ExpectError(MiniNet("index=\"0\" speed=\"13.89\" length=\"100.00\" shape=\"0,0 100,0\"",
+                      junction + "<request index=\"0\" response=\"0\" foes=\"0\" cont=\"x\"/>\n</junction>\n"),
+              8, "'cont' must be 0 or 1");
 }
 
 TEST_F(BrokenNet, UnknownReferences) {

@@ -1,5 +1,7 @@
 #include "tests/controller/test_maps.h"
 
+#include "controller/right_of_way.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -242,6 +244,34 @@ RoadMap MakeFourWay(JunctionType type, int lanes, double arm_length_m, double sp
     }
   }
   return b.Build();
+}
+
+void AddJunctionLogic(RoadMap* map, const std::string& junction_id,
+                      const std::function<bool(ConnectionId, ConnectionId)>& yields) {
+  const JunctionId j = map->FindJunction(junction_id);
+  if (j == kNone) throw std::invalid_argument("test_maps: no junction " + junction_id);
+  const std::vector<LaneId>& lanes = map->junction(j).internal_lanes;
+  const size_t n = lanes.size();
+  std::vector<ConnectionId> link(n, kNone);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t c = 0; c < map->connections().size(); ++c) {
+      if (map->connections()[c].via_lane == lanes[i]) link[i] = static_cast<ConnectionId>(c);
+    }
+  }
+  std::vector<LinkRequest> req(n);
+  for (size_t i = 0; i < n; ++i) {
+    req[i].response.assign(n, 0);
+    req[i].foes.assign(n, 0);
+    if (link[i] == kNone) continue;
+    for (const FoePath& f : FindFoePaths(*map, link[i])) {
+      for (size_t k = 0; k < n; ++k) {
+        if (link[k] != f.connection) continue;
+        req[i].foes[k] = 1;
+        req[i].response[k] = yields(link[i], link[k]) ? 1 : 0;
+      }
+    }
+  }
+  map->SetJunctionLogic(j, std::move(req));
 }
 
 }  // namespace autonovi::testing

@@ -4,6 +4,7 @@
 // width 3.2 m unless given.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,5 +69,12 @@ RoadMap MakeStraightRoad(int lanes = 3, double length_m = 200.0, double speed_li
 // reachable again after a missed turn.
 RoadMap MakeFourWay(JunctionType type, int lanes = 2, double arm_length_m = 100.0,
                     double speed_limit_mps = 13.89, bool turnarounds = false);
+
+// Gives junction `junction_id` of `map` a logic in SUMO's form: link i is the
+// connection through its internal lane i; two links are foes when their paths
+// cross or merge (FindFoePaths), and link i yields to foe link j when
+// yields(connection i, connection j).
+void AddJunctionLogic(RoadMap* map, const std::string& junction_id,
+                      const std::function<bool(ConnectionId, ConnectionId)>& yields);
 
 }  // namespace autonovi::testing

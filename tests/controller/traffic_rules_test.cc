@@ -163,12 +163,12 @@ TEST_F(Rules, StopSignFullStopThenGoWhenClear) {
   w.neighbors = {Car("major", "W_in_0", 75.0, 13.0)};
   r = Apply(w, false);
   ASSERT_TRUE(r.has_yield);  // the crossing traffic to check
-  EXPECT_TRUE(FoeArrivesWithin(map_, r.yield, w.neighbors, cfg_.conflict_time_gap_s));
+  EXPECT_TRUE(FoeArrivesWithin(map_, r.yield, w.neighbors, 4.0));
   EXPECT_TRUE(state_.full_stop_done);
   EXPECT_TRUE(r.hold);
   EXPECT_DOUBLE_EQ(r.v_rule_mps, 0.0);
   // Once it has crossed, the foes are clear.
-  EXPECT_FALSE(FoeArrivesWithin(map_, r.yield, {Car("major", "E_out_0", 20.0, 13.0)}, cfg_.conflict_time_gap_s));
+  EXPECT_FALSE(FoeArrivesWithin(map_, r.yield, {Car("major", "E_out_0", 20.0, 13.0)}, 4.0));
   // The collision check says clear: go, and stay going.
   r = Apply(at(96.8, 0.0, 11.0), true);
   EXPECT_FALSE(r.must_stop);
@@ -305,7 +305,7 @@ TEST_F(Rules, YieldHoldsWhileOncomingTrafficIsNearAndReleasesAfter) {
   EXPECT_TRUE(has("E_in_0"));
   EXPECT_FALSE(has("W_in_0"));
   // The planner's check: the oncoming car reaches the conflict within the gap.
-  bool clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, cfg_.conflict_time_gap_s);
+  bool clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, 4.0);
   EXPECT_FALSE(clear);
   r = Apply(w, clear);
   EXPECT_TRUE(r.must_stop);
@@ -315,7 +315,7 @@ TEST_F(Rules, YieldHoldsWhileOncomingTrafficIsNearAndReleasesAfter) {
   // Stopped at the line, oncoming car inside the junction: hold.
   w = at(96.8, 0.0, 3.0);
   w.neighbors = {Car("onc", Via("E_in_1", "W_out_1"), 6.0, 12.0)};
-  clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, cfg_.conflict_time_gap_s);
+  clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, 4.0);
   EXPECT_FALSE(clear);
   r = Apply(w, clear);
   EXPECT_TRUE(r.hold);
@@ -323,7 +323,7 @@ TEST_F(Rules, YieldHoldsWhileOncomingTrafficIsNearAndReleasesAfter) {
   // It has passed (now on W_out) and another car is far away: clear, go.
   w = at(96.8, 0.0, 5.0);
   w.neighbors = {Car("onc", "W_out_1", 20.0, 12.0), Car("far", "E_in_1", 5.0, 10.0)};
-  clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, cfg_.conflict_time_gap_s);
+  clear = !FoeArrivesWithin(map_, r.yield, w.neighbors, 4.0);
   EXPECT_TRUE(clear);
   r = Apply(w, clear);
   EXPECT_FALSE(r.must_stop);

@@ -1,0 +1,113 @@
+// Right of way at junctions, from the network (paper, "Traffic Rules": the ego
+// "limits the speed controls until the guiding path is safe").
+//
+// Whom the ego yields to. A SUMO network carries, for each junction, its
+// logic: one <request> per link (a connection through the junction, or a
+// pedestrian crossing) with a `response` bit per other link: 1 means "this
+// link must yield to that one" (RoadMap::MustYieldTo). netconvert derives it
+// from the junction type: priority roads over minor ones (priority,
+// priority_stop), the foe from the right (right_before_left), all foes
+// (allway_stop), each other (zipper), pedestrians on crossings, and at
+// signals the minor-green turns ('g') yielding to the foes that may have
+// green at the same time. The ego yields exactly to those links (YieldFoes):
+// at a signal only while its own state is green-minor 'g' (a major green 'G'
+// is open: SUMO's MSLink::opened lets a link with priority pass); elsewhere
+// whenever its response has a bit set. Networks without logic (hand-made maps)
+// fall back on geometry: FindFoePaths (every crossing or merging connection).
+//
+// When it may go: gap acceptance on the foes' predicted arrival times at the
+// conflict area (GapAccepted). A foe at distance d from its conflict point,
+// moving at v, arrives at t_f = d / max(v, min_foe_speed_mps) (constant speed:
+// a foe with priority does not slow for the ego). The ego, d_e from the far
+// side of the conflict area (its front to the conflict point along its path,
+// plus its length and half the foe lane's width), starting at v0 with the
+// acceleration a of a normal start, clears it at
+//     t_e = (sqrt(v0^2 + 2 a d_e) - v0) / a.
+// The gap is accepted when every foe arrives later than t_e + t_r, t_r the
+// reaction time (1 s: a driver's perception-reaction time, the foe must not
+// have to brake; SUMO's junction model uses the same 1 s look-ahead,
+// MSLink::blockedByFoe). A foe already in the conflict area rejects the gap.
+// With the ego at the line (v0 = 0, d_e ~ 15 m for a left turn, a = 2 m/s^2)
+// this asks for a gap of ~4.9 s, close to the 4.1-7.1 s critical headways of
+// the US Highway Capacity Manual for turns across or into priority traffic.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "controller/geometry.h"
+#include "controller/road_map.h"
+#include "controller/world_snapshot.h"
+
+namespace autonovi {
+
+// One foe link of the ego's link and where it meets the ego's path.
+struct FoePath {
+  ConnectionId connection = kNone;     // kNone for a pedestrian crossing
+  LaneId approach_lane = kNone;        // the foe's normal lane entering the junction (kNone: crossing)
+  std::vector<LaneId> via;             // its internal lanes (a crossing: the crossing lane)
+  Vec2 conflict_point = Vec2::Zero();  // first crossing / merge point with the ego's path
+  double conflict_s_m = 0.0;           // foe's arc length along via from the stop line to it
+  double ego_conflict_s_m = 0.0;       // ego's arc length along its via from its stop line
+  bool merge = false;                  // shares the destination lane instead of crossing
+  bool crossing = false;               // a pedestrian crossing
+};
+
+// Region and lanes the planner must see clear before it may enter.
+struct YieldRequest {
+  JunctionId junction = kNone;
+  ConnectionId ego_connection = kNone;
+  std::vector<FoePath> foes;
+  std::vector<LaneId> foe_lanes;        // all approach + internal lanes of the foes
+  double max_speed_mps = std::numeric_limits<double>::infinity();  // cap until the path is clear
+  bool committed = false;               // the ego goes regardless (cannot stop / clear seen)
+  double ego_line_distance_m = 0.0;     // ego front to its stop line when requested
+};
+
+// True when the junction of `c` carries logic (requests) and c is one of its links.
+bool HasJunctionLogic(const RoadMap& map, ConnectionId c);
+
+// The foe links the ego's connection must yield to, from the junction's logic
+// (vehicles and pedestrian crossings), with their conflict points.
+std::vector<FoePath> YieldFoes(const RoadMap& map, ConnectionId ego_connection);
+
+// Foe connections of `ego_connection` by geometry alone (no logic): connections
+// from other approach edges (lanes open to passenger cars or bicycles, not
+// sidewalks) onto normal edges, whose via lanes cross the ego's via lanes, or
+// that end on the ego's destination lane (merge). Works on the via centre
+// lines (or on the straight segment stop line -> destination start when a
+// connection has none).
+std::vector<FoePath> FindFoePaths(const RoadMap& map, ConnectionId ego_connection);
+
+struct GapAcceptanceConfig {
+  double reaction_time_s = 1.0;     // t_r (see the header)
+  double ego_accel_mps2 = 2.0;      // a: a normal start from rest (passenger cars 1.5-2.5 m/s^2)
+  double min_foe_speed_mps = 0.1;   // a standing foe still "arrives" (after d / 0.1 s)
+  double inside_zone_m = 3.0;       // a foe within this (plus its length) past its
+                                    // conflict point is still in the conflict area
+};
+
+// The ego as it approaches the conflict areas.
+struct EgoAtJunction {
+  double line_distance_m = 0.0;  // front bumper to the stop line (<= 0: past it)
+  double speed_mps = 0.0;
+  double length_m = 4.5;
+};
+
+// Clearing time t_e of a conflict `ego_conflict_s_m` beyond the stop line.
+double TimeToClear(const GapAcceptanceConfig& config, const EgoAtJunction& ego,
+                   double ego_conflict_s_m, double conflict_width_m);
+
+// True when every foe of `yield` arrives at its conflict area later than the
+// ego clears it plus the reaction time (see the header).
+bool GapAccepted(const RoadMap& map, const GapAcceptanceConfig& config, const YieldRequest& yield,
+                 const std::vector<Neighbor>& neighbors, const EgoAtJunction& ego);
+
+// True when a neighbour on a foe's approach or via lane reaches that foe's
+// conflict point within time_gap_s at its current speed (distance / max(speed,
+// 0.1)); neighbours already inside the conflict area (within 3 m past it on the
+// via) count as arriving now. (A fixed gap: GapAccepted replaces it in the planner.)
+bool FoeArrivesWithin(const RoadMap& map, const YieldRequest& yield,
+                      const std::vector<Neighbor>& neighbors, double time_gap_s);
+
+}  // namespace autonovi
