@@ -9,6 +9,8 @@ add_library(autonovi_experiments
   runner.cc
   process_pool.cc
   suite_report.cc
+  corpus.cc
+  corpus_report.cc
 )
 target_include_directories(autonovi_experiments PUBLIC ${AUTONOVI_SOURCE_ROOT})
 target_link_libraries(autonovi_experiments
@@ -27,5 +29,6 @@ add_executable(autonovi
   cmd_demo.cc
   cmd_run.cc
   cmd_suite.cc
+  cmd_corpus.cc
 )
 target_link_libraries(autonovi PRIVATE autonovi_experiments)

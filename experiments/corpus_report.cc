@@ -1,0 +1,332 @@
+#include "experiments/corpus_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace autonovi::experiments {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+template <typename T>
+std::optional<T> Opt(const json& m, const char* key) {
+  if (!m.is_object() || !m.contains(key) || m.at(key).is_null()) return std::nullopt;
+  try {
+    return m.at(key).get<T>();
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<json> ReadJsonFile(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) return std::nullopt;
+  try {
+    return json::parse(f);
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
+}
+
+// The last line of the run's output that names an error (exit 2 leaves no
+// status.json: "autonovi run: error: ...").
+std::string LastErrorLine(const fs::path& log) {
+  std::ifstream f(log);
+  std::string line, last;
+  while (std::getline(f, line)) {
+    if (line.find("error") != std::string::npos || line.find("Error") != std::string::npos) last = line;
+  }
+  return last;
+}
+
+std::string Yn(const std::optional<bool>& b) { return b ? (*b ? "yes" : "no") : "n/a"; }
+std::string Int(const std::optional<int>& v) { return v ? std::to_string(*v) : "n/a"; }
+std::string Real(const std::optional<double>& v, int digits = 1) {
+  return v ? fmt::format("{:.{}f}", *v, digits) : "n/a";
+}
+
+std::string CsvField(std::string s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
+}
+
+std::string MdCell(std::string s) {
+  for (char& c : s) {
+    if (c == '|' || c == '\n') c = ' ';
+  }
+  return s;
+}
+
+std::string DriverLabel(const std::string& d) { return d == "autonovi" ? "AutonoVi" : d == "sumo" ? "SUMO driver" : d; }
+
+// "k/n" with n/a when nothing is known.
+std::string Count(int value, int known, int runs) {
+  if (known == 0) return "n/a";
+  return known == runs ? std::to_string(value) : fmt::format("{} (of {} runs with the field)", value, known);
+}
+
+}  // namespace
+
+std::string CorpusRunDir(const std::string& out_dir, const std::string& case_name, const std::string& driver) {
+  return (fs::path(out_dir) / "runs" / fmt::format("{}-{}", case_name, driver)).string();
+}
+
+CorpusRun CorpusRunFromJson(const std::string& case_name, const std::string& driver, const std::string& run_dir,
+                            const json& metrics, const std::string& state, const std::string& error) {
+  CorpusRun r;
+  r.case_name = case_name;
+  r.driver = driver;
+  r.run_dir = run_dir;
+  r.state = state;
+  r.error = error;
+  r.has_metrics = metrics.is_object() && !metrics.empty();
+  r.passed = Opt<bool>(metrics, "passed");
+  r.completed = Opt<bool>(metrics, "completed");
+  r.collisions = Opt<int>(metrics, "collisions");
+  r.collisions_at_fault = Opt<int>(metrics, "collisions_at_fault");
+  r.travel_time_s = Opt<double>(metrics, "travel_time_s");
+  r.depart_delay_s = Opt<double>(metrics, "depart_delay_s");
+  r.max_standstill_s = Opt<double>(metrics, "max_standstill_s");
+  r.aborted = Opt<std::string>(metrics, "aborted").value_or("");
+  if (r.has_metrics && metrics.contains("verdict") && metrics["verdict"].is_array()) {
+    for (const auto& v : metrics["verdict"]) {
+      if (v.is_string()) r.verdict.push_back(v.get<std::string>());
+    }
+  }
+  if (r.has_metrics && metrics.contains("comfort") && metrics["comfort"].is_object()) r.comfort = metrics["comfort"];
+  if (r.error.empty() && !r.aborted.empty()) r.error = "SUMO aborted: " + r.aborted;
+  return r;
+}
+
+CorpusRun ReadCorpusRun(const std::string& case_name, const std::string& driver, const std::string& run_dir) {
+  const fs::path dir(run_dir);
+  const auto status = ReadJsonFile(dir / "status.json");
+  const auto metrics = ReadJsonFile(dir / "metrics.json");
+  std::string state = "missing", error;
+  if (status && status->is_object()) {
+    state = status->value("state", "missing");
+    if (status->contains("error") && (*status)["error"].is_string()) error = (*status)["error"].get<std::string>();
+  }
+  if (error.empty() && state != "done") {
+    error = LastErrorLine(dir / "stdout.log");
+    if (error.empty() && !fs::exists(dir)) error = "not run";
+    if (error.empty()) error = state == "missing" ? "no status.json" : "run did not finish (state " + state + ")";
+  }
+  return CorpusRunFromJson(case_name, driver, run_dir, metrics.value_or(json::object()), state, error);
+}
+
+std::optional<double> GeometricMean(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  double log_sum = 0.0;
+  for (double v : values) {
+    if (!std::isfinite(v) || v <= 0.0) {
+      throw std::invalid_argument(fmt::format("GeometricMean: value {} is not positive and finite", v));
+    }
+    log_sum += std::log(v);
+  }
+  return std::exp(log_sum / static_cast<double>(values.size()));
+}
+
+std::optional<bool> IsDeadlock(const CorpusRun& av, const CorpusRun& sumo) {
+  if (av.Failed() || sumo.Failed() || !av.max_standstill_s) return std::nullopt;
+  if (*av.max_standstill_s <= kDeadlockStandstillS) return false;
+  if (sumo.max_standstill_s && *sumo.max_standstill_s <= kDeadlockStandstillS) return true;
+  if (sumo.completed && av.completed) return *sumo.completed && !*av.completed;
+  return sumo.max_standstill_s ? std::optional<bool>(false) : std::nullopt;
+}
+
+CorpusHeadline ComputeHeadline(const std::vector<CorpusRun>& runs) {
+  CorpusHeadline h;
+  std::map<std::string, std::map<std::string, const CorpusRun*>> by_case;
+  for (const CorpusRun& r : runs) {
+    by_case[r.case_name][r.driver] = &r;
+    DriverTotals& t = h.drivers[r.driver];
+    ++t.runs;
+    if (r.Failed()) ++t.failed;
+    if (r.passed) {
+      ++t.passed_known;
+      t.passed += *r.passed ? 1 : 0;
+    }
+    if (r.collisions) {
+      ++t.collisions_known;
+      t.collisions += *r.collisions;
+    }
+    if (r.collisions_at_fault) {
+      ++t.at_fault_known;
+      t.at_fault += *r.collisions_at_fault;
+    }
+    if (r.completed) {
+      ++t.completed_known;
+      t.completed += *r.completed ? 1 : 0;
+    }
+  }
+  std::vector<double> ratios;
+  for (const auto& [name, drivers] : by_case) {
+    const auto av = drivers.find("autonovi");
+    const auto su = drivers.find("sumo");
+    if (av == drivers.end() || su == drivers.end()) continue;
+    const CorpusRun& a = *av->second;
+    const CorpusRun& s = *su->second;
+    if (s.completed.value_or(false) && !a.Failed()) {
+      ++h.sumo_completed;
+      if (a.completed.value_or(false)) ++h.autonovi_completed_where_sumo;
+    }
+    if (a.completed.value_or(false) && s.completed.value_or(false) && a.travel_time_s && s.travel_time_s &&
+        *a.travel_time_s > 0.0 && *s.travel_time_s > 0.0) {
+      ++h.both_completed;
+      ratios.push_back(*a.travel_time_s / *s.travel_time_s);
+    }
+    if (const auto d = IsDeadlock(a, s)) {
+      ++h.deadlock_known;
+      if (*d) {
+        ++h.deadlocks;
+        h.deadlock_cases.push_back(name);
+      }
+    }
+  }
+  h.travel_time_ratio = GeometricMean(ratios);
+  return h;
+}
+
+CorpusHeadline WriteCorpusReport(const std::string& out_dir, const std::vector<CorpusCase>& cases,
+                                 const std::vector<std::string>& drivers) {
+  std::vector<CorpusRun> runs;
+  for (const CorpusCase& c : cases) {
+    for (const auto& d : drivers) runs.push_back(ReadCorpusRun(c.name, d, CorpusRunDir(out_dir, c.name, d)));
+  }
+  const CorpusHeadline h = ComputeHeadline(runs);
+  // Comfort columns only when some run reports them.
+  std::set<std::string> comfort_keys;
+  for (const CorpusRun& r : runs) {
+    if (!r.comfort.is_object()) continue;
+    for (const auto& [k, v] : r.comfort.items()) comfort_keys.insert(k);
+  }
+  fs::create_directories(out_dir);
+  {
+    const fs::path p = fs::path(out_dir) / "corpus.csv";
+    std::ofstream f(p);
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}", p.string()));
+    f << "case,kind,vehicle,density,route_length_m,driver,state,error,passed,completed,collisions,"
+         "collisions_at_fault,travel_time_s,depart_delay_s,max_standstill_s,aborted,verdict";
+    for (const auto& k : comfort_keys) f << ",comfort_" << k;
+    f << ",run_dir\n";
+    size_t i = 0;
+    for (const CorpusCase& c : cases) {
+      for (size_t k = 0; k < drivers.size(); ++k, ++i) {
+        const CorpusRun& r = runs[i];
+        std::string verdict;
+        for (const auto& v : r.verdict) verdict += (verdict.empty() ? "" : "; ") + v;
+        f << CsvField(c.name) << "," << c.generator.value("kind", "") << "," << c.vehicle << ","
+          << c.generator.value("density", "") << "," << fmt::format("{:.0f}", c.route_length_m) << "," << r.driver
+          << "," << r.state << "," << CsvField(r.error) << "," << Yn(r.passed) << "," << Yn(r.completed) << ","
+          << Int(r.collisions) << "," << Int(r.collisions_at_fault) << "," << Real(r.travel_time_s, 2) << ","
+          << Real(r.depart_delay_s, 2) << "," << Real(r.max_standstill_s, 2) << "," << CsvField(r.aborted) << ","
+          << CsvField(verdict);
+        for (const auto& key : comfort_keys) {
+          std::string cell = "n/a";
+          if (r.comfort.is_object() && r.comfort.contains(key)) {
+            const json& v = r.comfort[key];
+            cell = v.is_number() ? fmt::format("{:.3g}", v.get<double>()) : v.dump();
+          }
+          f << "," << CsvField(cell);
+        }
+        f << "," << CsvField(r.run_dir) << "\n";
+      }
+    }
+  }
+  {
+    const fs::path p = fs::path(out_dir) / "corpus.md";
+    std::ofstream f(p);
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}", p.string()));
+    f << "# Corpus results\n\n";
+    f << fmt::format("{} cases x {} drivers, run directories under `{}`.\n\n", cases.size(), drivers.size(),
+                     (fs::path(out_dir) / "runs").string());
+    f << "## Headline\n\n| | ";
+    for (const auto& d : drivers) f << DriverLabel(d) << " | ";
+    f << "\n|---|";
+    for (size_t k = 0; k < drivers.size(); ++k) f << "---|";
+    f << "\n";
+    auto row = [&](const std::string& label, auto cell) {
+      f << "| " << label << " | ";
+      for (const auto& d : drivers) {
+        const auto it = h.drivers.find(d);
+        f << (it == h.drivers.end() ? std::string("n/a") : cell(it->second)) << " | ";
+      }
+      f << "\n";
+    };
+    row("runs", [](const DriverTotals& t) { return std::to_string(t.runs); });
+    row("failed (SUMO died, bad input)", [](const DriverTotals& t) { return std::to_string(t.failed); });
+    row("passed", [](const DriverTotals& t) { return Count(t.passed, t.passed_known, t.runs); });
+    row("at-fault collisions", [](const DriverTotals& t) { return Count(t.at_fault, t.at_fault_known, t.runs); });
+    row("collisions (all)", [](const DriverTotals& t) { return Count(t.collisions, t.collisions_known, t.runs); });
+    row("completed", [](const DriverTotals& t) { return Count(t.completed, t.completed_known, t.runs); });
+    f << "\n";
+    const bool both = std::find(drivers.begin(), drivers.end(), "autonovi") != drivers.end() &&
+                      std::find(drivers.begin(), drivers.end(), "sumo") != drivers.end();
+    if (both) {
+      f << fmt::format("- AutonoVi completes {} of the {} cases SUMO's driver completes.\n",
+                       h.autonovi_completed_where_sumo, h.sumo_completed);
+      f << fmt::format("- Travel time AutonoVi / SUMO driver, geometric mean over the {} cases both complete: {}.\n",
+                       h.both_completed, h.travel_time_ratio ? fmt::format("{:.3f}", *h.travel_time_ratio) : "n/a");
+      f << fmt::format(
+          "- Deadlocks (AutonoVi stands more than {:.0f} s while SUMO's driver moves on): {}{}.\n",
+          kDeadlockStandstillS, h.deadlock_known > 0 ? std::to_string(h.deadlocks) : "n/a",
+          h.deadlock_known > 0 && h.deadlock_known < static_cast<int>(cases.size())
+              ? fmt::format(" (of {} cases with the standstill recorded)", h.deadlock_known)
+              : "");
+      if (!h.deadlock_cases.empty()) {
+        std::string list;
+        for (const auto& c : h.deadlock_cases) list += (list.empty() ? "" : ", ") + c;
+        f << "  Cases: " << list << ".\n";
+      }
+    }
+    f << "\n## Cases\n\n| case | vehicle | traffic | route m |";
+    for (const auto& d : drivers) {
+      const std::string l = DriverLabel(d);
+      f << fmt::format(" {0} passed | {0} at-fault | {0} completed | {0} time s | {0} standstill s |", l);
+    }
+    f << "\n|---|---|---|---|";
+    for (size_t k = 0; k < drivers.size(); ++k) f << "---|---|---|---|---|";
+    f << "\n";
+    size_t i = 0;
+    std::vector<std::string> notes;
+    for (const CorpusCase& c : cases) {
+      f << "| " << c.name << " | " << c.vehicle << " | " << c.generator.value("density", "") << " | "
+        << fmt::format("{:.0f}", c.route_length_m) << " |";
+      for (size_t k = 0; k < drivers.size(); ++k, ++i) {
+        const CorpusRun& r = runs[i];
+        if (r.Failed() && !r.has_metrics) {
+          f << " FAILED | | | | |";
+        } else {
+          f << " " << Yn(r.passed) << (r.Failed() ? " (failed)" : "") << " | " << Int(r.collisions_at_fault)
+            << " | " << Yn(r.completed) << " | " << Real(r.travel_time_s) << " | " << Real(r.max_standstill_s)
+            << " |";
+        }
+        if (r.Failed()) notes.push_back(fmt::format("{} {}: {}", c.name, DriverLabel(r.driver), MdCell(r.error)));
+      }
+      f << "\n";
+    }
+    if (!notes.empty()) {
+      f << "\n## Failed runs\n\n";
+      for (const auto& n : notes) f << "- " << n << "\n";
+    }
+    if (!comfort_keys.empty()) f << "\nComfort measures are in corpus.csv (columns comfort_*).\n";
+  }
+  return h;
+}
+
+}  // namespace autonovi::experiments

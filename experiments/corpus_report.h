@@ -1,0 +1,101 @@
+// Results of a corpus run (experiments/corpus.h): one row per case and
+// driver, the headline comparing AutonoVi with SUMO's own driver, and the
+// files OUT/corpus.csv and OUT/corpus.md.
+//
+// The report only reads run directories (OUT/runs/<case>-<driver>/), so it
+// can be rewritten without running anything (`autonovi corpus report OUT`,
+// or a collect job after runs spread over a cluster). metrics.json fields the
+// runner does not write (yet) are read as optional: missing -> "n/a".
+//
+// Headline (issue 10):
+//   * per driver: runs, failed runs (SUMO died or bad input), passed,
+//     collisions and at-fault collisions (summed), completed;
+//   * completion where SUMO's driver completes: of the cases SUMO's driver
+//     completes, how many AutonoVi completes;
+//   * travel-time ratio AutonoVi / SUMO: geometric mean over the cases both
+//     complete (a ratio's mean: 2x slower and 2x faster average to 1);
+//   * deadlocks: cases where AutonoVi stands still longer than
+//     kDeadlockStandstillS while SUMO's driver moves on (see IsDeadlock).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "experiments/corpus.h"
+
+namespace autonovi::experiments {
+
+// The issue's threshold for standing still. Alone it does not separate
+// waiting (a red light, a queue) from being stuck, so a deadlock also needs
+// SUMO's driver to move on in the same case (IsDeadlock).
+inline constexpr double kDeadlockStandstillS = 30.0;
+
+// One run: a case driven by one driver.
+struct CorpusRun {
+  std::string case_name;
+  std::string driver;  // "autonovi" or "sumo"
+  std::string run_dir;
+  std::string state;   // status.json "state" ("done", "failed", "running"), "missing" when absent
+  std::string error;   // why the run failed (status.json error, or the run's last error line)
+  bool has_metrics = false;
+  std::optional<bool> passed, completed;
+  std::optional<int> collisions, collisions_at_fault;
+  std::optional<double> travel_time_s, depart_delay_s, max_standstill_s;
+  std::string aborted;                       // metrics.json "aborted" (SUMO died), empty if none
+  std::vector<std::string> verdict;          // metrics.json "verdict"
+  nlohmann::json comfort;                    // metrics.json "comfort" object, null when absent
+
+  bool Failed() const { return state != "done" || !has_metrics; }
+};
+
+// The row of a run from its metrics.json object (empty object: none) and
+// status. Pure, for tests.
+CorpusRun CorpusRunFromJson(const std::string& case_name, const std::string& driver, const std::string& run_dir,
+                            const nlohmann::json& metrics, const std::string& state, const std::string& error);
+// Reads OUT/runs/<case>-<driver>/ (metrics.json, status.json, stdout.log).
+CorpusRun ReadCorpusRun(const std::string& case_name, const std::string& driver, const std::string& run_dir);
+
+std::string CorpusRunDir(const std::string& out_dir, const std::string& case_name, const std::string& driver);
+
+// Geometric mean of positive finite values; nullopt for an empty list.
+// Throws std::invalid_argument on a value <= 0 or non-finite.
+std::optional<double> GeometricMean(const std::vector<double>& values);
+
+// AutonoVi deadlocked in a case: it stood still longer than
+// kDeadlockStandstillS and SUMO's driver in the same case did not (its
+// longest standstill is at most that), or SUMO's driver completed and
+// AutonoVi did not. nullopt when the fields needed are missing.
+std::optional<bool> IsDeadlock(const CorpusRun& autonovi, const CorpusRun& sumo);
+
+struct DriverTotals {
+  int runs = 0;
+  int failed = 0;
+  int passed = 0, passed_known = 0;
+  int collisions = 0, collisions_known = 0;
+  int at_fault = 0, at_fault_known = 0;
+  int completed = 0, completed_known = 0;
+};
+
+struct CorpusHeadline {
+  std::map<std::string, DriverTotals> drivers;
+  int sumo_completed = 0;                 // cases SUMO's driver completes (AutonoVi run present)
+  int autonovi_completed_where_sumo = 0;  // ... of which AutonoVi completes too
+  int both_completed = 0;
+  std::optional<double> travel_time_ratio;  // geometric mean AutonoVi / SUMO
+  int deadlocks = 0, deadlock_known = 0;
+  std::vector<std::string> deadlock_cases;
+};
+
+// Headline over rows of any order (paired by case name).
+CorpusHeadline ComputeHeadline(const std::vector<CorpusRun>& runs);
+
+// Writes OUT/corpus.csv and OUT/corpus.md for the cases and drivers from
+// their run directories; returns the headline.
+CorpusHeadline WriteCorpusReport(const std::string& out_dir, const std::vector<CorpusCase>& cases,
+                                 const std::vector<std::string>& drivers);
+
+}  // namespace autonovi::experiments
