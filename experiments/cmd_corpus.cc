@@ -114,7 +114,7 @@ int Run(const CorpusArgs& a) {
     std::ofstream(fs::path(out) / "corpus_run.json") << j.dump(2) << "\n";
   }
   std::vector<ChildJob> todo;
-  std::vector<std::string> what;
+  std::vector<std::string> what, dirs;
   for (const CorpusCase& c : cases) {
     for (const auto& d : a.drivers) {
       const std::string run_dir = CorpusRunDir(out, c.name, d);
@@ -127,6 +127,7 @@ int Run(const CorpusArgs& a) {
                        std::to_string(c.seed), "--out", run_dir},
                       (fs::path(run_dir) / "stdout.log").string()});
       what.push_back(fmt::format("{} {}", c.name, d));
+      dirs.push_back(run_dir);
     }
   }
   fmt::print("corpus: {} cases x {} drivers, {} runs to do, {} in parallel -> {}\n", cases.size(),
@@ -139,6 +140,8 @@ int Run(const CorpusArgs& a) {
     ++done;
     const bool ok = r.exit_code == 0;
     if (!ok) ++failed;
+    nlohmann::json ex{{"exit_code", r.exit_code}, {"signal", r.signal}, {"wall_s", r.wall_s}};
+    std::ofstream(fs::path(dirs[k]) / "exit.json") << ex.dump(2) << "\n";
     Progress(tty, done, todo.size(), failed,
              fmt::format("{}: {} ({:.1f} s)", what[k],
                          ok ? "ok" : fmt::format("FAILED exit {}{}", r.exit_code,

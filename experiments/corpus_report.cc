@@ -37,13 +37,13 @@ std::optional<json> ReadJsonFile(const fs::path& p) {
   }
 }
 
-// The last line of the run's output that names an error (exit 2 leaves no
-// status.json: "autonovi run: error: ...").
-std::string LastErrorLine(const fs::path& log) {
+// The last non-empty line of the run's output (exit 2 leaves no status.json
+// and says "autonovi run: error: ..."; a dying SUMO prints its assertion).
+std::string LastLine(const fs::path& log) {
   std::ifstream f(log);
   std::string line, last;
   while (std::getline(f, line)) {
-    if (line.find("error") != std::string::npos || line.find("Error") != std::string::npos) last = line;
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
   }
   return last;
 }
@@ -122,9 +122,19 @@ CorpusRun ReadCorpusRun(const std::string& case_name, const std::string& driver,
     if (status->contains("error") && (*status)["error"].is_string()) error = (*status)["error"].get<std::string>();
   }
   if (error.empty() && state != "done") {
-    error = LastErrorLine(dir / "stdout.log");
-    if (error.empty() && !fs::exists(dir)) error = "not run";
-    if (error.empty()) error = state == "missing" ? "no status.json" : "run did not finish (state " + state + ")";
+    if (!fs::exists(dir)) {
+      error = "not run";
+    } else {
+      // exit.json: written by `corpus run` when the child ends.
+      std::string how = state == "missing" ? "no status.json" : "run did not finish (state " + state + ")";
+      if (const auto ex = ReadJsonFile(dir / "exit.json")) {
+        const int sig = ex->value("signal", 0);
+        how += sig != 0 ? fmt::format(", killed by signal {}", sig)
+                        : fmt::format(", exit {}", ex->value("exit_code", -1));
+      }
+      const std::string last = LastLine(dir / "stdout.log");
+      error = last.empty() ? how : how + ": " + last;
+    }
   }
   return CorpusRunFromJson(case_name, driver, run_dir, metrics.value_or(json::object()), state, error);
 }

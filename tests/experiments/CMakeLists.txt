@@ -25,3 +25,13 @@ autonovi_add_test(scenario_maneuver_test SOURCES scenario_maneuver_test.cc
   LIBS autonovi_experiments LABELS scenario sumo TIMEOUT 240)
 target_compile_definitions(scenario_maneuver_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(scenario_maneuver_test autonovi)
+# The corpus (issue 10): case.json, headline maths and the report on
+# hand-made run directories (no SUMO) ...
+autonovi_add_test(corpus_test SOURCES corpus_test.cc
+  LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
+# ... and a 6-case corpus generated with SUMO's tools and run with both drivers
+# against the real SUMO (about 2 minutes on 2 cores).
+autonovi_add_test(corpus_run_test SOURCES corpus_run_test.cc
+  LIBS autonovi_experiments LABELS experiments sumo corpus TIMEOUT 600)
+target_compile_definitions(corpus_run_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
+add_dependencies(corpus_run_test autonovi)
