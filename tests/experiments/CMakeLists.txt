@@ -30,8 +30,9 @@ add_dependencies(scenario_maneuver_test autonovi)
 autonovi_add_test(corpus_test SOURCES corpus_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 # ... and a 6-case corpus generated with SUMO's tools and run with both drivers
-# against the real SUMO (about 2 minutes on 2 cores).
+# against the real SUMO (1-2 minutes on 2 cores). gtest_discover_tests keeps only
+# the first of several labels, so the label is just "corpus".
 autonovi_add_test(corpus_run_test SOURCES corpus_run_test.cc
-  LIBS autonovi_experiments LABELS experiments sumo corpus TIMEOUT 600)
+  LIBS autonovi_experiments LABELS corpus TIMEOUT 600)
 target_compile_definitions(corpus_run_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(corpus_run_test autonovi)
