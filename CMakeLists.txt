@@ -9,16 +9,43 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(AUTONOVI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Sanitizers: a comma-separated list for -fsanitize= (address,undefined;
+# address; undefined; leak), or ON (= address,undefined) / OFF.
+set(AUTONOVI_SANITIZE "OFF" CACHE STRING
+    "Sanitizers to build with: OFF, ON (= address,undefined) or a list such as address,undefined")
+# libFuzzer targets (tests/fuzz/), clang only: every library is built with
+# coverage instrumentation (-fsanitize=fuzzer-no-link).
+option(AUTONOVI_FUZZ "Build the libFuzzer targets of the file readers (clang)" OFF)
 option(AUTONOVI_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(AUTONOVI_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 add_compile_options(-Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
-if(AUTONOVI_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+set(AUTONOVI_SANITIZERS "")
+if(AUTONOVI_SANITIZE MATCHES "^(ON|On|on|TRUE|True|true|YES|yes|1)$")
+  set(AUTONOVI_SANITIZERS "address,undefined")
+elseif(NOT AUTONOVI_SANITIZE MATCHES "^(OFF|Off|off|FALSE|False|false|NO|no|0|)$")
+  string(REPLACE ";" "," AUTONOVI_SANITIZERS "${AUTONOVI_SANITIZE}")
+  if(NOT AUTONOVI_SANITIZERS MATCHES "^[a-z-]+(,[a-z-]+)*$")
+    message(FATAL_ERROR "AUTONOVI_SANITIZE='${AUTONOVI_SANITIZE}': expected ON, OFF or a list such as address,undefined")
+  endif()
+endif()
+if(AUTONOVI_SANITIZERS)
+  message(STATUS "Sanitizers: ${AUTONOVI_SANITIZERS}")
+  add_compile_options(-fsanitize=${AUTONOVI_SANITIZERS} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${AUTONOVI_SANITIZERS})
+  if(AUTONOVI_SANITIZERS MATCHES "undefined")
+    # Undefined behaviour aborts the program (a test or fuzz run fails) instead
+    # of printing and going on.
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+if(AUTONOVI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AUTONOVI_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -42,4 +69,7 @@ if(AUTONOVI_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(AUTONOVI_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -4,6 +4,7 @@
 # run_output.h) are SUMO-free.
 add_library(autonovi_bridge
   net_reader.cc
+  net_validate.cc
   perception.cc
   collision_audit.cc
   run_output.cc

@@ -21,7 +21,8 @@ class NetParser {
  public:
   explicit NetParser(std::string path) : path_(std::move(path)) {}
 
-  RoadMap Parse();
+  // Reads the file path_, or `xml` when given (path_ then only names it).
+  RoadMap Parse(const std::string* xml = nullptr);
 
  private:
   [[noreturn]] void Fail(const XMLElement* el, const std::string& problem) const {
@@ -83,7 +84,8 @@ int NetParser::OptionalInt(const XMLElement* el, const char* name, int def) cons
   const char* v = el->Attribute(name);
   if (!v) return def;
   const double d = Number(el, name, v);
-  if (d != static_cast<double>(static_cast<int>(d))) {
+  // Range first: converting a double outside int's range is undefined.
+  if (!(d >= -2147483648.0 && d <= 2147483647.0) || d != std::floor(d)) {
     Fail(el, fmt::format("<{}> attribute '{}' is not an integer: '{}'", el->Name(), name, v));
   }
   return static_cast<int>(d);
@@ -248,9 +250,10 @@ void NetParser::ReadConnections(const XMLElement* net) {
   }
 }
 
-RoadMap NetParser::Parse() {
+RoadMap NetParser::Parse(const std::string* xml) {
   tinyxml2::XMLDocument doc;
-  const tinyxml2::XMLError err = doc.LoadFile(path_.c_str());
+  const tinyxml2::XMLError err =
+      xml ? doc.Parse(xml->data(), xml->size()) : doc.LoadFile(path_.c_str());
   if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED) {
     throw std::runtime_error(fmt::format("{}:0: cannot open network file", path_));
   }
@@ -273,5 +276,9 @@ RoadMap NetParser::Parse() {
 }  // namespace
 
 RoadMap ReadNet(const std::string& path) { return NetParser(path).Parse(); }
+
+RoadMap ReadNetXml(const std::string& xml, const std::string& name) {
+  return NetParser(name).Parse(&xml);
+}
 
 }  // namespace autonovi::bridge

@@ -33,4 +33,7 @@ namespace autonovi::bridge {
 // Reads `path` and returns the finalized map (RoadMap::Finalize() called).
 RoadMap ReadNet(const std::string& path);
 
+// The same from the text of a network; `name` stands for the file in errors.
+RoadMap ReadNetXml(const std::string& xml, const std::string& name);
+
 }  // namespace autonovi::bridge

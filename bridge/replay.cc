@@ -182,43 +182,92 @@ int Column(const std::vector<std::string>& header, const std::string& name) {
   return -1;
 }
 
+// config.json is written by the runner; nested deeper than this it is not one.
+constexpr int kMaxConfigDepth = 32;
+
 nlohmann::json ReadConfig(const fs::path& p) {
   const std::string text = ReadAll(p, "run configuration, written when the run starts");
+  const nlohmann::json::parser_callback_t depth_limit = [&p](int depth, nlohmann::json::parse_event_t,
+                                                             nlohmann::json&) {
+    if (depth > kMaxConfigDepth) {
+      throw ReplayError(fmt::format("{}: values nested deeper than {} levels", p.string(), kMaxConfigDepth));
+    }
+    return true;
+  };
+  nlohmann::json cfg;
   try {
-    return nlohmann::json::parse(text);
+    cfg = nlohmann::json::parse(text, depth_limit);
   } catch (const nlohmann::json::exception& e) {
     throw ReplayError(fmt::format("{}: not valid JSON (truncated?): {}", p.string(), e.what()));
   }
+  if (!cfg.is_object()) throw ReplayError(fmt::format("{}: expected an object, got {}", p.string(), cfg.type_name()));
+  return cfg;
 }
 
+// Typed access to config.json: a value of the wrong type is an error naming
+// the file and the key.
+struct ConfigReader {
+  const fs::path& path;
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& problem) const {
+    throw ReplayError(fmt::format("{}: {}: {}", path.string(), key, problem));
+  }
+  // The member `key` of object `j` (nullptr when absent); `where` names j.
+  const nlohmann::json* Member(const nlohmann::json& j, const char* key, const std::string& where) const {
+    if (!j.is_object()) Fail(where, fmt::format("expected an object, got {}", j.type_name()));
+    const auto it = j.find(key);
+    return it == j.end() ? nullptr : &*it;
+  }
+  std::string String(const nlohmann::json& j, const std::string& key) const {
+    if (!j.is_string()) Fail(key, fmt::format("expected a string, got {}", j.type_name()));
+    return j.get<std::string>();
+  }
+  double Number(const nlohmann::json& j, const std::string& key) const {
+    if (!j.is_number() || !std::isfinite(j.get<double>())) Fail(key, "expected a finite number");
+    return j.get<double>();
+  }
+};
+
 std::string NetFileOf(const nlohmann::json& cfg, const fs::path& cfg_path) {
+  const ConfigReader r{cfg_path};
   std::string net;
-  if (cfg.contains("session") && cfg["session"].value("net_file", "") != "") {
-    net = cfg["session"]["net_file"].get<std::string>();
-  } else if (cfg.contains("sumo_args") && cfg["sumo_args"].is_array()) {
-    const auto& a = cfg["sumo_args"];
-    for (size_t i = 0; i + 1 < a.size(); ++i) {
-      if (a[i] == "-n" || a[i] == "--net-file") net = a[i + 1].get<std::string>();
+  if (const auto* session = r.Member(cfg, "session", "(top level)")) {
+    if (const auto* nf = r.Member(*session, "net_file", "session")) net = r.String(*nf, "session.net_file");
+  }
+  if (net.empty()) {
+    if (const auto* a = r.Member(cfg, "sumo_args", "(top level)"); a && a->is_array()) {
+      for (size_t i = 0; i + 1 < a->size(); ++i) {
+        if ((*a)[i] == "-n" || (*a)[i] == "--net-file") net = r.String((*a)[i + 1], fmt::format("sumo_args[{}]", i + 1));
+      }
     }
   }
   if (net.empty()) {
     throw ReplayError(fmt::format("{}: no network (neither session.net_file nor -n in sumo_args)", cfg_path.string()));
   }
-  if (!fs::exists(net)) {
+  std::error_code ec;
+  if (!fs::is_regular_file(net, ec)) {
     throw ReplayError(fmt::format("{}: network '{}' does not exist", cfg_path.string(), net));
   }
   return fs::absolute(net).string();
 }
 
 // vTypes of the run's route files (length, width, vClass); unreadable files are warnings.
-std::vector<RecordedVType> VTypesOf(const nlohmann::json& cfg, std::vector<std::string>* warnings) {
+std::vector<RecordedVType> VTypesOf(const nlohmann::json& cfg, const fs::path& cfg_path,
+                                    std::vector<std::string>* warnings) {
+  const ConfigReader r{cfg_path};
   std::vector<RecordedVType> out;
-  if (!cfg.contains("session") || !cfg["session"].contains("route_files")) return out;
-  for (const auto& rf : cfg["session"]["route_files"]) {
-    const std::string path = rf.get<std::string>();
+  const auto* session = r.Member(cfg, "session", "(top level)");
+  const auto* files = session ? r.Member(*session, "route_files", "session") : nullptr;
+  if (!files) return out;
+  if (!files->is_array()) r.Fail("session.route_files", "expected an array of file names");
+  for (size_t i = 0; i < files->size(); ++i) {
+    const std::string path = r.String((*files)[i], fmt::format("session.route_files[{}]", i));
     tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS || doc.RootElement() == nullptr) {
-      warnings->push_back(fmt::format("{}: cannot read vehicle types ({}): default shapes used", path, doc.ErrorStr()));
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec) || doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS ||
+        doc.RootElement() == nullptr) {
+      warnings->push_back(fmt::format("{}: cannot read vehicle types ({}): default shapes used", path,
+                                      doc.Error() ? doc.ErrorStr() : "not a file"));
       continue;
     }
     for (const auto* e = doc.RootElement()->FirstChildElement("vType"); e; e = e->NextSiblingElement("vType")) {
@@ -353,17 +402,19 @@ RunRecording LoadRunRecording(const std::string& run_dir, const LoadOptions& opt
   const fs::path cfg_path = dir / "config.json";
   const nlohmann::json cfg = ReadConfig(cfg_path);
   rec.net_file = NetFileOf(cfg, cfg_path);
-  if (cfg.contains("session")) rec.step_s = cfg["session"].value("step_s", rec.step_s);
+  const ConfigReader r{cfg_path};
+  if (const auto* session = r.Member(cfg, "session", "(top level)")) {
+    if (const auto* st = r.Member(*session, "step_s", "session")) rec.step_s = r.Number(*st, "session.step_s");
+  }
   if (!(rec.step_s > 0.0)) throw ReplayError(fmt::format("{}: session.step_s must be positive", cfg_path.string()));
-  if (cfg.contains("ego")) {
-    const auto& e = cfg["ego"];
-    rec.ego_id = e.value("id", rec.ego_id);
-    if (e.contains("vehicle")) {
-      rec.ego_length_m = e["vehicle"].value("length_m", rec.ego_length_m);
-      rec.ego_width_m = e["vehicle"].value("width_m", rec.ego_width_m);
+  if (const auto* e = r.Member(cfg, "ego", "(top level)")) {
+    if (const auto* id = r.Member(*e, "id", "ego")) rec.ego_id = r.String(*id, "ego.id");
+    if (const auto* v = r.Member(*e, "vehicle", "ego")) {
+      if (const auto* l = r.Member(*v, "length_m", "ego.vehicle")) rec.ego_length_m = r.Number(*l, "ego.vehicle.length_m");
+      if (const auto* w = r.Member(*v, "width_m", "ego.vehicle")) rec.ego_width_m = r.Number(*w, "ego.vehicle.width_m");
     }
   }
-  rec.vtypes = VTypesOf(cfg, &rec.warnings);
+  rec.vtypes = VTypesOf(cfg, cfg_path, &rec.warnings);
   rec.fcd = ReadFcd((dir / "fcd.xml").string(), options.allow_truncated, options.from_s, options.to_s);
   if (rec.fcd.truncated) {
     rec.warnings.push_back(fmt::format("{}: truncated: replaying its {} complete steps",

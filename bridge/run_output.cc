@@ -57,7 +57,8 @@ void WriteJsonFile(const std::string& path, const nlohmann::json& j) {
   {
     std::ofstream out(tmp);
     if (!out) throw std::runtime_error(fmt::format("{}: cannot write", tmp));
-    out << j.dump(2) << '\n';
+    // Strings may come from a user's files: invalid UTF-8 becomes U+FFFD.
+    out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     if (!out.flush()) throw std::runtime_error(fmt::format("{}: write failed", tmp));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {

@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "bridge/net_reader.h"
+#include "bridge/net_validate.h"
 #include "bridge/perception.h"
 #include "bridge/run_output.h"
 #include "bridge/sumo_backend.h"
@@ -289,6 +290,9 @@ Session::Session(SessionConfig config, const RoadMap* map) : impl_(std::make_uni
   if (config.gui) config.backend = Backend::kLibtraci;
   Validate(config, map);
   impl_->cfg = std::move(config);
+  // Reject a network SUMO would choke on before SUMO loads it (a child sumo
+  // process loads it with schema validation).
+  if (!impl_->cfg.net_file.empty()) ValidateNetForSumo(impl_->cfg.net_file);
   if (map) {
     impl_->map = map;
   } else {

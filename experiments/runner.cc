@@ -50,7 +50,9 @@ void WriteStatus(const std::string& dir, const std::string& state, const std::st
   {
     std::ofstream f(tmp);
     if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
-    f << j.dump(2) << "\n";
+    // The error may quote bytes of a broken input file: invalid UTF-8 is
+    // written as U+FFFD instead of failing (and losing the error).
+    f << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   }
   fs::rename(tmp, fs::path(dir) / "status.json");
 }

@@ -340,12 +340,23 @@ json ApplyVariant(const json& base, const json& variant, const Ctx& c) {
   return doc;
 }
 
+// Deepest nesting of a scenario file: the deepest field (a trigger's "to"
+// point inside an event of a variant) is 7 levels down. Deeper values would
+// only be copied and compared recursively (a stack overflow at some depth).
+constexpr int kMaxJsonDepth = 32;
+
 json ReadJson(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw ScenarioError(file + ": cannot open scenario file");
+  const json::parser_callback_t depth_limit = [&file](int depth, json::parse_event_t, json&) {
+    if (depth > kMaxJsonDepth) {
+      throw ScenarioError(file + ": values nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    }
+    return true;
+  };
   try {
-    return json::parse(in, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
+    return json::parse(in, depth_limit, true, /*ignore_comments=*/true);
+  } catch (const json::exception& e) {  // parse_error, out_of_range (a number beyond double)
     throw ScenarioError(file + ": invalid JSON: " + e.what());
   }
 }

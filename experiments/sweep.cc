@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -63,22 +64,76 @@ std::vector<DensityPoint> MakeDensityPoints(const std::vector<double>& veh, cons
 
 namespace {
 
+// Limits of a sweep file: a grid axis longer than this is not a sweep anyone
+// runs (each entry multiplies the number of simulations), and a file larger
+// than kMaxSweepFileBytes is not a sweep file.
+constexpr size_t kMaxAxisLength = 10000;
+// Nesting: a sweep file is 3 levels deep (densities -> object -> value).
+constexpr int kMaxJsonDepth = 32;
+
+[[noreturn]] void Bad(const std::string& where, const std::string& problem) {
+  throw std::runtime_error(where + ": " + problem);
+}
+
+double DoubleOf(const json& j, const std::string& where) {
+  if (!j.is_number()) Bad(where, fmt::format("expected a number, got {}", j.type_name()));
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) Bad(where, "expected a finite number");
+  return v;
+}
+
+// A whole number in int's range (seeds, candidate counts, jobs).
+int IntOf(const json& j, const std::string& where) {
+  const double v = DoubleOf(j, where);
+  if (v != std::floor(v) || v < -2147483648.0 || v > 2147483647.0) {
+    Bad(where, fmt::format("expected a whole number in int range, got {}", j.dump()));
+  }
+  return j.is_number_float() ? static_cast<int>(v) : static_cast<int>(j.get<long long>());
+}
+
+std::string StringOf(const json& j, const std::string& where) {
+  if (!j.is_string()) Bad(where, fmt::format("expected a string, got {}", j.type_name()));
+  return j.get<std::string>();
+}
+
+bool BoolOf(const json& j, const std::string& where) {
+  if (!j.is_boolean()) Bad(where, fmt::format("expected true or false, got {}", j.type_name()));
+  return j.get<bool>();
+}
+
+template <typename T>
+T ValueOf(const json& j, const std::string& where) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    return StringOf(j, where);
+  } else if constexpr (std::is_same_v<T, int>) {
+    return IntOf(j, where);
+  } else {
+    return DoubleOf(j, where);
+  }
+}
+
+// A list: an array, one value, or (strings) a comma-separated string.
 template <typename T>
 std::vector<T> ListOf(const json& j, const std::string& where) {
-  if (j.is_array()) return j.get<std::vector<T>>();
+  std::vector<T> out;
+  if (j.is_array()) {
+    if (j.size() > kMaxAxisLength) Bad(where, fmt::format("more than {} values", kMaxAxisLength));
+    for (size_t i = 0; i < j.size(); ++i) out.push_back(ValueOf<T>(j[i], fmt::format("{}[{}]", where, i)));
+    return out;
+  }
   if constexpr (std::is_same_v<T, std::string>) {
     if (j.is_string()) {
-      std::vector<std::string> out;
       std::stringstream ss(j.get<std::string>());
       std::string item;
       while (std::getline(ss, item, ',')) {
         if (!item.empty()) out.push_back(item);
+        if (out.size() > kMaxAxisLength) Bad(where, fmt::format("more than {} values", kMaxAxisLength));
       }
       return out;
     }
   }
-  if (j.is_number() || j.is_string()) return {j.get<T>()};
-  throw std::runtime_error(where + ": expected a list");
+  if (j.is_number() || j.is_string()) return {ValueOf<T>(j, where)};
+  Bad(where, fmt::format("expected a list, got {}", j.type_name()));
 }
 
 }  // namespace
@@ -86,53 +141,74 @@ std::vector<T> ListOf(const json& j, const std::string& where) {
 SweepSpec ReadSweepFile(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error(fmt::format("{}: cannot open the sweep file", path));
+  const json::parser_callback_t depth_limit = [&path](int depth, json::parse_event_t, json&) {
+    if (depth > kMaxJsonDepth) Bad(path, fmt::format("values nested deeper than {} levels", kMaxJsonDepth));
+    return true;
+  };
   json j;
   try {
-    j = json::parse(f);
+    j = json::parse(f, depth_limit);
   } catch (const json::exception& e) {
     throw std::runtime_error(fmt::format("{}: not valid JSON: {}", path, e.what()));
   }
+  if (!j.is_object()) throw std::runtime_error(fmt::format("{}: expected an object, got {}", path, j.type_name()));
   static const std::set<std::string> kKeys = {"scenario", "vehicles", "densities", "pedestrians_per_hour",
                                               "cyclists_per_hour", "seeds", "candidates", "driver", "end_s",
                                               "replace_routes", "full_evaluation", "jobs", "out", "plots"};
   SweepSpec s;
   std::vector<double> veh, peds, bikes;
   std::vector<DensityPoint> explicit_points;
-  try {
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      const std::string where = fmt::format("{}: {}", path, it.key());
-      if (!kKeys.count(it.key())) throw std::runtime_error(where + ": unknown key");
-      const json& v = it.value();
-      if (it.key() == "scenario") s.scenario = v.get<std::string>();
-      if (it.key() == "vehicles") s.vehicles = ListOf<std::string>(v, where);
-      if (it.key() == "seeds") s.seeds = ListOf<int>(v, where);
-      if (it.key() == "candidates") s.candidates = ListOf<int>(v, where);
-      if (it.key() == "driver") s.driver = v.get<std::string>();
-      if (it.key() == "end_s") s.end_s = v.get<double>();
-      if (it.key() == "replace_routes") s.replace_routes = v.get<bool>();
-      if (it.key() == "full_evaluation") s.full_evaluation = v.get<bool>();
-      if (it.key() == "jobs") s.jobs = v.get<int>();
-      if (it.key() == "out") s.out = v.get<std::string>();
-      if (it.key() == "plots") s.plots = v.get<bool>();
-      if (it.key() == "pedestrians_per_hour") peds = ListOf<double>(v, where);
-      if (it.key() == "cyclists_per_hour") bikes = ListOf<double>(v, where);
-      if (it.key() == "densities") {
-        for (const json& d : v.is_array() ? v : json::array({v})) {
-          if (d.is_number()) {
-            veh.push_back(d.get<double>());
-          } else if (d.is_object()) {
-            explicit_points.push_back({d.value("vehicles_per_km_lane", 0.0), d.value("pedestrians_per_hour", 0.0),
-                                       d.value("cyclists_per_hour", 0.0)});
-          } else {
-            throw std::runtime_error(where + ": each density is a number or an object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string where = fmt::format("{}: {}", path, it.key());
+    if (!kKeys.count(it.key())) throw std::runtime_error(where + ": unknown key");
+    const json& v = it.value();
+    if (it.key() == "scenario") s.scenario = StringOf(v, where);
+    if (it.key() == "vehicles") s.vehicles = ListOf<std::string>(v, where);
+    if (it.key() == "seeds") s.seeds = ListOf<int>(v, where);
+    if (it.key() == "candidates") s.candidates = ListOf<int>(v, where);
+    if (it.key() == "driver") s.driver = StringOf(v, where);
+    if (it.key() == "end_s") s.end_s = DoubleOf(v, where);
+    if (it.key() == "replace_routes") s.replace_routes = BoolOf(v, where);
+    if (it.key() == "full_evaluation") s.full_evaluation = BoolOf(v, where);
+    if (it.key() == "jobs") s.jobs = IntOf(v, where);
+    if (it.key() == "out") s.out = StringOf(v, where);
+    if (it.key() == "plots") s.plots = BoolOf(v, where);
+    if (it.key() == "pedestrians_per_hour") peds = ListOf<double>(v, where);
+    if (it.key() == "cyclists_per_hour") bikes = ListOf<double>(v, where);
+    if (it.key() == "densities") {
+      const json list = v.is_array() ? v : json::array({v});
+      if (list.size() > kMaxAxisLength) Bad(where, fmt::format("more than {} values", kMaxAxisLength));
+      for (size_t i = 0; i < list.size(); ++i) {
+        const json& d = list[i];
+        const std::string at = fmt::format("{}[{}]", where, i);
+        if (d.is_number()) {
+          veh.push_back(DoubleOf(d, at));
+        } else if (d.is_object()) {
+          DensityPoint p;
+          for (auto k = d.begin(); k != d.end(); ++k) {
+            const std::string kat = at + "." + k.key();
+            if (k.key() == "vehicles_per_km_lane") {
+              p.vehicles_per_km_lane = DoubleOf(k.value(), kat);
+            } else if (k.key() == "pedestrians_per_hour") {
+              p.pedestrians_per_hour = DoubleOf(k.value(), kat);
+            } else if (k.key() == "cyclists_per_hour") {
+              p.cyclists_per_hour = DoubleOf(k.value(), kat);
+            } else {
+              Bad(kat, "unknown key (valid: vehicles_per_km_lane, pedestrians_per_hour, cyclists_per_hour)");
+            }
           }
+          explicit_points.push_back(p);
+        } else {
+          Bad(at, "each density is a number or an object");
         }
       }
     }
-  } catch (const json::exception& e) {
+  }
+  try {
+    s.densities = MakeDensityPoints(veh, peds, bikes);
+  } catch (const std::runtime_error& e) {
     throw std::runtime_error(fmt::format("{}: {}", path, e.what()));
   }
-  s.densities = MakeDensityPoints(veh, peds, bikes);
   s.densities.insert(s.densities.end(), explicit_points.begin(), explicit_points.end());
   return s;
 }

@@ -12,6 +12,9 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-numpy
   xvfb xauth
+  # the sanitizer and fuzz step of scripts/test.sh: clang with libFuzzer and
+  # the sanitizer runtimes, llvm-symbolizer for readable sanitizer reports
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

@@ -247,5 +247,26 @@ TEST_F(BrokenNet, UnknownReferences) {
   ExpectError(inc, 6, "unknown lane 'A_B_7'");
 }
 
+// Fuzz finding (tests/fuzz/regressions/net_reader_fuzz/int_overflow.net.xml):
+// an index beyond int's range was converted to int (undefined behaviour).
+TEST_F(BrokenNet, IntegerOutOfRange) {
+  ExpectError(MiniNet(R"(index="1e10" speed="13.89" length="100.00" shape="0,0 100,0")"), 3,
+              "'index' is not an integer: '1e10'");
+  ExpectError(MiniNet(R"(index="-3e9" speed="13.89" length="100.00" shape="0,0 100,0")"), 3,
+              "'index' is not an integer: '-3e9'");
+}
+
+TEST(ReadNetXml, ReadsTextAndNamesItInErrors) {
+  const std::string net = MiniNet();
+  EXPECT_EQ(ReadNetXml(net, "mem.net.xml").lanes().size(), 1u);
+  try {
+    ReadNetXml(net.substr(0, net.size() / 2), "mem.net.xml");
+    ADD_FAILURE() << "no error for a truncated text";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("mem.net.xml:"));
+    EXPECT_THAT(e.what(), HasSubstr("malformed XML"));
+  }
+}
+
 }  // namespace
 }  // namespace autonovi::bridge

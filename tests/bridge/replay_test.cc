@@ -75,6 +75,36 @@ TEST(ReplayLoad, MissingOrBrokenConfigNamesIt) {
   EXPECT_THAT(ErrorOf(d.string()), HasSubstr("network '/nowhere/x.net.xml' does not exist"));
 }
 
+// Fuzz findings: config.json values of the wrong type escaped as JSON library
+// exceptions (no file named) instead of ReplayError.
+TEST(ReplayLoad, WrongTypesInConfigNameFileAndKey) {
+  const fs::path d = FreshDir("config_types");
+  Write(d / "fcd.xml", Fcd(2, true));
+  const std::string cfg = (d / "config.json").string();
+  auto error_with = [&](const std::string& text) {
+    Write(d / "config.json", text);
+    return ErrorOf(d.string());
+  };
+  EXPECT_THAT(error_with("[1]"), HasSubstr(cfg + ": expected an object, got array"));
+  EXPECT_THAT(error_with(R"({"session": [1]})"), HasSubstr(cfg + ": session: expected an object, got array"));
+  EXPECT_THAT(error_with(R"({"session": {"net_file": 3}})"),
+              HasSubstr(cfg + ": session.net_file: expected a string, got number"));
+  EXPECT_THAT(error_with(R"({"sumo_args": ["-n", 7]})"), HasSubstr(cfg + ": sumo_args[1]: expected a string"));
+  const std::string net = "\"net_file\": \"" + kNet + "\"";
+  EXPECT_THAT(error_with("{\"session\": {" + net + ", \"step_s\": \"fast\"}}"),
+              HasSubstr(cfg + ": session.step_s: expected a finite number"));
+  EXPECT_THAT(error_with("{\"session\": {" + net + ", \"route_files\": \"a.rou.xml\"}}"),
+              HasSubstr(cfg + ": session.route_files: expected an array of file names"));
+  EXPECT_THAT(error_with("{\"session\": {" + net + "}, \"ego\": {\"id\": 1}}"),
+              HasSubstr(cfg + ": ego.id: expected a string"));
+  EXPECT_THAT(error_with("{\"session\": {" + net + "}, \"ego\": {\"vehicle\": 2}}"),
+              HasSubstr(cfg + ": ego.vehicle: expected an object"));
+  EXPECT_THAT(error_with("{\"session\": {\"net_file\": \"" + d.string() + "\"}}"),
+              HasSubstr("does not exist"));  // a directory is not a network
+  EXPECT_THAT(error_with("{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}"),
+              HasSubstr(cfg + ": values nested deeper than 32 levels"));
+}
+
 TEST(ReplayLoad, MissingEmptyOrForeignFcdNamesIt) {
   const fs::path d = FreshDir("fcd");
   Write(d / "config.json", Config());

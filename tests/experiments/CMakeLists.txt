@@ -25,3 +25,9 @@ autonovi_add_test(scenario_maneuver_test SOURCES scenario_maneuver_test.cc
   LIBS autonovi_experiments LABELS scenario sumo TIMEOUT 240)
 target_compile_definitions(scenario_maneuver_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(scenario_maneuver_test autonovi)
+# Broken networks are rejected before SUMO loads them (issue 16): the autonovi
+# binary against the real SUMO.
+autonovi_add_test(bad_network_test SOURCES bad_network_test.cc
+  LIBS nlohmann_json::nlohmann_json LABELS experiments sumo TIMEOUT 120)
+target_compile_definitions(bad_network_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
+add_dependencies(bad_network_test autonovi)

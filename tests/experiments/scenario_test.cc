@@ -250,6 +250,27 @@ TEST_F(BrokenFileTest, VariantErrorsNameTheVariant) {
               HasSubstr("u.json: variants[0]: unknown key 'speed'"));
 }
 
+// Fuzz finding: values nested 200000 deep overflowed the stack when the
+// variant merge copied them; nesting is limited (a scenario is 7 levels deep).
+TEST_F(BrokenFileTest, DeepNestingIsAnErrorNotAStackOverflow) {
+  const int depth = 200000;
+  const std::string deep = std::string(depth, '[') + std::string(depth, ']');
+  EXPECT_THAT(ErrorOf("deep", Doc("deep", ", \"variants\": [{\"name\": \"a\", \"mu\": " + deep + "}]")),
+              HasSubstr("deep.json: values nested deeper than 32 levels"));
+  // The deepest field of the schema still loads.
+  const std::string ev =
+      "[{\"type\": \"jaywalk\", \"actor\": \"p\", \"to\": [1, 2],"
+      " \"trigger\": {\"ego_distance_m\": 5, \"to\": [3, 4]}}]";
+  EXPECT_EQ(ErrorOf("okdeep", Doc("okdeep", ", \"variants\": [{\"name\": \"a\", \"events\": " + ev + "}]")), "");
+}
+
+// Fuzz finding (tests/fuzz/regressions/scenario_fuzz/number_overflow.json):
+// a number beyond double's range escaped as a JSON library exception without
+// the file's name.
+TEST_F(BrokenFileTest, NumberBeyondDoubleNamesTheFile) {
+  EXPECT_THAT(ErrorOf("big", Doc("big", ", \"mu\": 301e308")), HasSubstr("big.json: invalid JSON"));
+}
+
 TEST_F(BrokenFileTest, FileWithVariantSuffixSelectsIt) {
   const std::string path =
       Write("sel", Doc("sel", ", \"variants\": [{\"name\": \"a\"}, {\"name\": \"b\", \"mu\": 0.5}]"));

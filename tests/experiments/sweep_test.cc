@@ -193,6 +193,41 @@ TEST(SweepSpecFile, ReadsKeysAndPairsRates) {
   EXPECT_THROW(MakeDensityPoints({1, 2, 3}, {1, 2}, {}), std::runtime_error);
 }
 
+// Fuzz findings: numbers beyond int's range were converted to int (undefined
+// behaviour for 1e30, silent wrap for 5e9); wrong types and rate/density
+// mismatches did not always name the file; nesting and axis lengths are limited.
+TEST(SweepSpecFile, BadValuesNameFileAndKey) {
+  const fs::path d = TmpDir("badvalues");
+  auto error_of = [&](const std::string& text) -> std::string {
+    Write(d / "v.json", text);
+    try {
+      ReadSweepFile((d / "v.json").string());
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string f = (d / "v.json").string();
+  EXPECT_THAT(error_of(R"({"jobs": 1e30})"), HasSubstr(f + ": jobs: expected a whole number in int range"));
+  EXPECT_THAT(error_of(R"({"jobs": 5000000000})"), HasSubstr(f + ": jobs: expected a whole number in int range"));
+  EXPECT_THAT(error_of(R"({"seeds": [1, 1e30]})"), HasSubstr(f + ": seeds[1]: expected a whole number"));
+  EXPECT_THAT(error_of(R"({"seeds": [1.5]})"), HasSubstr(f + ": seeds[0]: expected a whole number"));
+  EXPECT_THAT(error_of(R"({"scenario": 5})"), HasSubstr(f + ": scenario: expected a string, got number"));
+  EXPECT_THAT(error_of(R"({"plots": "yes"})"), HasSubstr(f + ": plots: expected true or false"));
+  EXPECT_THAT(error_of(R"({"densities": [{"vehicles_per_km_lane": "x"}]})"),
+              HasSubstr(f + ": densities[0].vehicles_per_km_lane: expected a number"));
+  EXPECT_THAT(error_of(R"({"densities": [{"vehicle_per_km": 3}]})"),
+              HasSubstr(f + ": densities[0].vehicle_per_km: unknown key"));
+  EXPECT_THAT(error_of(R"({"densities": [1, 2, 3], "pedestrians_per_hour": [1, 2]})"),
+              HasSubstr(f + ": pedestrians per hour: give one value or one per density"));
+  EXPECT_THAT(error_of(R"([1, 2])"), HasSubstr(f + ": expected an object, got array"));
+  EXPECT_THAT(error_of("{\"densities\": " + std::string(100000, '[') + std::string(100000, ']') + "}"),
+              HasSubstr(f + ": values nested deeper than 32 levels"));
+  std::string many = "{\"seeds\": [1";
+  for (int i = 0; i < 10000; ++i) many += ",1";
+  EXPECT_THAT(error_of(many + "]}"), HasSubstr(f + ": seeds: more than 10000 values"));
+}
+
 TEST(PlannerStats, PercentilesAndPerItemTimes) {
   const fs::path d = TmpDir("stats");
   std::string csv =
