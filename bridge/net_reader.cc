@@ -230,31 +230,35 @@ void NetParser::ReadJunctions(const XMLElement* net) {
 }
 
 // The junction's logic: one <request index response foes cont> per link.
-// SUMO writes bit j of response / foes at string position n - 1 - j.
+// SUMO writes bit j of response / foes at string position n - 1 - j. A logic
+// that is not one request per index 0..n-1 with n-character 0/1 strings is
+// dropped (the junction is read without logic: the planner falls back on
+// geometry); SUMO's own validation of the network names the problem.
 std::vector<LinkRequest> NetParser::Requests(const XMLElement* j) const {
-  std::vector<LinkRequest> out;
   std::vector<const XMLElement*> els;
   for (const XMLElement* r = j->FirstChildElement("request"); r; r = r->NextSiblingElement("request")) els.push_back(r);
-  out.resize(els.size());
-  std::vector<char> seen(els.size(), 0);
+  const size_t n = els.size();
+  std::vector<LinkRequest> out(n);
+  std::vector<char> seen(n, 0);
+  auto bits = [&](const XMLElement* r, const char* name, std::vector<char>* v) {
+    const char* text = r->Attribute(name);
+    const std::string t = text ? text : "";
+    if (t.size() != n || t.find_first_not_of("01") != std::string::npos) return false;
+    v->resize(n);
+    for (size_t k = 0; k < n; ++k) (*v)[k] = t[n - 1 - k] == '1';
+    return true;
+  };
   for (const XMLElement* r : els) {
-    const int index = OptionalInt(r, "index", -1);
-    if (index < 0 || static_cast<size_t>(index) >= els.size() || seen[static_cast<size_t>(index)])
-      Fail(r, fmt::format("<request> index '{}' is missing, out of range or repeated", Optional(r, "index")));
-    seen[static_cast<size_t>(index)] = 1;
-    LinkRequest& q = out[static_cast<size_t>(index)];
-    auto bits = [&](const char* name) {
-      const std::string text = Required(r, name);
-      if (text.size() != els.size() || text.find_first_not_of("01") != std::string::npos)
-        Fail(r, fmt::format("<request> '{}' must be {} characters 0/1: '{}'", name, els.size(), text));
-      std::vector<char> v(text.size());
-      for (size_t k = 0; k < text.size(); ++k) v[k] = text[text.size() - 1 - k] == '1';
-      return v;
-    };
-    q.response = bits("response");
-    q.foes = bits("foes");
+    const char* idx = r->Attribute("index");
+    const std::string is = idx ? idx : "";
+    if (is.empty() || is.size() > 6 || is.find_first_not_of("0123456789") != std::string::npos) return {};
+    const size_t index = static_cast<size_t>(std::stoul(is));
+    if (index >= n || seen[index]) return {};
+    seen[index] = 1;
+    LinkRequest& q = out[index];
+    if (!bits(r, "response", &q.response) || !bits(r, "foes", &q.foes)) return {};
     const std::string cont = Optional(r, "cont", "0");
-    if (cont != "0" && cont != "1") Fail(r, fmt::format("<request> 'cont' must be 0 or 1: '{}'", cont));
+    if (cont != "0" && cont != "1") return {};
     q.cont = cont == "1";
   }
   return out;

@@ -5,7 +5,9 @@
 //   * <junction>: id, type, x/y, shape, incLanes, intLanes (all junctions,
 //     internal ones included; they are referred to by internal edges), and
 //     its logic: <request index response foes cont> per link (RoadMap::
-//     Finalize maps link i to the connection through intLanes[i]);
+//     Finalize maps link i to the connection through intLanes[i]); a
+//     malformed logic is dropped (that junction has none; SUMO's own
+//     validation of the network reports it);
 //   * <edge>: id, function (normal / internal / crossing / walkingarea /
 //     connector), from/to (internal edges: the junction named by the id prefix
 //     ":J_..."), priority, and its <lane>s: id, index, shape (centre line in the

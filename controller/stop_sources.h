@@ -61,8 +61,12 @@ struct PedestrianYieldState {
 };
 
 struct BlockerStopConfig {
-  double standoff_m = 4.0;             // stop this far short of the blocker's nearest corner
-  double max_speed_mps = 0.5;          // slower than this a vehicle stands
+  // Stop this far short of the blocker's nearest corner: the room a car needs
+  // to steer out past it from a standstill once it stays (about sqrt(2 R w):
+  // R ~ 4.5 m the minimum turning radius, w ~ 1.8 m one car width), pinned by
+  // stop_sources_test VehicleStandingAcrossTheLaneIsAStopShortOfIt.
+  double standoff_m = 4.0;
+  double max_speed_mps = 0.5;          // slower than this a vehicle stands (walking pace)
   double crossing_min_angle_rad = 0.7853981633974483;  // across the lane: >= 45 degrees off it
   bool anticipate_crossing = true;     // a vehicle moving across the road may stop on its path
   double path_step_s = 0.25;           // sampling of that path over tau

@@ -339,13 +339,33 @@ bool OnWrongLane(const RoadMap& map, LaneId lane, ConnectionId connection) {
 // front_s): released by leaving the lane; its virtual obstruction stands at
 // the lane end (less the stop margin), so the ego keeps the road it needs to
 // steer across into the next lane from a standstill.
+// The speed of the traffic the ego merges into: the fastest vehicle on a
+// source lane of the route's connection (a lane of the ego's edge leading onto
+// its destination edge) within lookahead_m of the ego; 0 without any.
+double TrafficSpeedInSourceLanes(const Ctx& c, LaneId lane) {
+  const Connection& con = c.map.connection(c.in.connection);
+  const EdgeId to_edge = c.map.lane(con.to_lane).edge;
+  double v = 0.0;
+  for (const Neighbor& n : c.snap.neighbors) {
+    if (n.type != NeighborType::kVehicle || n.lane == kNone || n.lane == lane) continue;
+    if (c.map.lane(n.lane).edge != c.map.lane(lane).edge) continue;
+    if (std::abs(n.lane_s_m - c.snap.ego.lane_s_m) > c.cfg.lookahead_m) continue;
+    bool source = false;
+    for (ConnectionId o : c.map.lane(n.lane).outgoing) source = source || c.map.lane(c.map.connection(o).to_lane).edge == to_edge;
+    if (source) v = std::max(v, n.speed_mps);
+  }
+  return v;
+}
+
 StopPoint& WrongLaneStop(Ctx& c, LaneId lane, double front_s, double distance_m) {
   StopPoint& p = CapToStop(c, lane, distance_m, RuleReason::kWrongLane);
   p.s_m = std::max(0.0, front_s + distance_m - c.cfg.stop_margin_m);
   p.point = c.map.PointOnLane(lane, std::min(p.s_m, c.map.lane_length(lane)));
   p.wall_s_m = std::max(p.s_m, c.map.StopLineS(lane) - c.cfg.stop_margin_m);
   p.release = StopRelease::kLaneChange;
-  p.leave_speed_mps = c.cfg.wrong_lane_merge_speed_mps;
+  // A merge matches the speed of the traffic it merges into (a gap in a queue
+  // moving at v is only reached at v); never slower than the creep speed.
+  p.leave_speed_mps = std::max(TrafficSpeedInSourceLanes(c, lane), c.cfg.wrong_lane_creep_speed_mps);
   return p;
 }
 

@@ -45,9 +45,12 @@
 //     to wrong_lane_min_room_m before the lane end (the stop point then) at most
 //     at wrong_lane_creep_speed_mps, so gaps in a moving queue beside it come by
 //     while it keeps the road it needs to steer across from a standstill.
-//     The planner keeps lane changes allowed while this is the reason
-//     (BehaviorInputs::wrong_lane), so the ego merges as soon as a gap allows
-//     instead of missing the turn and re-routing.
+//     The stop is released by leaving the lane (StopRelease::kLaneChange):
+//     the planner keeps lane changes allowed while it binds, so the ego merges
+//     as soon as a gap allows instead of missing the turn and re-routing, and
+//     candidates leaving it may match the speed of the traffic in the source
+//     lanes (StopPoint::leave_speed_mps; at least the creep speed) although v'
+//     (the hold point) is lower.
 // Rule state (full-stop flag, all-way queue, arrival times, latches) is kept in
 // TrafficRuleState, passed in and out. Failure contract: non-finite inputs or
 // tau <= 0 throw std::invalid_argument("traffic_rules: ...").
@@ -68,27 +71,45 @@ namespace autonovi {
 
 constexpr double kNoSpeedCap = std::numeric_limits<double>::infinity();
 
+// Each constant with its reason (a physical one, or the test that pins it).
 struct TrafficRuleConfig {
-  double stop_margin_m = 1.0;            // stop point this far before the stop line
-  double comfortable_decel_mps2 = 3.0;   // yellow: stop if v^2/(2d) <= this
-  double stopped_speed_mps = 0.1;        // full stop threshold
+  // The front bumper stops this far before the line: the line stays visible
+  // and a crossing's edge is not touched (pinned by traffic_rules_test
+  // RedStopsBeforeTheLineWithSpeedReachingItAtTau).
+  double stop_margin_m = 1.0;
+  // Yellow: stop when v^2 / (2 d) needs at most this; 3 m/s^2 is the
+  // deceleration traffic engineering assumes for the yellow interval (ITE:
+  // 10 ft/s^2, about 3 m/s^2).
+  double comfortable_decel_mps2 = 3.0;
+  double stopped_speed_mps = 0.1;        // a full stop: below the speed sensing resolves
   double stop_zone_m = 3.0;              // a full stop counts within this of the stop point
-  double allway_arrival_zone_m = 8.0;    // neighbour this close to its stop line has arrived
-  double allway_arrival_speed_mps = 0.5;  // ...and slower than this
-  double inside_junction_speed_mps = 0.5;  // neighbour on an internal lane faster than this
-                                           // is "moving inside the junction"
-  double arrival_tie_s = 0.05;           // arrivals within this of the ego's count as earlier
+                                         // (less than a car length: at the line, not in a queue)
+  // All-way stop queue: a road user has arrived when it stands (slower than a
+  // walking pace) within two car lengths of its line.
+  double allway_arrival_zone_m = 8.0;
+  double allway_arrival_speed_mps = 0.5;
+  double inside_junction_speed_mps = 0.5;  // moving inside the junction: faster than that
+  double arrival_tie_s = 0.05;           // arrivals within half a step count as earlier (defer)
   GapAcceptanceConfig gap;               // when a yielding ego may go (right_of_way.h)
-  double lookahead_m = 150.0;            // signals / junctions farther than this are ignored
+  // Signals and junctions farther than this are ignored: the comfortable
+  // stopping distance from 30 m/s (v^2 / 2b, b = 3 m/s^2).
+  double lookahead_m = 150.0;
   bool wrong_lane_rule = true;           // the wrong-lane stop (see above)
-  double wrong_lane_merge_room_m = 20.0;  // stop this far before the end of a wrong lane
-  double wrong_lane_activation_m = 60.0;  // ...once the stop point is this close
-  double wrong_lane_creep_speed_mps = 3.0;  // past the hold point: creep on...
-  double wrong_lane_min_room_m = 8.0;     // ...to this far before the lane end
-  // Candidates leaving the wrong lane may be this fast even when v' (the hold
-  // point) is lower (StopPoint::leave_speed_mps): a merge from a standstill
-  // into a queue must match the queue's speed.
-  double wrong_lane_merge_speed_mps = 6.0;
+  // Wrong lane: stop this far before the lane end, enough road to steer
+  // across into the next lane from a standstill and reach its centre (a lane
+  // change takes about 3-4 car lengths at low speed)...
+  double wrong_lane_merge_room_m = 20.0;
+  // ...once that point is this close: a normal stop from 50 km/h at 2 m/s^2
+  // (48 m) with margin.
+  double wrong_lane_activation_m = 60.0;
+  // Past the hold point: creep on at a walking-to-cycling pace so gaps in a
+  // queue beside it come by...
+  double wrong_lane_creep_speed_mps = 3.0;
+  // ...to this far before the lane end: the least road a car needs to steer
+  // out of a lane from a standstill (about sqrt(2 R w), R ~ 4-5 m minimum
+  // turning radius, w a lane width; pinned by traffic_rules_test
+  // WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge).
+  double wrong_lane_min_room_m = 8.0;
 };
 
 // A vehicle stopped at an all-way stop approach.

@@ -251,18 +251,22 @@ TEST_F(BrokenNet, MalformedNumberAndShape) {
               "fewer than two points");
 }
 
-TEST_F(BrokenNet, MalformedJunctionLogic) {
+TEST_F(BrokenNet, MalformedJunctionLogicIsDropped) {
+  // The junction is read without logic (the planner then uses geometry);
+  // SUMO's validation of the network names the problem before a run.
   const std::string junction =
-      "<junction id=\"C\" type=\"priority\" x=\"50\" y=\"0\" incLanes=\"\" intLanes=\"\">\n";  // 7
-  ExpectError(MiniNet("index=\"0\" speed=\"13.89\" length=\"100.00\" shape=\"0,0 100,0\"",
-                      junction + "<request index=\"0\" response=\"01\" foes=\"0\" cont=\"0\"/>\n</junction>\n"),
-              8, "'response' must be 1 characters 0/1");
-  ExpectError(MiniNet("index=\"0\" speed=\"13.89\" length=\"100.00\" shape=\"0,0 100,0\"",
-                      junction + "<request index=\"3\" response=\"0\" foes=\"0\" cont=\"0\"/>\n</junction>\n"),
-              8, "index '3' is missing, out of range or repeated");
-  ExpectError(MiniNet("index=\"0\" speed=\"13.89\" length=\"100.00\" shape=\"0,0 100,0\"",
-                      junction + "<request index=\"0\" response=\"0\" foes=\"0\" cont=\"x\"/>\n</junction>\n"),
-              8, "'cont' must be 0 or 1");
+      "<junction id=\"C\" type=\"priority\" x=\"50\" y=\"0\" incLanes=\"\" intLanes=\"\">\n";
+  const std::string lane = "index=\"0\" speed=\"13.89\" length=\"100.00\" shape=\"0,0 100,0\"";
+  for (const char* req : {"<request index=\"0\" response=\"01\" foes=\"0\" cont=\"0\"/>",
+                                 "<request index=\"3\" response=\"0\" foes=\"0\" cont=\"0\"/>",
+                                 "<request index=\"-1e9\" response=\"0\" foes=\"0\" cont=\"0\"/>",
+                                 "<request index=\"0\" response=\"0\" foes=\"0\" cont=\"x\"/>"}) {
+    const RoadMap m = ReadNet(Write(MiniNet(lane, junction + std::string(req) + "\n</junction>\n")));
+    EXPECT_TRUE(m.junction(m.FindJunction("C")).requests.empty()) << req;
+  }
+  const RoadMap ok = ReadNet(Write(MiniNet(lane, junction + "<request index=\"0\" response=\"0\" foes=\"1\" cont=\"1\"/>\n</junction>\n")));
+  ASSERT_EQ(ok.junction(ok.FindJunction("C")).requests.size(), 1u);
+  EXPECT_TRUE(ok.junction(ok.FindJunction("C")).requests[0].cont);
 }
 
 TEST_F(BrokenNet, UnknownReferences) {

@@ -402,6 +402,23 @@ TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge) {
   EXPECT_STREQ(ToString(RuleReason::kWrongLane), "wrong_lane");
 }
 
+TEST_F(Rules, WrongLaneStopIsLeftAtTheSpeedOfTheTrafficMergedInto) {
+  UseMap(JunctionType::kPriority);
+  TrafficRuleInputs in;
+  in.connection = map_.FindConnection(map_.FindLane("W_in_0"), map_.FindLane("S_out_0"));
+  WorldSnapshot w = Snap("W_in_1", 50.0, 13.0, 1.0);
+  TrafficRuleResult r = ApplyTrafficRules(map_, cfg_, w, in, state_);
+  const StopPoint* stop = Arbitrate(r.stops);
+  ASSERT_NE(stop, nullptr);
+  EXPECT_EQ(stop->release, StopRelease::kLaneChange);  // behaviour keeps lane changes open
+  EXPECT_DOUBLE_EQ(stop->leave_speed_mps, cfg_.wrong_lane_creep_speed_mps);  // nobody to match
+  EXPECT_GT(stop->wall_s_m, stop->s_m);  // the wall at the lane end keeps the merge room
+  // A queue in the source lane at 5.5 m/s: a merge may match it.
+  w.neighbors = {Car("q", "W_in_0", 45.0, 5.5), Car("same", "W_in_1", 80.0, 9.0)};
+  r = ApplyTrafficRules(map_, cfg_, w, in, state_);
+  EXPECT_DOUBLE_EQ(Arbitrate(r.stops)->leave_speed_mps, 5.5);
+}
+
 TEST_F(Rules, RejectsBadInput) {
   UseMap(JunctionType::kTrafficLight);
   WorldSnapshot w = Snap("W_in_0", 50.0, 10.0, 0.0);
