@@ -9,6 +9,7 @@ add_library(autonovi_experiments
   runner.cc
   process_pool.cc
   suite_report.cc
+  executor.cc
 )
 target_include_directories(autonovi_experiments PUBLIC ${AUTONOVI_SOURCE_ROOT})
 target_link_libraries(autonovi_experiments
@@ -27,5 +28,6 @@ add_executable(autonovi
   cmd_demo.cc
   cmd_run.cc
   cmd_suite.cc
+  cmd_status.cc
 )
 target_link_libraries(autonovi PRIVATE autonovi_experiments)

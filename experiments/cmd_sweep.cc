@@ -4,7 +4,10 @@
 //                  [--pedestrians-per-hour P] [--cyclists-per-hour C]
 //                  [--jobs N] [--out DIR] [--end T] [--driver autonovi|sumo]
 //                  [--replace-routes] [--plots]
+//                  [--executor local|slurm] [--slurm-partition P] [--slurm-time T]
+//                  [--slurm-max-parallel K] [--slurm-extra "..."]
 //   autonovi sweep --file sweep.json [options above override the file]
+//   autonovi sweep collect OUT [--submission OUT/slurm/N]   (the Slurm collect job)
 //
 // Densities are vehicles per km per lane; pedestrian and cyclist rates are
 // per hour for the whole network (one value, or one per density).
@@ -14,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "experiments/cli_registry.h"
+#include "experiments/executor.h"
 #include "experiments/sweep.h"
 
 namespace autonovi::experiments {
@@ -24,9 +28,21 @@ struct SweepArgs {
   SweepSpec spec;
   std::vector<double> densities, peds, bikes;
   double end_s = -1.0;
+  ExecutorOptions executor;
+  std::string collect_out, collect_submission;
 };
 
-int Sweep(const SweepArgs& a, const CLI::App& app) {
+int Report(const SweepOutcome& o) {
+  fmt::print("sweep: {} runs: {} done now, {} finished earlier, {} failed, {} busy\n  {}\n  {}\n", o.runs.size(),
+             o.done, o.skipped, o.failed, o.busy, o.csv_path, o.summary_path);
+  for (const auto& r : o.runs) {
+    if (r.state == "failed" || r.state == "busy") fmt::print("  {} {}: {}\n", r.state == "busy" ? "BUSY" : "FAILED", r.id, r.error);
+  }
+  return o.failed + o.busy > 0 ? 1 : 0;
+}
+
+int Sweep(const SweepArgs& a, const CLI::App& app, const CLI::App* collect) {
+  if (collect->parsed()) return Report(CollectSweep(a.collect_out, a.collect_submission));
   SweepSpec s;
   if (!a.file.empty()) {
     try {
@@ -54,13 +70,20 @@ int Sweep(const SweepArgs& a, const CLI::App& app) {
     }
     s.densities = MakeDensityPoints(veh, a.peds, a.bikes);
   }
+  s.executor = a.executor.kind;
+  s.slurm = a.executor.slurm;
   const SweepOutcome o = RunSweep(s);
-  fmt::print("sweep: {} runs: {} done now, {} finished earlier, {} failed, {} busy\n  {}\n  {}\n", o.runs.size(),
-             o.done, o.skipped, o.failed, o.busy, o.csv_path, o.summary_path);
+  if (!o.submission) return Report(o);
+  const SlurmSubmission& sub = *o.submission;
+  std::string arrays;
+  for (const auto& id : sub.array_job_ids) arrays += (arrays.empty() ? "" : ",") + id;
+  fmt::print("sweep: {} runs submitted (job array {}), collect job {} writes {}/sweep.csv when they end\n"
+             "  scripts: {}\n  progress: autonovi status {}\n",
+             sub.tasks, arrays.empty() ? "none" : arrays, sub.collect_job_id, s.out, sub.dir, s.out);
   for (const auto& r : o.runs) {
-    if (r.state == "failed" || r.state == "busy") fmt::print("  {} {}: {}\n", r.state == "busy" ? "BUSY" : "FAILED", r.id, r.error);
+    if (r.state == "busy") fmt::print("  BUSY {}: {}\n", r.id, r.error);
   }
-  return o.failed + o.busy > 0 ? 1 : 0;
+  return 0;
 }
 
 const CommandRegistrar kSweep(
@@ -87,7 +110,13 @@ const CommandRegistrar kSweep(
       app.add_flag("--full-evaluation", a->spec.full_evaluation,
                    "Runs check and cost every candidate (the paper's per-update work; for timing plots)");
       app.add_flag("--plots", a->spec.plots, "Draw the timing plots (scripts/plot_timing.py) afterwards");
-      return [a, &app] { return Sweep(*a, app); };
+      AddExecutorOptions(app, &a->executor);
+      CLI::App* collect = app.add_subcommand(
+          "collect", "Write sweep.csv, summary.md and plots of a Slurm sweep from its run directories");
+      collect->add_option("out", a->collect_out, "The sweep's output directory")->required();
+      collect->add_option("--submission", a->collect_submission,
+                          "Submission directory OUT/slurm/<n> (default: the latest)");
+      return [a, &app, collect] { return Sweep(*a, app, collect); };
     });
 
 struct ChildArgs {

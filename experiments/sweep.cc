@@ -137,6 +137,21 @@ SweepSpec ReadSweepFile(const std::string& path) {
   return s;
 }
 
+json SweepSpecJson(const SweepSpec& s) {
+  json d = json::array();
+  for (const auto& p : s.densities) {
+    d.push_back({{"vehicles_per_km_lane", p.vehicles_per_km_lane},
+                 {"pedestrians_per_hour", p.pedestrians_per_hour},
+                 {"cyclists_per_hour", p.cyclists_per_hour}});
+  }
+  json j{{"scenario", s.scenario}, {"vehicles", s.vehicles},     {"densities", d},
+         {"seeds", s.seeds},       {"candidates", s.candidates}, {"driver", s.driver},
+         {"replace_routes", s.replace_routes}, {"full_evaluation", s.full_evaluation},
+         {"jobs", s.jobs},         {"out", s.out},               {"plots", s.plots}};
+  if (s.end_s) j["end_s"] = *s.end_s;
+  return j;
+}
+
 // ------------------------------------------------------ preparing runs --
 
 namespace {
@@ -392,12 +407,52 @@ std::string FailureReason(const std::string& run_dir, const ChildResult& c) {
   return fmt::format("{} ({})", why, how);
 }
 
+// The state of a run whose process ended with `c` (local: the child; Slurm:
+// its task_exit.json).
+void ClassifyEnded(SweepRunResult& r, const ChildResult& c) {
+  if (c.exit_code == kRunBusyExitCode) {
+    r.state = "busy";
+    r.error = "run directory locked by another process";
+  } else if (c.exit_code == 0 && RunFinished(r.run_dir)) {
+    r.state = "done";
+  } else {
+    r.state = "failed";
+    r.error = c.exit_code == 0 ? "exited 0 without status.json \"done\" and metrics.json" : FailureReason(r.run_dir, c);
+  }
+}
+
+void DrawPlots(const SweepSpec& spec, const std::string& csv_path) {
+  // Debian's interpreter: it has python3-matplotlib (a PATH python3 may not).
+  const char* py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = fmt::format("{} '{}/scripts/plot_timing.py' '{}' > '{}/plots.log' 2>&1", py, DataDir(),
+                                      csv_path, spec.out);
+  if (std::system(cmd.c_str()) != 0) fmt::print("sweep: plotting failed, see {}/plots.log\n", spec.out);
+}
+
+void Count(SweepOutcome& out, const std::vector<PlannedRun>& plan) {
+  out.runs.clear();
+  out.done = out.skipped = out.failed = out.busy = out.submitted = 0;
+  for (const auto& p : plan) {
+    out.runs.push_back(p.r);
+    out.done += p.r.state == "done";
+    out.skipped += p.r.state == "skipped";
+    out.failed += p.r.state == "failed";
+    out.busy += p.r.state == "busy";
+    out.submitted += p.r.state == "submitted";
+  }
+}
+
 }  // namespace
 
 // ------------------------------------------------------------ RunSweep --
 
-SweepOutcome RunSweep(const SweepSpec& spec) {
-  Validate(spec);
+SweepOutcome RunSweep(const SweepSpec& spec_in) {
+  Validate(spec_in);
+  ValidateExecutor({spec_in.executor, spec_in.jobs, spec_in.slurm});
+  SweepSpec spec = spec_in;
+  const bool slurm = spec.executor == "slurm";
+  // Every node sees the shared filesystem from its own working directory.
+  if (slurm) spec.out = fs::absolute(spec.out).lexically_normal().string();
   Scenario sc;
   try {
     sc = LoadScenario(spec.scenario, DataDir());
@@ -410,7 +465,7 @@ SweepOutcome RunSweep(const SweepSpec& spec) {
   // The child is `<autonovi> sweep-child DIR -- <autonovi> run ...`.
   const std::string exe = spec.run_executable.empty() ? SelfExecutable() : spec.run_executable;
   SweepOutcome out;
-  std::vector<ChildJob> jobs;
+  std::vector<Task> tasks;
   std::vector<size_t> job_run;
   for (size_t i = 0; i < plan.size(); ++i) {
     PlannedRun& p = plan[i];
@@ -422,46 +477,89 @@ SweepOutcome RunSweep(const SweepSpec& spec) {
       p.r.error = "run directory locked by a process of an earlier sweep that is still running";
       ++out.busy;
     } else {
-      jobs.push_back({Prepare(p, sc, map, spec, exe), (fs::path(p.r.run_dir) / "stdout.log").string()});
+      tasks.push_back({p.r.id, Prepare(p, sc, map, spec, exe), p.r.run_dir,
+                       (fs::path(p.r.run_dir) / "stdout.log").string()});
       job_run.push_back(i);
     }
+  }
+  if (slurm) {
+    const std::string dir = NewSubmissionDir(spec.out);
+    bridge::WriteJsonFile((fs::path(dir) / "sweep.json").string(), SweepSpecJson(spec));
+    SlurmOptions so = spec.slurm;
+    if (so.job_name == "autonovi") so.job_name = "autonovi-sweep";
+    if (so.self_executable.empty()) so.self_executable = exe;
+    out.submission = SubmitToSlurm(dir, tasks, {exe, "sweep", "collect", spec.out, "--submission", dir}, so);
+    for (size_t k : job_run) plan[k].r.state = "submitted";
+    Count(out, plan);
+    fmt::print("sweep {}: {} runs ({} vehicles x {} densities x {} seeds): {} finished earlier, {} busy, {} submitted "
+               "to Slurm -> {}\n",
+               sc.FullName(), plan.size(), spec.vehicles.size(), spec.densities.size(), spec.seeds.size(), out.skipped,
+               out.busy, tasks.size(), spec.out);
+    return out;
   }
   const int n = spec.jobs > 0 ? spec.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   fmt::print("sweep {}: {} runs ({} vehicles x {} densities x {} seeds): {} finished earlier, {} busy, {} to run, "
              "{} at a time -> {}\n",
              sc.FullName(), plan.size(), spec.vehicles.size(), spec.densities.size(), spec.seeds.size(), out.skipped,
-             out.busy, jobs.size(), n, spec.out);
+             out.busy, tasks.size(), n, spec.out);
   std::fflush(stdout);
-  Progress progress(jobs.size(), isatty(STDOUT_FILENO) != 0);
-  RunChildren(jobs, n, [&](size_t k, const ChildResult& c) {
+  Progress progress(tasks.size(), isatty(STDOUT_FILENO) != 0);
+  RunTasksLocally(tasks, n, [&](size_t k, const ChildResult& c) {
     SweepRunResult& r = plan[job_run[k]].r;
-    if (c.exit_code == kRunBusyExitCode) {
-      r.state = "busy";
-      r.error = "run directory locked by another process";
-    } else if (c.exit_code == 0 && RunFinished(r.run_dir)) {
-      r.state = "done";
-    } else {
-      r.state = "failed";
-      r.error = c.exit_code == 0 ? "exited 0 without status.json \"done\" and metrics.json"
-                                 : FailureReason(r.run_dir, c);
-    }
+    ClassifyEnded(r, c);
     progress.Done(r, c.wall_s);
   });
-  out.done = out.failed = out.busy = 0;
-  for (const auto& p : plan) {
-    out.runs.push_back(p.r);
-    out.done += p.r.state == "done";
-    out.failed += p.r.state == "failed";
-    out.busy += p.r.state == "busy";
-  }
+  Count(out, plan);
   std::tie(out.csv_path, out.summary_path) = WriteSweepResults(spec.out, out.runs);
-  if (spec.plots) {
-    // Debian's interpreter: it has python3-matplotlib (a PATH python3 may not).
-    const char* py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string cmd = fmt::format("{} '{}/scripts/plot_timing.py' '{}' > '{}/plots.log' 2>&1", py, DataDir(),
-                                        out.csv_path, spec.out);
-    if (std::system(cmd.c_str()) != 0) fmt::print("sweep: plotting failed, see {}/plots.log\n", spec.out);
+  if (spec.plots) DrawPlots(spec, out.csv_path);
+  return out;
+}
+
+SweepOutcome CollectSweep(const std::string& out_dir, const std::string& submission_dir) {
+  std::string dir = submission_dir;
+  if (dir.empty()) {
+    const auto subs = SubmissionDirs(out_dir);
+    if (subs.empty()) throw UserError(fmt::format("{}: no Slurm submission (no slurm/<n>/tasks.jsonl)", out_dir));
+    dir = subs.back();
   }
+  SweepSpec spec;
+  try {
+    spec = ReadSweepFile((fs::path(dir) / "sweep.json").string());
+  } catch (const std::runtime_error& e) {
+    throw UserError(e.what());
+  }
+  Validate(spec);
+  Scenario sc;
+  try {
+    sc = LoadScenario(spec.scenario, DataDir());
+  } catch (const ScenarioError& e) {
+    throw UserError(e.what());
+  }
+  std::vector<PlannedRun> plan = Plan(spec, sc);
+  std::set<std::string> ran;
+  for (const Task& t : ReadTasks(dir)) ran.insert(t.run_dir);
+  for (PlannedRun& p : plan) {
+    const bool mine = ran.count(p.r.run_dir) > 0;
+    if (AlreadyDone(p)) {
+      p.r.state = mine ? "done" : "skipped";
+    } else if (Locked(p.r.run_dir)) {
+      p.r.state = "busy";
+      p.r.error = "run directory locked by a process that is still running";
+    } else if (!mine) {
+      p.r.state = "failed";
+      p.r.error = "not run: it was busy (locked) when the sweep was submitted";
+    } else if (const auto exit = ReadTaskExit(p.r.run_dir)) {
+      ClassifyEnded(p.r, *exit);
+    } else {
+      p.r.state = "failed";
+      p.r.error = "its task left no exit record: cancelled before it started, or killed with its task (scancel, "
+                  "time limit, node failure); see " + (fs::path(dir) / "logs").string();
+    }
+  }
+  SweepOutcome out;
+  Count(out, plan);
+  std::tie(out.csv_path, out.summary_path) = WriteSweepResults(spec.out, out.runs);
+  if (spec.plots) DrawPlots(spec, out.csv_path);
   return out;
 }
 

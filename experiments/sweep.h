@@ -20,6 +20,14 @@
 // earlier sweep (the child holds an flock on RUN_DIR/.sweep.lock for its whole
 // life) is not started twice: it is reported as busy.
 //
+// Executors (experiments/executor.h): with executor "local" (the default)
+// the runs are child processes here; with "slurm" RunSweep prepares the same
+// run directories, writes the grid (sweep.json) and the task list into a
+// submission directory OUT/slurm/<n>/, submits a job array and a collect job
+// `autonovi sweep collect OUT --submission OUT/slurm/<n>` and returns; the
+// collect job (CollectSweep) classifies every run from its directory by the
+// same rules and writes the same sweep.csv, summary.md and plots.
+//
 // Results: OUT/sweep.csv (one row per run: parameters, status, error, demand,
 // planner timing statistics from planner.csv, every scalar of metrics.json)
 // and OUT/summary.md (per vehicle and density, averaged over seeds; failed
@@ -27,9 +35,13 @@
 #pragma once
 
 #include <functional>
+
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "experiments/executor.h"
 
 namespace autonovi::experiments {
 
@@ -58,7 +70,12 @@ struct SweepSpec {
   std::string out = "out/sweep";
   std::string run_executable;                 // the autonovi binary; "" -> this executable
   bool plots = false;                         // run scripts/plot_timing.py afterwards
+  std::string executor = "local";             // "local" or "slurm" (experiments/executor.h)
+  SlurmOptions slurm;
 };
+
+// The sweep file of a spec (the keys ReadSweepFile reads; densities as objects).
+nlohmann::json SweepSpecJson(const SweepSpec& spec);
 
 // Reads a sweep file (JSON) with the keys of SweepSpec: "scenario",
 // "vehicles", "densities" (numbers = vehicles/km/lane, or objects with
@@ -81,20 +98,32 @@ struct SweepRunResult {
   int seed = 0;
   int candidates = 0;  // 0: the planner's default
   std::string run_dir;
-  std::string state;   // "done", "skipped" (finished earlier), "failed", "busy"
+  std::string state;   // "done", "skipped" (finished earlier), "failed", "busy",
+                       // "submitted" (to Slurm; the collect job classifies it)
   std::string error;   // for failed / busy
 };
 
 struct SweepOutcome {
   std::vector<SweepRunResult> runs;
   int done = 0, skipped = 0, failed = 0, busy = 0;
-  std::string csv_path, summary_path;
+  int submitted = 0;
+  std::string csv_path, summary_path;  // empty when submitted to Slurm
+  std::optional<SlurmSubmission> submission;
 };
 
 // Runs the sweep; progress goes to stdout (a bar on a terminal, lines
 // otherwise). Throws UserError for bad input (unknown scenario or vehicle,
 // empty grid, negative density).
+// With executor "slurm" it returns once the jobs are submitted.
 SweepOutcome RunSweep(const SweepSpec& spec);
+
+// `autonovi sweep collect OUT [--submission DIR]` (the collect job of a Slurm
+// sweep; DIR defaults to OUT's latest submission): classifies every run of
+// DIR/sweep.json's grid from its run directory (finished -> "done" when the
+// submission ran it, "skipped" when it was finished before; else the
+// task_exit.json of its task, else "failed: never ran") and writes sweep.csv,
+// summary.md and the plots as the local executor does.
+SweepOutcome CollectSweep(const std::string& out_dir, const std::string& submission_dir);
 
 // Planner timing statistics of one planner.csv (per planning update).
 struct PlannerStats {

@@ -12,6 +12,7 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-numpy
   xvfb xauth
+  slurm-wlm munge
 )
 
 missing=()

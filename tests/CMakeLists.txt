@@ -8,7 +8,7 @@ set(AUTONOVI_TEST_ENV "SUMO_HOME=/usr/share/sumo")
 set(AUTONOVI_TEST_TMP_DIR "${CMAKE_BINARY_DIR}/test_tmp")
 
 function(autonovi_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;FIXTURES" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE AUTONOVI_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -16,9 +16,22 @@ function(autonovi_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
+  set(extra_properties)
+  if(ARG_FIXTURES)
+    set(extra_properties FIXTURES_REQUIRED "${ARG_FIXTURES}")
+  endif()
   gtest_discover_tests(${name}
-    PROPERTIES ENVIRONMENT "${AUTONOVI_TEST_ENV}" TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}"
+    PROPERTIES ENVIRONMENT "${AUTONOVI_TEST_ENV}" TIMEOUT ${ARG_TIMEOUT} ${extra_properties}
     DISCOVERY_TIMEOUT 60)
+  # Labels are set after discovery from the list of discovered tests:
+  # gtest_discover_tests would split a list of labels into separate property
+  # arguments (ctest -L sumo, -L slurm would then find nothing).
+  if(ARG_LABELS)
+    set(label_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+    file(WRITE "${label_file}"
+         "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_file}")
+  endif()
 endfunction()
 
 # The core must stay SUMO-free: fail if any controller/ or dynamics/ file

@@ -25,3 +25,18 @@ autonovi_add_test(scenario_maneuver_test SOURCES scenario_maneuver_test.cc
   LIBS autonovi_experiments LABELS scenario sumo TIMEOUT 240)
 target_compile_definitions(scenario_maneuver_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(scenario_maneuver_test autonovi)
+# Sweeps on a real Slurm (issue 13). The fixture starts the one-node Slurm of
+# scripts/slurm-local.sh (a lease named after this build tree, so parallel
+# builds share the daemons) and stops it afterwards; where Slurm cannot run
+# (exit 77) it records why and the tests skip saying so.
+add_test(NAME slurm_daemons_start
+  COMMAND sh -c "'${AUTONOVI_SOURCE_ROOT}/scripts/slurm-local.sh' start --lease '${CMAKE_BINARY_DIR}'; rc=$?; [ $rc -eq 77 ] && exit 0; exit $rc")
+add_test(NAME slurm_daemons_stop
+  COMMAND "${AUTONOVI_SOURCE_ROOT}/scripts/slurm-local.sh" stop --lease "${CMAKE_BINARY_DIR}")
+set_tests_properties(slurm_daemons_start PROPERTIES FIXTURES_SETUP slurm_daemons LABELS slurm TIMEOUT 600)
+set_tests_properties(slurm_daemons_stop PROPERTIES FIXTURES_CLEANUP slurm_daemons LABELS slurm TIMEOUT 60)
+autonovi_add_test(slurm_test SOURCES slurm_test.cc
+  LIBS autonovi_experiments LABELS experiments sumo slurm TIMEOUT 400 FIXTURES slurm_daemons)
+target_compile_definitions(slurm_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>"
+                                              AUTONOVI_SOURCE_ROOT_DIR="${AUTONOVI_SOURCE_ROOT}")
+add_dependencies(slurm_test autonovi)
