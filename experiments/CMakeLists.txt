@@ -7,9 +7,12 @@ add_library(autonovi_experiments
   demand.cc
   sweep.cc
   runner.cc
+  sumocfg.cc
   process_pool.cc
   suite_report.cc
   executor.cc
+  corpus.cc
+  corpus_report.cc
 )
 target_include_directories(autonovi_experiments PUBLIC ${AUTONOVI_SOURCE_ROOT})
 target_link_libraries(autonovi_experiments
@@ -29,5 +32,6 @@ add_executable(autonovi
   cmd_run.cc
   cmd_suite.cc
   cmd_status.cc
+  cmd_corpus.cc
 )
 target_link_libraries(autonovi PRIVATE autonovi_experiments)
