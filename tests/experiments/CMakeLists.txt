@@ -25,6 +25,12 @@ autonovi_add_test(scenario_maneuver_test SOURCES scenario_maneuver_test.cc
   LIBS autonovi_experiments LABELS scenario sumo TIMEOUT 240)
 target_compile_definitions(scenario_maneuver_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(scenario_maneuver_test autonovi)
+# Broken networks are rejected before SUMO loads them (issue 16): the autonovi
+# binary against the real SUMO.
+autonovi_add_test(bad_network_test SOURCES bad_network_test.cc
+  LIBS nlohmann_json::nlohmann_json LABELS experiments sumo TIMEOUT 120)
+target_compile_definitions(bad_network_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
+add_dependencies(bad_network_test autonovi)
 # The corpus (issue 10): case.json, headline maths and the report on
 # hand-made run directories (no SUMO) ...
 autonovi_add_test(corpus_test SOURCES corpus_test.cc
