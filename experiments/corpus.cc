@@ -294,7 +294,9 @@ void AddGuessOptions(const RoadDraw& d, std::vector<std::string>& a) {
 }
 
 void BuildNetgenerate(CaseBuild& b, const std::string& kind) {
-  const RoadDraw d = DrawRoad(b, 3, {30, 40, 50, 60, 70, 80, 90, 100, 110, 120});
+  // Town speeds twice as likely as the others: SUMO guesses sidewalks (and so
+  // pedestrians) only up to 50 km/h, and most of a town network is that slow.
+  const RoadDraw d = DrawRoad(b, 3, {30, 30, 40, 40, 50, 50, 60, 70, 80, 90, 100, 120});
   std::vector<std::string> a = {FindExecutable("netgenerate")};
   if (kind == "grid") {
     const int nx = b.Int(3, 5), ny = b.Int(3, 5);
