@@ -10,6 +10,7 @@ add_library(autonovi_experiments
   sumocfg.cc
   process_pool.cc
   suite_report.cc
+  executor.cc
   corpus.cc
   corpus_report.cc
 )
@@ -30,6 +31,7 @@ add_executable(autonovi
   cmd_demo.cc
   cmd_run.cc
   cmd_suite.cc
+  cmd_status.cc
   cmd_corpus.cc
 )
 target_link_libraries(autonovi PRIVATE autonovi_experiments)
