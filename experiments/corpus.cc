@@ -312,7 +312,9 @@ void BuildNetgenerate(CaseBuild& b, const std::string& kind) {
                        std::to_string(circles), "--spider.space-radius", std::to_string(radius)});
     if (omit) a.push_back("--spider.omit-center");
   } else {
-    const int iterations = b.Int(30, 80);
+    // About as many junctions as the grids and spiders: the demand scales
+    // with the road length, and a run's cost with the traffic on it.
+    const int iterations = b.Int(15, 30);
     b.gen["rand"] = {{"iterations", iterations}, {"min_distance_m", 100}, {"max_distance_m", 250}};
     a.insert(a.end(), {"--rand", "--rand.iterations", std::to_string(iterations), "--rand.min-distance", "100",
                        "--rand.max-distance", "250"});

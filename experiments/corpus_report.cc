@@ -304,6 +304,34 @@ CorpusHeadline WriteCorpusReport(const std::string& out_dir, const std::vector<C
         f << "  Cases: " << list << ".\n";
       }
     }
+    // By kind of network: where each driver gets through.
+    {
+      std::map<std::string, std::vector<CorpusRun>> by_kind;
+      size_t j = 0;
+      for (const CorpusCase& c : cases) {
+        for (size_t k = 0; k < drivers.size(); ++k, ++j) by_kind[c.generator.value("kind", "?")].push_back(runs[j]);
+      }
+      f << "\n## By kind\n\n| kind | cases |";
+      for (const auto& d : drivers) f << fmt::format(" {0} completed | {0} at-fault | {0} failed |", DriverLabel(d));
+      f << "\n|---|---|";
+      for (size_t k = 0; k < drivers.size(); ++k) f << "---|---|---|";
+      f << "\n";
+      for (const auto& [kind, rows] : by_kind) {
+        const CorpusHeadline kh = ComputeHeadline(rows);
+        f << "| " << kind << " | " << rows.size() / drivers.size() << " |";
+        for (const auto& d : drivers) {
+          const auto it = kh.drivers.find(d);
+          if (it == kh.drivers.end()) {
+            f << " n/a | n/a | n/a |";
+            continue;
+          }
+          const DriverTotals& t = it->second;
+          f << " " << Count(t.completed, t.completed_known, t.runs) << " | "
+            << Count(t.at_fault, t.at_fault_known, t.runs) << " | " << t.failed << " |";
+        }
+        f << "\n";
+      }
+    }
     f << "\n## Cases\n\n| case | vehicle | traffic | route m |";
     for (const auto& d : drivers) {
       const std::string l = DriverLabel(d);

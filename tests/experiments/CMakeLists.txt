@@ -36,10 +36,9 @@ add_dependencies(bad_network_test autonovi)
 autonovi_add_test(corpus_test SOURCES corpus_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 # ... and a 6-case corpus generated with SUMO's tools and run with both drivers
-# against the real SUMO (1-2 minutes on 2 cores). gtest_discover_tests keeps only
-# the first of several labels, so the label is just "corpus".
+# against the real SUMO (1-2 minutes on 2 cores).
 autonovi_add_test(corpus_run_test SOURCES corpus_run_test.cc
-  LIBS autonovi_experiments LABELS corpus TIMEOUT 600)
+  LIBS autonovi_experiments LABELS experiments sumo corpus TIMEOUT 600)
 target_compile_definitions(corpus_run_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(corpus_run_test autonovi)
 # Sweeps on a real Slurm (issue 13). The fixture starts the one-node Slurm of

@@ -313,6 +313,8 @@ TEST(Report, EveryCaseAndDriverWithFailuresAndNa) {
   EXPECT_THAT(md, HasSubstr("| failed (SUMO died, bad input) | 2 | 1 |"));
   EXPECT_THAT(md, HasSubstr("AutonoVi completes 1 of the 1 cases SUMO's driver completes"));
   EXPECT_THAT(md, HasSubstr("geometric mean over the 1 cases both complete: 1.000"));
+  EXPECT_THAT(md, HasSubstr("## By kind"));
+  EXPECT_THAT(md, HasSubstr("| grid | 3 | 1 (of 2 runs with the field) |"));
   EXPECT_THAT(md, HasSubstr("## Failed runs"));
   EXPECT_THAT(md, HasSubstr("002-spider SUMO driver: not run"));
 }
