@@ -294,7 +294,9 @@ void AddGuessOptions(const RoadDraw& d, std::vector<std::string>& a) {
 }
 
 void BuildNetgenerate(CaseBuild& b, const std::string& kind) {
-  const RoadDraw d = DrawRoad(b, 3, {30, 40, 50, 60, 70, 80, 90, 100, 110, 120});
+  // Town speeds twice as likely as the others: SUMO guesses sidewalks (and so
+  // pedestrians) only up to 50 km/h, and most of a town network is that slow.
+  const RoadDraw d = DrawRoad(b, 3, {30, 30, 40, 40, 50, 50, 60, 70, 80, 90, 100, 120});
   std::vector<std::string> a = {FindExecutable("netgenerate")};
   if (kind == "grid") {
     const int nx = b.Int(3, 5), ny = b.Int(3, 5);
@@ -310,7 +312,9 @@ void BuildNetgenerate(CaseBuild& b, const std::string& kind) {
                        std::to_string(circles), "--spider.space-radius", std::to_string(radius)});
     if (omit) a.push_back("--spider.omit-center");
   } else {
-    const int iterations = b.Int(30, 80);
+    // About as many junctions as the grids and spiders: the demand scales
+    // with the road length, and a run's cost with the traffic on it.
+    const int iterations = b.Int(15, 30);
     b.gen["rand"] = {{"iterations", iterations}, {"min_distance_m", 100}, {"max_distance_m", 250}};
     a.insert(a.end(), {"--rand", "--rand.iterations", std::to_string(iterations), "--rand.min-distance", "100",
                        "--rand.max-distance", "250"});
