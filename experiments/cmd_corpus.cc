@@ -2,6 +2,7 @@
 //
 //   autonovi corpus generate --out DIR [--seed S] [--count N]
 //   autonovi corpus run DIR [--jobs N] [--out OUT] [--drivers autonovi,sumo] [--cases N]
+//                   [--executor local|slurm] [--slurm-partition P] [--slurm-time T] ...
 //   autonovi corpus report OUT
 //
 // `run` drives every case with each driver on the same traffic, seed and
@@ -12,7 +13,8 @@
 // Finished runs (status.json "done" with a metrics.json) are kept, so an
 // interrupted corpus started again redoes only the rest. A run that fails
 // (SUMO died: exit 3; bad input: exit 2) is recorded with its error and the
-// corpus goes on.
+// corpus goes on. With --executor slurm the runs go to a Slurm job array
+// (experiments/executor.h) and a collect job runs `autonovi corpus report OUT`.
 #include <unistd.h>
 
 #include <filesystem>
@@ -27,6 +29,7 @@
 #include "experiments/cli_registry.h"
 #include "experiments/corpus.h"
 #include "experiments/corpus_report.h"
+#include "experiments/executor.h"
 #include "experiments/process_pool.h"
 #include "experiments/suite_report.h"
 
@@ -47,6 +50,7 @@ struct CorpusArgs {
   int jobs = 1;
   int first_cases = 0;
   std::vector<std::string> drivers = {"autonovi", "sumo"};
+  ExecutorOptions executor;
   // report
   std::string report_out;
 };
@@ -103,7 +107,11 @@ int Run(const CorpusArgs& a) {
     if (d != "autonovi" && d != "sumo") throw UserError(fmt::format("unknown driver '{}' (autonovi, sumo)", d));
   }
   if (a.jobs < 1) throw UserError("--jobs must be >= 1");
-  const std::string out = a.out.empty() ? (fs::path(a.dir) / "results").string() : a.out;
+  ValidateExecutor(a.executor);
+  const bool slurm = a.executor.kind == "slurm";
+  std::string out = a.out.empty() ? (fs::path(a.dir) / "results").string() : a.out;
+  // Every node sees the shared filesystem from its own working directory.
+  if (slurm) out = fs::absolute(out).lexically_normal().string();
   fs::create_directories(fs::path(out) / "runs");
   {
     nlohmann::json j;
@@ -129,6 +137,23 @@ int Run(const CorpusArgs& a) {
       what.push_back(fmt::format("{} {}", c.name, d));
       dirs.push_back(run_dir);
     }
+  }
+  if (slurm) {
+    std::vector<Task> tasks;
+    for (size_t k = 0; k < todo.size(); ++k) {
+      tasks.push_back({what[k], todo[k].argv, dirs[k], todo[k].log_file, (fs::path(dirs[k]) / "exit.json").string()});
+    }
+    const std::string sub_dir = NewSubmissionDir(out);
+    SlurmOptions so = a.executor.slurm;
+    if (so.job_name == "autonovi") so.job_name = "autonovi-corpus";
+    const SlurmSubmission sub = SubmitToSlurm(sub_dir, tasks, {SelfExecutable(), "corpus", "report", out}, so);
+    std::string arrays;
+    for (const auto& id : sub.array_job_ids) arrays += (arrays.empty() ? "" : ",") + id;
+    fmt::print("corpus: {} cases x {} drivers, {} runs submitted (job array {}); collect job {} writes {}/corpus.md\n"
+               "  scripts: {}\n  progress: autonovi status {}\n",
+               cases.size(), a.drivers.size(), tasks.size(), arrays.empty() ? "none" : arrays, sub.collect_job_id,
+               out, sub.dir, out);
+    return 0;
   }
   fmt::print("corpus: {} cases x {} drivers, {} runs to do, {} in parallel -> {}\n", cases.size(),
              a.drivers.size(), todo.size(), a.jobs, out);
@@ -204,6 +229,7 @@ const CommandRegistrar kRegistrar(
       run->add_option("--jobs", a->jobs, "Runs in parallel")->capture_default_str();
       run->add_option("--drivers", a->drivers, "Drivers: autonovi, sumo")->delimiter(',')->capture_default_str();
       run->add_option("--cases", a->first_cases, "Only the first N cases (default all)");
+      AddExecutorOptions(*run, &a->executor);
       CLI::App* rep = app.add_subcommand("report", "Rewrite corpus.csv and corpus.md from the run directories");
       rep->add_option("out", a->report_out, "Output directory of `corpus run`")->required();
       return [a, gen, run, rep] {

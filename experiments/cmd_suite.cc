@@ -124,7 +124,7 @@ int Suite(const SuiteArgs& args, const CLI::App* collect) {
                     {SelfExecutable(), "run", runs[i].scenario, "--vehicle", runs[i].vehicle, "--driver",
                      runs[i].driver, "--seed", std::to_string(runs[i].seed), "--out", runs[i].run_dir},
                     runs[i].run_dir,
-                    (fs::path(runs[i].run_dir) / "stdout.log").string()});
+                    (fs::path(runs[i].run_dir) / "stdout.log").string(), ""});
     todo_index.push_back(i);
   }
   if (slurm) {

@@ -40,6 +40,8 @@ void AddExecutorOptions(CLI::App& app, ExecutorOptions* o) {
   app.add_option("--slurm-partition", o->slurm.partition, "Slurm partition (default: the cluster's default)");
   app.add_option("--slurm-time", o->slurm.time,
                  "Time limit of each run's array task, e.g. 00:10:00 (default: the partition's)");
+  app.add_option("--slurm-collect-time", o->slurm.collect_time,
+                 "Time limit of the collect job (default: --slurm-time; it reads every run directory)");
   app.add_option("--slurm-max-parallel", o->slurm.max_parallel,
                  "At most K array tasks at once (--array=...%K; default: no limit)");
   app.add_option("--slurm-extra", o->slurm.extra,
@@ -55,9 +57,11 @@ void ValidateExecutor(const ExecutorOptions& o) {
   }
   if (o.kind == "local") return;
   if (o.slurm.max_parallel < 0) throw UserError("--slurm-max-parallel must be >= 0");
-  for (char c : o.slurm.time) {
-    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == ':' || c == '-')) {
-      throw UserError(fmt::format("--slurm-time '{}': expected [days-]hours:minutes:seconds or minutes", o.slurm.time));
+  for (const std::string* t : {&o.slurm.time, &o.slurm.collect_time}) {
+    for (char c : *t) {
+      if (!(std::isdigit(static_cast<unsigned char>(c)) || c == ':' || c == '-')) {
+        throw UserError(fmt::format("--slurm-time '{}': expected [days-]hours:minutes:seconds or minutes", *t));
+      }
     }
   }
   for (char c : o.slurm.partition) {
@@ -175,7 +179,15 @@ void WriteText(const fs::path& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-json TaskJson(const Task& t) { return json{{"id", t.id}, {"argv", t.argv}, {"run_dir", t.run_dir}, {"log", t.log_file}}; }
+json TaskJson(const Task& t) {
+  json j{{"id", t.id}, {"argv", t.argv}, {"run_dir", t.run_dir}, {"log", t.log_file}};
+  if (!t.exit_file.empty()) j["exit_file"] = t.exit_file;
+  return j;
+}
+
+std::string ExitFile(const Task& t) {
+  return t.exit_file.empty() ? (fs::path(t.run_dir) / "task_exit.json").string() : t.exit_file;
+}
 
 Task TaskFrom(const json& j) {
   Task t;
@@ -183,6 +195,7 @@ Task TaskFrom(const json& j) {
   t.argv = j.at("argv").get<std::vector<std::string>>();
   t.run_dir = j.at("run_dir").get<std::string>();
   t.log_file = j.at("log").get<std::string>();
+  t.exit_file = j.value("exit_file", "");
   return t;
 }
 
@@ -365,7 +378,7 @@ SlurmSubmission SubmitToSlurm(const std::string& dir_in, const std::vector<Task>
       std::error_code ec;
       fs::create_directories(t.run_dir);
       fs::create_directories(fs::path(t.log_file).parent_path(), ec);
-      fs::remove(fs::path(t.run_dir) / "task_exit.json", ec);  // from an earlier submission
+      fs::remove(ExitFile(t), ec);  // from an earlier submission
     }
     WriteText(dir / "tasks.jsonl", list);
     WriteText(dir / "tasks.idx", idx);
@@ -419,6 +432,7 @@ void SubmitScripts(SlurmSubmission& sub, size_t ntasks, const std::vector<std::s
   // The collect job.
   {
     SlurmOptions co = o;
+    if (!o.collect_time.empty()) co.time = o.collect_time;
     std::string s = Header(o.job_name + "-collect", co, true);
     if (!sub.array_job_ids.empty()) {
       std::string dep = "afterany";
@@ -494,7 +508,7 @@ int RunTask(const std::string& dir, size_t index) {
   }
   char host[256] = {0};
   gethostname(host, sizeof(host) - 1);
-  bridge::WriteJsonFile((fs::path(t.run_dir) / "task_exit.json").string(),
+  bridge::WriteJsonFile(ExitFile(t),
                         json{{"exit_code", r.exit_code},
                              {"signal", r.signal},
                              {"wall_s", r.wall_s},
@@ -507,6 +521,7 @@ int RunTask(const std::string& dir, size_t index) {
 
 std::optional<ChildResult> ReadTaskExit(const std::string& run_dir) {
   std::ifstream f(fs::path(run_dir) / "task_exit.json");
+  if (!f) f.open(fs::path(run_dir) / "exit.json");
   if (!f) return std::nullopt;
   try {
     const json j = json::parse(f);

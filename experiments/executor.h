@@ -25,7 +25,8 @@
 //   logs/            Slurm's own output of each array task (what happened
 //                    before the run's own log was opened)
 // Each run directory gets task_exit.json {"exit_code", "signal", "wall_s",
-// "slurm_job"} from `autonovi task` when its process ends.
+// "slurm_job"} from `autonovi task` when its process ends (Task::exit_file
+// names another file).
 #pragma once
 
 #include <functional>
@@ -46,11 +47,14 @@ struct Task {
   std::vector<std::string> argv;  // argv[0]: the executable (absolute path under slurm)
   std::string run_dir;
   std::string log_file;           // stdout + stderr of the process
+  // Where `autonovi task` records how the process ended; "": RUN_DIR/task_exit.json.
+  std::string exit_file;
 };
 
 struct SlurmOptions {
   std::string partition;       // --partition; "": the cluster's default partition
   std::string time;            // --time of each array task; "": the partition's default
+  std::string collect_time;    // --time of the collect job; "": the same as `time`
   int max_parallel = 0;        // K of --array=0-(n-1)%K; <= 0: no limit of ours
   std::string extra;           // further sbatch options ("--account=a --qos=b"), one #SBATCH line each
   std::string job_name = "autonovi";
@@ -115,7 +119,8 @@ std::vector<std::string> SubmissionDirs(const std::string& out_dir);
 // (128 + signal when killed).
 int RunTask(const std::string& submission_dir, size_t index);
 
-// RUN_DIR/task_exit.json as a ChildResult; nullopt when absent or unreadable.
+// RUN_DIR/task_exit.json (else RUN_DIR/exit.json, the corpus's record) as a
+// ChildResult; nullopt when absent or unreadable.
 std::optional<ChildResult> ReadTaskExit(const std::string& run_dir);
 
 // `autonovi status OUT`: progress from the run directories (OUT/runs/* and

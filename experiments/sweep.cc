@@ -554,7 +554,7 @@ SweepOutcome RunSweep(const SweepSpec& spec_in) {
       ++out.busy;
     } else {
       tasks.push_back({p.r.id, Prepare(p, sc, map, spec, exe), p.r.run_dir,
-                       (fs::path(p.r.run_dir) / "stdout.log").string()});
+                       (fs::path(p.r.run_dir) / "stdout.log").string(), ""});
       job_run.push_back(i);
     }
   }
