@@ -21,8 +21,7 @@ LOCK=/run/autonovi-slurm.lock
 MUNGE_PID=/run/munge/autonovi-munged.pid  # munged writes it as the munge user
 
 cannot_run() {
-  mkdir -p "$STATE"
-  echo "$*" > "$STATE/why_not"
+  { mkdir -p "$STATE" && echo "$*" > "$STATE/why_not"; } 2>/dev/null || true  # not root: only printed
   echo "slurm-local: cannot run Slurm here: $*" >&2
   exit 77
 }

@@ -41,6 +41,9 @@ autonovi_add_test(corpus_run_test SOURCES corpus_run_test.cc
   LIBS autonovi_experiments LABELS experiments sumo corpus TIMEOUT 600)
 target_compile_definitions(corpus_run_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(corpus_run_test autonovi)
+# The executor without Slurm: task lists, `autonovi task`, status.
+autonovi_add_test(executor_test SOURCES executor_test.cc
+  LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 # Sweeps on a real Slurm (issue 13). The fixture starts the one-node Slurm of
 # scripts/slurm-local.sh (a lease named after this build tree, so parallel
 # builds share the daemons) and stops it afterwards; where Slurm cannot run
