@@ -1,23 +1,80 @@
 #include "bridge/collision_audit.h"
 
+#include <cmath>
+#include <limits>
+
 namespace autonovi::bridge {
 
-std::vector<AuditHit> CollisionAudit::Check(double time_s, const OrientedBox& ego,
-                                            double ego_speed_mps,
-                                            const std::vector<Neighbor>& neighbors) {
+const char* ToString(CollisionCategory c) {
+  switch (c) {
+    case CollisionCategory::kEgoAtFault: return "ego_at_fault";
+    case CollisionCategory::kRearEnded: return "rear_ended";
+    case CollisionCategory::kAtInsertion: return "at_insertion";
+    case CollisionCategory::kOther: return "other";
+  }
+  return "other";
+}
+
+namespace {
+
+// Overlap of the two boxes' projections on axis `ax`.
+double Overlap(const OrientedBox& a, const OrientedBox& b, const Vec2& ax) {
+  double amin = std::numeric_limits<double>::infinity(), amax = -amin, bmin = amin, bmax = -amin;
+  for (const Vec2& p : a.Corners()) {
+    amin = std::min(amin, p.dot(ax));
+    amax = std::max(amax, p.dot(ax));
+  }
+  for (const Vec2& p : b.Corners()) {
+    bmin = std::min(bmin, p.dot(ax));
+    bmax = std::max(bmax, p.dot(ax));
+  }
+  return std::min(amax, bmax) - std::max(amin, bmin);
+}
+
+}  // namespace
+
+CollisionCategory ClassifyContact(const OrientedBox& ego, const Vec2& ego_velocity, const OrientedBox& other,
+                                  const Vec2& other_velocity, bool at_insertion, double road_heading_rad) {
+  if (at_insertion) return CollisionCategory::kAtInsertion;
+  constexpr double kStoppedMps = 0.05;  // nuPlan's stopped_speed_threshold
+  const Vec2 along = HeadingVector(ego.heading_rad);
+  const Vec2 across = HeadingVector(ego.heading_rad + M_PI / 2);
+  // Per unit length of the box: a thin contact on the long side is a side contact.
+  const bool end_face = Overlap(ego, other, along) < Overlap(ego, other, across);
+  const Vec2 to_other = other.center - ego.center;
+  const Vec2 road = HeadingVector(road_heading_rad);
+  const Vec2 road_normal = HeadingVector(road_heading_rad + M_PI / 2);
+  Vec2 n = end_face ? road : road_normal;
+  if (n.dot(end_face ? along : across) * to_other.dot(end_face ? along : across) < 0.0) n = -n;
+  const double c_ego = ego_velocity.dot(n);
+  const double c_other = -other_velocity.dot(n);
+  const bool rear_face = end_face && to_other.dot(along) < 0.0;
+  const bool ego_stopped = ego_velocity.norm() <= kStoppedMps;
+  if (rear_face && (ego_stopped || c_ego <= c_other)) return CollisionCategory::kRearEnded;
+  if (ego_stopped) return CollisionCategory::kOther;
+  return c_ego > c_other ? CollisionCategory::kEgoAtFault : CollisionCategory::kOther;
+}
+
+std::vector<AuditHit> CollisionAudit::Check(double time_s, const OrientedBox& ego, double ego_speed_mps,
+                                            const std::vector<Neighbor>& neighbors, bool at_insertion,
+                                            std::optional<double> road_heading_rad) {
   std::vector<AuditHit> hits;
-  std::unordered_set<std::string> now;
+  std::unordered_map<std::string, CollisionCategory> now;
+  const Vec2 ego_v = ego_speed_mps * HeadingVector(ego.heading_rad);
   for (const Neighbor& n : neighbors) {
     if (!BoxesOverlap(ego, n.box)) continue;
     AuditHit h;
     h.time_s = time_s;
     h.other_id = n.id;
     h.other_type = n.type;
-    h.new_contact = in_contact_.count(n.id) == 0;
+    const auto it = in_contact_.find(n.id);
+    h.new_contact = it == in_contact_.end();
     h.ego_speed_mps = ego_speed_mps;
     h.other_speed_mps = n.speed_mps;
+    h.category = h.new_contact ? ClassifyContact(ego, ego_v, n.box, n.velocity, at_insertion,
+                                                       road_heading_rad.value_or(ego.heading_rad)) : it->second;
     if (h.new_contact) ++contacts_;
-    now.insert(n.id);
+    now.emplace(n.id, h.category);
     hits.push_back(std::move(h));
   }
   in_contact_.swap(now);

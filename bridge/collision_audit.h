@@ -2,16 +2,45 @@
 // collision detection: each step the ego's footprint box is tested against
 // every neighbour's box with the separating-axis test (controller/geometry.h
 // BoxesOverlap; touching counts as contact).
+//
+// Each new contact gets a category (ClassifyContact), after nuPlan's at-fault
+// rules (no_ego_at_fault_collisions: front and side contacts are the ego's
+// fault when the ego moves into the other, rear and stopped-ego contacts are
+// not). "Moves into" is decided in the road frame, so that a lane change is
+// seen as lateral motion: the touched face of the ego is the one of its two
+// axes with the least overlap (the separating-axis test's minimum
+// translation, restricted to the ego's axes); n is the road direction (front
+// and rear faces) or its normal (sides), pointing from the ego to the other;
+// each party's closing speed along n is c_ego = v_ego . n, c_other = -v_other . n.
+//   at_insertion  the contact exists at the ego's first step in the simulation;
+//   rear_ended    the ego's rear face is struck while the ego is stopped or
+//                 closes slower than the other (c_ego <= c_other);
+//   ego_at_fault  the ego is moving and c_ego > c_other (a standing other is
+//                 always this);
+//   other         the other moved into the ego (side or front), or the ego was
+//                 stopped (v <= 0.05 m/s, nuPlan's stopped threshold).
+// Only ego_at_fault counts against the ego.
 #pragma once
 
+#include <optional>
 #include <string>
-#include <unordered_set>
+#include <unordered_map>
 #include <vector>
 
 #include "controller/geometry.h"
 #include "controller/world_snapshot.h"
 
 namespace autonovi::bridge {
+
+enum class CollisionCategory { kEgoAtFault, kRearEnded, kAtInsertion, kOther };
+// "ego_at_fault", "rear_ended", "at_insertion", "other".
+const char* ToString(CollisionCategory c);
+
+// Category of a contact between the ego (box, velocity) and another actor.
+// road_heading_rad: the direction of the ego's lane at its position (the
+// ego's heading when it is off any lane).
+CollisionCategory ClassifyContact(const OrientedBox& ego, const Vec2& ego_velocity, const OrientedBox& other,
+                                  const Vec2& other_velocity, bool at_insertion, double road_heading_rad);
 
 struct AuditHit {
   double time_s = 0.0;
@@ -20,18 +49,21 @@ struct AuditHit {
   bool new_contact = true;  // false when the pair already overlapped the step before
   double ego_speed_mps = 0.0;
   double other_speed_mps = 0.0;
+  CollisionCategory category = CollisionCategory::kOther;  // of the contact's first step
 };
 
 class CollisionAudit {
  public:
   // Every neighbour whose box overlaps `ego` at time_s.
+  // `at_insertion`: this is the ego's first step in the simulation.
   std::vector<AuditHit> Check(double time_s, const OrientedBox& ego, double ego_speed_mps,
-                              const std::vector<Neighbor>& neighbors);
+                              const std::vector<Neighbor>& neighbors, bool at_insertion = false,
+                              std::optional<double> road_heading_rad = std::nullopt);
   // Number of distinct contacts so far (a contact lasting several steps counts once).
   long contacts() const { return contacts_; }
 
  private:
-  std::unordered_set<std::string> in_contact_;
+  std::unordered_map<std::string, CollisionCategory> in_contact_;
   long contacts_ = 0;
 };
 

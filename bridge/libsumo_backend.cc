@@ -67,7 +67,7 @@ class LibsumoBackend final : public detail::SumoBackendBase<LibsumoApi> {
   [[noreturn]] void Fatal(const std::string& what) override {
     const std::string why = ErrorLines(log_path_);
     Close();
-    throw std::runtime_error(fmt::format("SUMO failed at t={:.2f} s: {}{}{}", last_time_s_, what,
+    throw SumoDied(fmt::format("SUMO failed at t={:.2f} s: {}{}{}", last_time_s_, what,
                                          why.empty() ? "" : ": ", why));
   }
 

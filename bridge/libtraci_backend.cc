@@ -108,7 +108,7 @@ class LibtraciBackend final : public detail::SumoBackendBase<LibtraciApi> {
     } catch (...) {
     }
     const std::string how = Reap(/*wait_s=*/2.0);
-    throw std::runtime_error(fmt::format("SUMO connection lost at t={:.2f} s: {}{}{}", last_time_s_,
+    throw SumoDied(fmt::format("SUMO connection lost at t={:.2f} s: {}{}{}", last_time_s_,
                                          what, how.empty() ? "" : "; SUMO process ", how));
   }
 

@@ -149,6 +149,8 @@ struct Session::Impl {
   long sumo_collision_count = 0;
   bool closed = false;
   bool place_ego = false;
+  bool first_ego_step = false;  // the next audit is the ego's first step in SUMO
+  double depart_delay_s = 0.0;
   std::unordered_map<std::string, double> actor_length;  // MoveActor: vehicle lengths by id
 
   void Open();
@@ -171,9 +173,11 @@ void Session::Impl::Open() {
   ego_cols.insert(ego_cols.end(), cfg.ego_log_extra_columns.begin(), cfg.ego_log_extra_columns.end());
   ego_log.Open(Run("ego_log.csv").string(), ego_cols);
   audit_log.Open(Run("collisions.csv").string(),
-                 {"time_s", "other_id", "other_type", "new_contact", "ego_speed_mps", "other_speed_mps"});
+                 {"time_s", "other_id", "other_type", "new_contact", "ego_speed_mps", "other_speed_mps",
+                  "category"});
   sumo_log.Open(Run("sumo_collisions.csv").string(),
-                {"time_s", "collider", "victim", "collider_type", "victim_type", "type", "lane", "pos_m"});
+                {"time_s", "collider", "victim", "collider_type", "victim_type", "type", "lane", "pos_m",
+                 "geometric_contact"});
   if (cfg.backend == Backend::kLibsumo) {
     sumo = MakeLibsumoBackend();
   } else {
@@ -251,13 +255,22 @@ void Session::Impl::ReadAndAudit() {
   }
   if (has_ego) {
     OrientedBox box{pose.center, pose.heading_rad, ego.vehicle.length_m, ego.vehicle.width_m};
-    hits = audit.Check(raw.time_s, box, pose.speed_mps, snapshot.neighbors);
+    std::optional<double> road;
+    if (snapshot.ego.lane != kNone) {
+      road = map->HeadingOnLane(snapshot.ego.lane, map->Project(snapshot.ego.lane, pose.center).s_m);
+    }
+    hits = audit.Check(raw.time_s, box, pose.speed_mps, snapshot.neighbors, first_ego_step, road);
+    first_ego_step = false;
     SyncRoute();
   }
   collisions.clear();
   for (const RawCollision& c : raw.collisions) {
-    collisions.push_back(SumoCollision{raw.time_s, c.collider, c.victim, c.collider_type, c.victim_type,
-                                       c.type, c.lane, c.pos_m});
+    SumoCollision sc{raw.time_s, c.collider, c.victim, c.collider_type, c.victim_type, c.type, c.lane, c.pos_m};
+    // SUMO's along-lane check also reports actors that stand off their lane
+    // without touching: label whether the geometric audit sees the contact.
+    const std::string& other = c.collider == ego.id ? c.victim : c.collider;
+    for (const AuditHit& h : hits) sc.geometric_contact = sc.geometric_contact || h.other_id == other;
+    collisions.push_back(sc);
   }
   sumo_collision_count += static_cast<long>(collisions.size());
 }
@@ -265,11 +278,11 @@ void Session::Impl::ReadAndAudit() {
 void Session::Impl::WriteStepRows() {
   for (const AuditHit& h : hits) {
     audit_log.Row({CsvNumber(h.time_s, 3), h.other_id, ToString(h.other_type), h.new_contact ? "1" : "0",
-                   CsvNumber(h.ego_speed_mps, 3), CsvNumber(h.other_speed_mps, 3)});
+                   CsvNumber(h.ego_speed_mps, 3), CsvNumber(h.other_speed_mps, 3), ToString(h.category)});
   }
   for (const SumoCollision& c : collisions) {
     sumo_log.Row({CsvNumber(c.time_s, 3), c.collider, c.victim, c.collider_type, c.victim_type, c.type,
-                  c.lane, CsvNumber(c.pos_m, 3)});
+                  c.lane, CsvNumber(c.pos_m, 3), c.geometric_contact ? "1" : "0"});
   }
 }
 
@@ -305,7 +318,7 @@ Session::~Session() {
   }
 }
 
-void Session::AddEgo(const EgoSpec& spec) {
+bool Session::AddEgo(const EgoSpec& spec) {
   Impl& m = *impl_;
   if (m.closed) throw std::logic_error("Session::AddEgo after Close()");
   if (m.has_ego) throw std::logic_error(fmt::format("Session already has an ego ('{}')", m.ego.id));
@@ -325,7 +338,10 @@ void Session::AddEgo(const EgoSpec& spec) {
   t.vclass = spec.vclass;
   t.length_m = spec.vehicle.length_m;
   t.width_m = spec.vehicle.width_m;
-  t.min_gap_m = 0.0;
+  // SUMO's passenger-car standstill gap: it sets the insertion rule's clear
+  // distance and the SUMO driver's queueing gap (collisions are checked with
+  // --collision.mingap-factor 0, so it does not widen the ego's footprint).
+  t.min_gap_m = 2.5;
   t.max_speed_mps = spec.max_speed_mps.value_or(spec.vehicle.max_speed_mps);
   t.rgba = {220, 30, 30, 255};
   try {
@@ -333,7 +349,27 @@ void Session::AddEgo(const EgoSpec& spec) {
     if (m.cfg.ssm_for_ego) m.sumo->SetVehicleTypeParameter(t.id, "has.ssm.device", "true");
     const std::string route_id = "autonovi_route_" + spec.id;
     m.sumo->AddRoute(route_id, spec.route);
-    m.sumo->AddVehicle(spec.id, route_id, t.id, "best", "0", "0");
+    const double t_request = m.raw.time_s;
+    if (spec.depart_pos_m) {
+      m.sumo->AddVehicle(spec.id, route_id, t.id, std::to_string(spec.depart_lane),
+                         fmt::format("{:.3f}", *spec.depart_pos_m), fmt::format("{:.3f}", spec.speed_mps));
+      // SUMO retries the insertion every step until its rule holds.
+      bool departed = false;
+      while (!departed) {
+        if (m.raw.time_s - t_request > spec.max_depart_wait_s + 1e-9) {
+          m.depart_delay_s = m.raw.time_s - t_request;
+          return false;
+        }
+        m.sumo->Step();
+        for (const std::string& id : m.sumo->DepartedIds()) departed = departed || id == spec.id;
+        m.sumo->ReadStep("", &m.raw);
+        ++m.steps;
+      }
+    } else {
+      m.sumo->AddVehicle(spec.id, route_id, t.id, "best", "0", "0");
+    }
+    // SUMO's departure time is the start of the step that inserted the ego.
+    m.depart_delay_s = std::max(0.0, m.raw.time_s - m.cfg.step_s - t_request);
     if (!spec.sumo_driven) {
       m.sumo->SetSpeedMode(spec.id, 0);
       m.sumo->SetLaneChangeMode(spec.id, 0);
@@ -350,11 +386,15 @@ void Session::AddEgo(const EgoSpec& spec) {
   WriteJsonFile(m.Run("config.json").string(), m.config_json);
   SetEgoPose(EgoPose{spec.center, spec.heading_rad, spec.speed_mps, 0.0});
   m.place_ego = true;  // the first step places even a SUMO-driven ego
+  m.first_ego_step = true;
   Step();
   // A placed vehicle's speed is SUMO's displacement estimate (0 right after
   // insertion); hand the initial speed to SUMO's driver in baseline mode.
   if (spec.sumo_driven) m.sumo->SetPreviousSpeed(spec.id, spec.speed_mps, 0.0);
+  return true;
 }
+
+double Session::depart_delay_s() const { return impl_->depart_delay_s; }
 
 void Session::AddVehicle(const TrafficVehicleSpec& s) {
   Impl& m = *impl_;

@@ -40,8 +40,9 @@
 //   ego_log.csv          one row per LogEgo(): time_s,x_m,y_m,heading_rad,speed_mps,
 //                        accel_mps2,steering_rad,behavior,planner_ms,lane,<extra columns>
 //   collisions.csv       geometric audit: time_s,other_id,other_type,new_contact,
-//                        ego_speed_mps,other_speed_mps
-//   sumo_collisions.csv  SUMO's own collision list (Simulation::getCollisions) per step
+//                        ego_speed_mps,other_speed_mps,category (bridge/collision_audit.h)
+//   sumo_collisions.csv  SUMO's own collision list (Simulation::getCollisions) per step,
+//                        geometric_contact 1/0: whether the audit sees that contact
 //   fcd.xml              SUMO's floating-car data, all actors incl. the ego
 //   collisions.xml       SUMO's collision output
 //   ssm.xml              SUMO's surrogate safety measures of the ego (if ssm_for_ego)
@@ -116,6 +117,16 @@ struct EgoSpec {
   // SUMO's defaults). The audit and log then use the SUMO-reported pose.
   bool sumo_driven = false;
   std::optional<double> max_speed_mps;  // vType maxSpeed; unset = vehicle.max_speed_mps
+  // Insertion like any SUMO vehicle (set depart_pos_m): SUMO inserts the ego on
+  // lane `depart_lane` of route[0], front bumper at depart_pos_m, at speed_mps,
+  // at the first step at which its insertion rule holds (MSLane::isInsertionSuccess:
+  // the footprint plus the secure gap at that speed, from the ego vType's
+  // minGap 2.5 m, decel and tau, clear of leaders and followers on the lane).
+  // AddEgo steps the simulation until then, at most max_depart_wait_s.
+  // Unset: the ego is added at once and placed at `center` (tests, scripted starts).
+  std::optional<double> depart_pos_m;
+  int depart_lane = 0;
+  double max_depart_wait_s = 3600.0;
 };
 
 // State of any actor, looked up on demand (ActorState).
@@ -169,6 +180,9 @@ struct SumoCollision {
   double time_s = 0.0;
   std::string collider, victim, collider_type, victim_type, type, lane;
   double pos_m = 0.0;
+  // The geometric audit sees the ego touching the other party this step
+  // (false: SUMO's along-lane check only, e.g. an actor standing off its lane).
+  bool geometric_contact = false;
 };
 
 class Session {
@@ -186,7 +200,12 @@ class Session {
   // initial pose, subscribes around it and advances one step so that Sense()
   // describes a world with the ego in it. Throws if an ego already exists or
   // the route is unknown to SUMO.
-  void AddEgo(const EgoSpec& spec);
+  // With spec.depart_pos_m set, waits for SUMO's insertion (see EgoSpec) and
+  // returns false when the ego could not depart within max_depart_wait_s
+  // (then no ego exists and the caller ends the run).
+  bool AddEgo(const EgoSpec& spec);
+  // Simulated seconds between the AddEgo call and the ego's insertion.
+  double depart_delay_s() const;
   void AddVehicle(const TrafficVehicleSpec& spec);
   // A pedestrian walking along `edges` (sidewalks) from depart_pos_m to arrival_pos_m.
   void AddPedestrian(const std::string& id, const std::vector<std::string>& edges,

@@ -27,6 +27,14 @@
 
 namespace autonovi::bridge {
 
+// SUMO died or the connection to it was lost mid-run (a fatal libsumo error,
+// a dead or killed server): the simulation cannot go on. Distinct from bad
+// input, which fails at start-up with std::runtime_error.
+class SumoDied : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A recoverable error reported by SUMO (libsumo::TraCIException).
 class SumoError : public std::runtime_error {
  public:
@@ -124,6 +132,8 @@ class SumoBackend {
   virtual void AddVehicle(const std::string& id, const std::string& route_id,
                           const std::string& type_id, const std::string& depart_lane,
                           const std::string& depart_pos, const std::string& depart_speed) = 0;
+  // Ids of the vehicles SUMO inserted in the last step.
+  virtual std::vector<std::string> DepartedIds() = 0;
   virtual void AddPerson(const std::string& id, const std::vector<std::string>& edges,
                          double depart_pos_m, double arrival_pos_m, const std::string& type_id) = 0;
   virtual void SetSpeedMode(const std::string& id, int mode) = 0;

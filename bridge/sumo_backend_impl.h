@@ -112,6 +112,9 @@ class SumoBackendBase : public SumoBackend {
                   const std::string& depart_speed) override {
     Call([&] { Api::Vehicle::add(id, route_id, type_id, "now", depart_lane, depart_pos, depart_speed); });
   }
+  std::vector<std::string> DepartedIds() override {
+    return Call([] { return Api::Simulation::getDepartedIDList(); });
+  }
   void AddPerson(const std::string& id, const std::vector<std::string>& edges, double depart_pos_m,
                  double arrival_pos_m, const std::string& type_id) override {
     if (edges.empty()) throw SumoError(fmt::format("person '{}' has no edges", id));

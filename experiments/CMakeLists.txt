@@ -8,6 +8,7 @@ add_library(autonovi_experiments
   sweep.cc
   runner.cc
   sumocfg.cc
+  outcome.cc
   process_pool.cc
   suite_report.cc
 )

@@ -81,15 +81,18 @@ int Run(const RunArgs& a) {
   o.ssm = !a.no_ssm;
   o.out_dir = !a.out.empty() ? a.out
                              : fmt::format("out/{}-{}-{}-s{}", sc.RunId(), a.vehicle, a.driver, a.seed);
-  const RunOutcome r = RunScenario(sc, o);
-  const RunMetrics& m = r.metrics;
-  fmt::print("{} {} {} seed {}: {} in {:.1f} s sim ({:.1f} s wall), {:.0f} m, collisions {}, "
-             "min gap vehicle {}, planner p50 {} ms -> {}\n",
-             sc.FullName(), a.vehicle, a.driver, a.seed, m.completed ? "completed" : "NOT completed",
-             m.travel_time_s, r.wall_s, m.distance_m, m.collisions,
-             m.min_gap_vehicle_m ? fmt::format("{:.2f} m", *m.min_gap_vehicle_m) : "-",
-             m.planner_ms ? fmt::format("{:.3f}", m.planner_ms->p50) : "-", r.run_dir);
-  return 0;
+  return RunScenarioSupervised(sc, o, [&](const RunOutcome& r) {
+    const RunMetrics& m = r.metrics;
+    fmt::print("{} {} {} seed {}: {} in {:.1f} s sim ({:.1f} s wall), {:.0f} m, collisions {} ({} at fault), "
+               "min gap vehicle {}, planner p50 {} ms, {} -> {}\n",
+               sc.FullName(), a.vehicle, a.driver, a.seed, m.completed ? "completed" : "NOT completed",
+               m.travel_time_s, r.wall_s, m.distance_m, m.collisions, m.collisions_ego_at_fault,
+               m.min_gap_vehicle_m ? fmt::format("{:.2f} m", *m.min_gap_vehicle_m) : "-",
+               m.planner_ms ? fmt::format("{:.3f}", m.planner_ms->p50) : "-",
+               !r.aborted.empty() ? "ABORTED: " + r.aborted
+                                  : (m.verdict && m.verdict->passed ? std::string("passed") : std::string("FAILED")),
+               r.run_dir);
+  });
 }
 
 const CommandRegistrar kRegistrar(

@@ -86,8 +86,11 @@ int Suite(const SuiteArgs& a) {
     std::fflush(stdout);
   });
   const SuiteSummary summary = WriteSuiteReport(a.out, runs, !a.no_plots);
-  fmt::print("suite: {} runs, {} failed, {} collisions; report {}\n", runs.size(), summary.failed,
-             summary.collisions, (fs::path(a.out) / "report.md").string());
+  for (const auto& [driver, pd] : summary.passed_by_driver) {
+    fmt::print("suite: {}: {} of {} runs passed their declared outcome\n", driver, pd.first, pd.second);
+  }
+  fmt::print("suite: {} runs, {} without metrics, {} AutonoVi collisions; report {}\n", runs.size(),
+             summary.failed, summary.collisions, (fs::path(a.out) / "report.md").string());
   return summary.failed > 0 ? 1 : 0;
 }
 

@@ -70,6 +70,12 @@ bool EventScheduler::TriggerHolds(const EventSpec& e, double time_s, const Vec2&
   const EventTrigger& t = e.trigger;
   if (time_s < t.not_before_s) return false;
   if (t.time_s) return time_s >= *t.time_s;
+  if (!t.after_event.empty()) {
+    for (size_t k = 0; k < events_.size(); ++k) {
+      if (events_[k].id == t.after_event) return fired_[k] && time_s >= fire_time_s_[k] + t.delay_s - 1e-9;
+    }
+    return false;
+  }
   if (!t.ego_distance_m) return false;
   Vec2 target;
   if (t.to_point) {
@@ -111,10 +117,16 @@ std::vector<FiredEvent> EventScheduler::Update(double time_s, const Vec2& ego_po
 }
 
 std::vector<ScriptedPose> EventScheduler::ScriptedPoses(double time_s) const {
+  // The latest motion of an actor overrides its earlier ones.
   std::vector<ScriptedPose> out;
-  for (const Motion& m : motions_) {
-    out.push_back(MotionPose(events_[m.event], m.from, m.from_heading_rad, time_s - m.start_time_s));
+  for (auto it = motions_.rbegin(); it != motions_.rend(); ++it) {
+    const std::string& actor = events_[it->event].actor;
+    bool seen = false;
+    for (const ScriptedPose& p : out) seen = seen || p.actor == actor;
+    if (seen) continue;
+    out.push_back(MotionPose(events_[it->event], it->from, it->from_heading_rad, time_s - it->start_time_s));
   }
+  std::reverse(out.begin(), out.end());
   return out;
 }
 

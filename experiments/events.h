@@ -12,6 +12,9 @@
 //     actor's position (box centre) is <= D. An actor not (yet) in the
 //     simulation never triggers.
 //   * {"ego_distance_m": D, "to": [x, y]}: same, to a fixed network point (m).
+//   * {"after": "event_id", "delay_s": D}: fires at the first step at least D
+//     seconds after the event `event_id` fired (e.g. a blocker that leaves
+//     again after standing for a while).
 //   * optional "not_before_s": the trigger is ignored before that time.
 //
 // Actions (plain data; the runner maps them onto bridge calls):
@@ -27,6 +30,7 @@
 //     an existing vehicle from its pose when the event fires (or `from`) to
 //     the target pose, linear in position and heading over duration_s, then
 //     held there (speed 0). The runner applies ScriptedPoses() with moveToXY.
+//     A later motion of the same actor takes over from an earlier one.
 //   * jaywalk {from: [x, y] (optional), to: [x, y], speed_mps}: a scripted
 //     walk of a person in a straight line at speed_mps, away from any
 //     crossing, then standing at `to`. Also applied through ScriptedPoses().
@@ -55,6 +59,8 @@ struct EventTrigger {
   std::string to_actor;                  // ... to this actor, or
   std::optional<Vec2> to_point;          // ... to this point
   double not_before_s = 0.0;
+  std::string after_event;               // "after" trigger: this event's id ...
+  double delay_s = 0.0;                  // ... plus this delay
 };
 
 struct StopVehicleParams { double decel_mps2 = 7.0; };

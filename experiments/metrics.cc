@@ -7,6 +7,8 @@
 
 #include <tinyxml2.h>
 
+#include "bridge/collision_audit.h"
+
 namespace autonovi::experiments {
 namespace {
 
@@ -90,7 +92,10 @@ StepSample SampleFromSnapshot(const WorldSnapshot& w, const RoadMap& map) {
   s.accel_mps2 = w.ego.accel_mps2;
   s.yaw_rate_radps = w.ego.yaw_rate_radps;
   const auto n_lanes = static_cast<LaneId>(map.lanes().size());
-  if (w.ego.lane != kNone && w.ego.lane < n_lanes) s.lane_id = map.lane(w.ego.lane).id;
+  if (w.ego.lane != kNone && w.ego.lane < n_lanes) {
+    s.lane_id = map.lane(w.ego.lane).id;
+    s.road_heading_rad = map.HeadingOnLane(w.ego.lane, map.Project(w.ego.lane, w.ego.box.center).s_m);
+  }
   for (const Neighbor& n : w.neighbors) s.neighbors.push_back({n.id, n.type, n.box, n.velocity});
   if (w.signal) {
     s.signal = SignalSample{w.signal->tls_id, w.signal->link_index, w.signal->state,
@@ -134,7 +139,16 @@ void MetricsAccumulator::Add(const StepSample& s) {
   UpdateLane(s.lane_id);
   if (s.planner_ms && Finite(*s.planner_ms)) planner_samples_.push_back(*s.planner_ms);
   for (const auto& id : s.sumo_collision_ids) {
-    if (sumo_colliding_.count(id) == 0) ++m_.sumo_collisions;
+    if (sumo_colliding_.count(id) != 0) continue;
+    ++m_.sumo_collisions;
+    if (overlapping_.count(id) == 0) ++m_.sumo_collisions_without_contact;
+  }
+  // Standstill: the longest stretch below stop_speed_mps.
+  if (s.speed_mps < config_.stop_speed_mps) {
+    if (!standstill_since_s_) standstill_since_s_ = prev_ ? prev_->time_s : s.time_s;
+    m_.max_standstill_s = std::max(m_.max_standstill_s, s.time_s - *standstill_since_s_);
+  } else {
+    standstill_since_s_.reset();
   }
   sumo_colliding_ = {s.sumo_collision_ids.begin(), s.sumo_collision_ids.end()};
   m_.max_speed_mps = std::max(m_.max_speed_mps, s.speed_mps);
@@ -212,6 +226,16 @@ void MetricsAccumulator::UpdateNeighbors(const StepSample& s, TraceRow& row) {
       if (overlapping_.count(n.id) == 0) {
         ++m_.collisions;
         m_.collided_with.push_back(n.id);
+        const bridge::CollisionCategory c =
+            bridge::ClassifyContact(s.ego_box, ego_v, n.box, n.velocity, /*at_insertion=*/!prev_,
+                                    s.road_heading_rad.value_or(s.ego_box.heading_rad));
+        switch (c) {
+          case bridge::CollisionCategory::kEgoAtFault: ++m_.collisions_ego_at_fault; break;
+          case bridge::CollisionCategory::kRearEnded: ++m_.collisions_rear_ended; break;
+          case bridge::CollisionCategory::kAtInsertion: ++m_.collisions_at_insertion; break;
+          case bridge::CollisionCategory::kOther: ++m_.collisions_other; break;
+        }
+        m_.collision_categories.push_back(bridge::ToString(c));
       }
       continue;
     }
@@ -282,6 +306,11 @@ RunMetrics MetricsAccumulator::Result() const {
   return r;
 }
 
+static double Round(double x, int digits) {
+  const double f = std::pow(10.0, digits);
+  return std::round(x * f) / f;
+}
+
 nlohmann::json MetricsToJson(const RunMetrics& m) {
   nlohmann::json j;
   j["scenario"] = m.info.scenario;
@@ -293,7 +322,17 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
   j["distance_m"] = m.distance_m;
   j["collisions"] = m.collisions;
   j["collided_with"] = m.collided_with;
+  j["collisions_at_fault"] = m.collisions_ego_at_fault;
+  j["collisions_by_category"] = {{"ego_at_fault", m.collisions_ego_at_fault},
+                                 {"rear_ended", m.collisions_rear_ended},
+                                 {"at_insertion", m.collisions_at_insertion},
+                                 {"other", m.collisions_other}};
+  j["collision_categories"] = m.collision_categories;
   j["sumo_collisions"] = m.sumo_collisions;
+  j["sumo_collisions_without_contact"] = m.sumo_collisions_without_contact;
+  j["departed"] = m.departed;
+  j["depart_delay_s"] = Round(m.depart_delay_s, 3);
+  j["max_standstill_s"] = Round(m.max_standstill_s, 3);
   j["min_gap_m"] = {{"vehicle", OrNull(m.min_gap_vehicle_m)},
                     {"pedestrian", OrNull(m.min_gap_pedestrian_m)},
                     {"cyclist", OrNull(m.min_gap_cyclist_m)},
@@ -314,6 +353,11 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
     j["planner_ms"] = {{"p50", nullptr}, {"p99", nullptr}, {"max", nullptr}};
   }
   j["steps"] = m.steps;
+  if (!m.aborted.empty()) j["aborted"] = m.aborted;
+  if (m.verdict) {
+    j["passed"] = m.verdict->passed;
+    j["verdict"] = m.verdict->reasons;
+  }
   return j;
 }
 

@@ -100,6 +100,7 @@ struct StepSample {
   double accel_mps2 = std::numeric_limits<double>::quiet_NaN();     // NaN: from speed
   double yaw_rate_radps = std::numeric_limits<double>::quiet_NaN(); // NaN: from heading
   std::string lane_id;          // SUMO lane id, "" when off-lane
+  std::optional<double> road_heading_rad;  // the ego lane's direction at the ego (collision categories)
   std::vector<NeighborSample> neighbors;
   std::optional<SignalSample> signal;
   std::optional<JunctionSample> junction;
@@ -123,13 +124,35 @@ struct Percentiles {
   double p50 = 0.0, p99 = 0.0, max = 0.0;
 };
 
+// A run judged against its declared outcome (experiments/outcome.h).
+struct Verdict {
+  bool passed = true;
+  // One line per check, "ok: ..." or "failed: ...".
+  std::vector<std::string> reasons;
+};
+
 struct RunMetrics {
   RunInfo info;
   bool completed = false;
   double travel_time_s = 0.0;
   double distance_m = 0.0;
   int collisions = 0;
+  // collisions by category (bridge/collision_audit.h ClassifyContact); the
+  // category is decided at the contact's first step; "at_insertion" = the
+  // run's first sample. collisions_at_fault in metrics.json = ego_at_fault.
+  int collisions_ego_at_fault = 0, collisions_rear_ended = 0, collisions_at_insertion = 0,
+      collisions_other = 0;
+  std::vector<std::string> collision_categories;  // parallel to collided_with
   int sumo_collisions = 0;
+  // SUMO-reported contacts the geometric audit does not see at that step
+  // (SUMO's along-lane gap check, e.g. an actor standing off its lane).
+  int sumo_collisions_without_contact = 0;
+  bool departed = true;        // false: the ego was never inserted
+  double depart_delay_s = 0.0; // insertion time - requested departure
+  // Longest stretch with speed below stop_speed_mps (from the first sample).
+  double max_standstill_s = 0.0;
+  std::string aborted;         // SUMO's cause of death; "" when the run ended normally
+  std::optional<Verdict> verdict;  // declared outcome (experiments/outcome.h)
   std::optional<double> min_gap_vehicle_m, min_gap_pedestrian_m, min_gap_cyclist_m,
       min_gap_obstruction_m;
   std::optional<double> min_ttc_s;
@@ -161,6 +184,11 @@ class MetricsAccumulator {
   // All goals reached at time_s (the first call counts).
   void MarkCompleted(double time_s);
   void SetSsmMinTtc(std::optional<double> ttc_s) { ssm_min_ttc_s_ = ttc_s; }
+  // Whether and how late the ego entered the simulation (bridge Session::AddEgo).
+  void SetDeparture(bool departed, double delay_s) {
+    m_.departed = departed;
+    m_.depart_delay_s = delay_s;
+  }
 
   RunMetrics Result() const;
 
@@ -193,6 +221,7 @@ class MetricsAccumulator {
   std::string last_normal_lane_;
   std::vector<double> planner_samples_;
   std::optional<double> ssm_min_ttc_s_;
+  std::optional<double> standstill_since_s_;
   std::vector<TraceRow> trace_;
 };
 

@@ -1,11 +1,13 @@
 #include "experiments/process_pool.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <climits>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <stdexcept>
@@ -79,6 +81,70 @@ std::vector<ChildResult> RunChildren(const std::vector<ChildJob>& jobs, int max_
     if (on_done) on_done(index, r);
   }
   return results;
+}
+
+namespace {
+volatile sig_atomic_t g_supervised_child = 0;
+void ForwardSignal(int sig) {
+  if (g_supervised_child > 0) kill(static_cast<pid_t>(g_supervised_child), sig);
+}
+}  // namespace
+
+SupervisedResult RunSupervised(const std::function<int()>& fn, const std::string& error_prefix,
+                               size_t tail_bytes) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error(fmt::format("pipe failed: {}", std::strerror(errno)));
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    throw std::runtime_error(fmt::format("fork failed: {}", std::strerror(errno)));
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    dup2(fds[1], STDERR_FILENO);
+    close(fds[1]);
+    int rc = 2;
+    try {
+      rc = fn();
+    } catch (const std::exception& e) {
+      std::fflush(stdout);
+      std::fprintf(stderr, "%s: error: %s\n", error_prefix.c_str(), e.what());
+    }
+    std::fflush(stdout);
+    std::fflush(stderr);
+    _exit(rc);  // no static destructors of the child's libraries
+  }
+  close(fds[1]);
+  g_supervised_child = pid;
+  struct sigaction sa {}, old_int {}, old_term {};
+  sa.sa_handler = ForwardSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  SupervisedResult r;
+  char buf[4096];
+  for (;;) {
+    const ssize_t n = read(fds[0], buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    (void)!write(STDERR_FILENO, buf, static_cast<size_t>(n));
+    r.stderr_tail.append(buf, static_cast<size_t>(n));
+    if (r.stderr_tail.size() > 2 * tail_bytes) r.stderr_tail.erase(0, r.stderr_tail.size() - tail_bytes);
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  g_supervised_child = 0;
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  if (r.stderr_tail.size() > tail_bytes) r.stderr_tail.erase(0, r.stderr_tail.size() - tail_bytes);
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  return r;
 }
 
 }  // namespace autonovi::experiments

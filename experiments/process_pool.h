@@ -24,6 +24,20 @@ struct ChildResult {
 std::vector<ChildResult> RunChildren(const std::vector<ChildJob>& jobs, int max_parallel,
                                      const std::function<void(size_t, const ChildResult&)>& on_done);
 
+// Runs fn() in a forked child process (so that a library that aborts the
+// process, such as SUMO on an internal assertion, takes only the child down).
+// The child's stderr is relayed to ours and its last `tail_bytes` are kept in
+// *stderr_tail. While the child runs, SIGINT and SIGTERM reaching us are
+// passed on to it. fn's return value is the child's exit code; an exception
+// escaping fn prints "<error_prefix>: error: <what>" and exits 2.
+struct SupervisedResult {
+  int exit_code = -1;  // -1 when a signal ended the child
+  int signal = 0;
+  std::string stderr_tail;
+};
+SupervisedResult RunSupervised(const std::function<int()>& fn, const std::string& error_prefix,
+                               size_t tail_bytes = 4096);
+
 // Path of the running executable (/proc/self/exe).
 std::string SelfExecutable();
 

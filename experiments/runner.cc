@@ -1,11 +1,17 @@
 #include "experiments/runner.h"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstring>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -13,6 +19,7 @@
 
 #include "bridge/net_reader.h"
 #include "bridge/session.h"
+#include "bridge/sumo_backend.h"  // bridge::SumoDied
 #include "controller/planner.h"
 #include "dynamics/physics_model.h"
 #include "dynamics/pid.h"
@@ -20,6 +27,8 @@
 #include "dynamics/vehicle_params.h"
 #include "experiments/cli_registry.h"
 #include "experiments/events.h"
+#include "experiments/outcome.h"
+#include "experiments/process_pool.h"
 #include "experiments/sumocfg.h"
 
 namespace autonovi::experiments {
@@ -46,6 +55,8 @@ double MsSince(Clock::time_point t0) {
 void WriteStatus(const std::string& dir, const std::string& state, const std::string& error = "") {
   nlohmann::json j{{"state", state}};
   if (!error.empty()) j["error"] = error;
+  // The process that runs the simulation (with libsumo: the one SUMO lives in).
+  if (state == "running") j["pid"] = static_cast<long>(getpid());
   const fs::path tmp = fs::path(dir) / "status.json.tmp";
   {
     std::ofstream f(tmp);
@@ -53,6 +64,17 @@ void WriteStatus(const std::string& dir, const std::string& state, const std::st
     f << j.dump(2) << "\n";
   }
   fs::rename(tmp, fs::path(dir) / "status.json");
+}
+
+void WriteJsonAtomically(const std::string& path, const nlohmann::json& j) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp));
+    f << j.dump(2) << "\n";
+    if (!f.flush()) throw std::runtime_error(fmt::format("{}: write failed", tmp));
+  }
+  fs::rename(tmp, path);
 }
 
 // Per-update planner counts and timings: the data of the paper's timing plots.
@@ -182,6 +204,17 @@ struct RunContext {
   MetricsAccumulator metrics;
   size_t next_goal = 0;
   int replans = 0;
+  double next_checkpoint_s = 0.0;
+
+  // metrics.json as recorded so far, once per simulated second ("partial":
+  // true), so that a process SUMO kills leaves its metrics behind.
+  void Checkpoint(double t) {
+    if (t < next_checkpoint_s) return;
+    next_checkpoint_s = t + 1.0;
+    nlohmann::json j = MetricsToJson(metrics.Result());
+    j["partial"] = true;
+    WriteJsonAtomically((fs::path(opt.out_dir) / "metrics.json").string(), j);
+  }
 
   RunContext(const Scenario& s, const RunOptions& o, const dynamics::VehicleParams& v)
       : sc(s), opt(o), vehicle(v), metrics(RunInfo{s.FullName(), v.name, ToString(o.driver),
@@ -218,6 +251,15 @@ bridge::SessionConfig MakeSessionConfig(const RunContext& cx) {
                 {"step_length_s", cx.sc.step_length_s}};
   if (!cx.sc.step_length_note.empty()) c.run_info["step_length_note"] = cx.sc.step_length_note;
   return c;
+}
+
+// The ego enters like any SUMO vehicle: on its start lane, front bumper at the
+// start pose, under SUMO's insertion rule, waiting at most until the end.
+void SetDeparture(const RunContext& cx, const StartPose& start, double end_time_s, bridge::EgoSpec* ego) {
+  const LanePosition lp = cx.map.Project(start.lane, start.center);
+  ego->depart_lane = cx.map.lane(start.lane).index;
+  ego->depart_pos_m = std::min(lp.s_m + 0.5 * cx.vehicle.length_m, cx.map.lane_length(start.lane));
+  ego->max_depart_wait_s = std::max(0.0, end_time_s - cx.session->time_s());
 }
 
 // Executes the actions of events that fired this step and applies scripted motions.
@@ -307,7 +349,10 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
   ego.center = start.center;
   ego.heading_rad = start.heading_rad;
   ego.speed_mps = cx.sc.ego.speed_mps;
-  s.AddEgo(ego);
+  SetDeparture(cx, start, end_time_s, &ego);
+  const bool departed = s.AddEgo(ego);
+  cx.metrics.SetDeparture(departed, s.depart_delay_s());
+  if (!departed) return;
   if (!planner.SetGoal(s.Sense(), first_goal, state)) {
     throw UserError(fmt::format("{}: the first goal is unreachable", cx.sc.source_file));
   }
@@ -367,6 +412,7 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
     StepSample sample = MakeSample(s.Sense(), cx.map, s.sumo_collisions(), "ego");
     sample.planner_ms = planner_ms;
     cx.metrics.Add(sample);
+    cx.Checkpoint(w.time_s);
     if (AdvanceGoals(cx, &planner, &state)) break;
   }
   cx.replans = state.route.replans;
@@ -396,7 +442,10 @@ void RunSumoDriver(RunContext& cx, double end_time_s) {
   ego.speed_mps = cx.sc.ego.speed_mps;
   ego.sumo_driven = true;
   if (cx.sc.ego.desired_speed_mps) ego.max_speed_mps = *cx.sc.ego.desired_speed_mps;
-  s.AddEgo(ego);
+  SetDeparture(cx, start, end_time_s, &ego);
+  const bool departed = s.AddEgo(ego);
+  cx.metrics.SetDeparture(departed, s.depart_delay_s());
+  if (!departed) return;
   while (s.time_s() < end_time_s - 1e-9) {
     RunEvents(cx);
     s.Step();
@@ -405,6 +454,7 @@ void RunSumoDriver(RunContext& cx, double end_time_s) {
     row.extra = {"", "", "", "", "", "0", std::to_string(cx.next_goal)};
     s.LogEgo(row);
     cx.metrics.Add(MakeSample(s.Sense(), cx.map, s.sumo_collisions(), "ego"));
+    cx.Checkpoint(s.time_s());
     if (AdvanceGoals(cx, nullptr, nullptr)) break;
   }
 }
@@ -470,6 +520,8 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
   fs::create_directories(opt.out_dir);
   WriteStatus(opt.out_dir, "running");
   RunContext cx(sc, opt, vehicle);
+  std::string aborted;
+  double end_time_s = opt.end_time_s.value_or(sc.end_time_s);
   try {
     cx.map = bridge::ReadNet(sc.network);
     if (sc.ego.auto_lane_and_pos) ResolveAutoStart(cx.map, vehicle, &sc);
@@ -486,13 +538,22 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
     if (!sc.events.empty()) cx.events = std::make_unique<EventScheduler>(sc.events);
     // Background traffic runs alone until the ego departs.
     while (cx.session->time_s() + 1e-9 < sc.ego.depart_s) cx.session->Step();
-    const double end_time_s = opt.end_time_s.value_or(sc.end_time_s);
+    end_time_s = opt.end_time_s.value_or(sc.end_time_s);
     if (opt.driver == Driver::kAutonovi) {
       RunAutonovi(cx, end_time_s);
     } else {
       RunSumoDriver(cx, end_time_s);
     }
     cx.session->Close();
+  } catch (const bridge::SumoDied& e) {
+    // SUMO died mid-run: keep everything recorded so far and say why.
+    if (cx.session) {
+      try {
+        cx.session->Close();
+      } catch (...) {
+      }
+    }
+    aborted = e.what();
   } catch (const std::exception& e) {
     if (cx.session) {
       try {
@@ -513,14 +574,116 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
   }
   RunOutcome out;
   out.metrics = cx.metrics.Result();
+  out.metrics.aborted = aborted;
+  out.metrics.verdict = Judge(sc.expect, out.metrics, aborted, end_time_s);
+  out.aborted = aborted;
   out.run_dir = opt.out_dir;
   out.completed = out.metrics.completed;
   out.replans = cx.replans;
   out.wall_s = MsSince(wall0) / 1000.0;
   WriteTraceCsv((fs::path(opt.out_dir) / "trace.csv").string(), cx.metrics.trace());
   WriteMetricsJson((fs::path(opt.out_dir) / "metrics.json").string(), out.metrics);
-  WriteStatus(opt.out_dir, "done");
+  if (aborted.empty()) {
+    WriteStatus(opt.out_dir, "done");
+  } else {
+    WriteStatus(opt.out_dir, "failed", aborted);
+  }
   return out;
+}
+
+namespace {
+
+// A SUMO XML output cut off by the death of its process: truncated after the
+// last complete record and closed, so that readers (replay, plots) can use it.
+void CloseCutOffXml(const fs::path& path, const std::string& root, const std::string& record_end) {
+  if (!fs::exists(path)) return;
+  std::string text;
+  {
+    std::ifstream f(path, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  if (text.find("</" + root + ">") != std::string::npos) return;
+  const size_t header_end = text.rfind("-->");
+  const size_t body = header_end == std::string::npos ? 0 : header_end + 3;
+  const size_t root_at = text.find("<" + root, body);
+  if (root_at == std::string::npos) {
+    text += "<" + root + ">\n</" + root + ">\n";
+  } else {
+    const size_t root_open_end = text.find('>', root_at);
+    const size_t last = text.rfind(record_end);
+    size_t cut = root_open_end == std::string::npos ? text.size() : root_open_end + 1;
+    if (last != std::string::npos && root_open_end != std::string::npos && last > root_open_end) {
+      cut = last + record_end.size();
+    }
+    text.resize(cut);
+    text += "\n</" + root + ">\n";
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+}  // namespace
+
+void RecordAbnormalEnd(const std::string& run_dir, const RunInfo& info, const std::string& cause,
+                       const std::string& state) {
+  CloseCutOffXml(fs::path(run_dir) / "fcd.xml", "fcd-export", "</timestep>");
+  CloseCutOffXml(fs::path(run_dir) / "collisions.xml", "collisions", "/>");
+  CloseCutOffXml(fs::path(run_dir) / "ssm.xml", "SSMLog", "</conflict>");
+  const fs::path path = fs::path(run_dir) / "metrics.json";
+  nlohmann::json j;
+  try {
+    std::ifstream f(path);
+    if (f) j = nlohmann::json::parse(f);
+  } catch (const std::exception&) {
+    j = nlohmann::json();
+  }
+  if (!j.is_object()) {
+    RunMetrics m;
+    m.info = info;
+    m.departed = false;
+    j = MetricsToJson(m);
+  }
+  j.erase("partial");
+  j["aborted"] = cause;
+  j["passed"] = false;
+  j["verdict"] = nlohmann::json::array({fmt::format("failed: {}", cause)});
+  WriteJsonAtomically(path.string(), j);
+  WriteStatus(run_dir, state, cause);
+}
+
+int RunScenarioSupervised(const Scenario& sc, const RunOptions& opt,
+                          const std::function<void(const RunOutcome&)>& report) {
+  if (opt.out_dir.empty()) throw std::invalid_argument("RunScenarioSupervised: out_dir is required");
+  const SupervisedResult r = RunSupervised(
+      [&] {
+        const RunOutcome out = RunScenario(sc, opt);
+        report(out);
+        return out.aborted.empty() ? 0 : kExitSumoDied;
+      },
+      "autonovi run");
+  if (r.signal == 0) return r.exit_code;
+  const RunInfo info{sc.FullName(), opt.vehicle, ToString(opt.driver), static_cast<unsigned>(opt.seed)};
+  // The last error line SUMO or the C++ runtime printed names the cause (an
+  // assertion, an uncaught exception); warnings do not.
+  std::string last;
+  {
+    std::istringstream lines(r.stderr_tail);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find("Assertion") != std::string::npos || line.find("Error") != std::string::npos ||
+          line.find("terminate") != std::string::npos || line.find("what()") != std::string::npos) {
+        last = line;
+      }
+    }
+  }
+  const std::string sig = strsignal(r.signal) != nullptr ? strsignal(r.signal) : "unknown signal";
+  const std::string cause = fmt::format("the simulation process was ended by signal {} ({}){}{}", r.signal,
+                                        sig, last.empty() ? "" : ": ", last);
+  const bool interrupted = r.signal == SIGINT;
+  RecordAbnormalEnd(opt.out_dir, info, interrupted ? "interrupted (SIGINT)" : cause,
+                    interrupted ? "interrupted" : "failed");
+  fmt::print(stderr, "autonovi run: {}; metrics.json keeps what was recorded ({})\n",
+             interrupted ? "interrupted" : cause, opt.out_dir);
+  return interrupted ? kExitInterrupted : kExitSumoDied;
 }
 
 Scenario ScenarioFromSumocfg(const SumocfgRequest& req) {

@@ -17,6 +17,7 @@
 //                  rewritten atomically when the state changes
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,13 +57,41 @@ struct RunOutcome {
   RunMetrics metrics;
   std::string run_dir;
   bool completed = false;
+  std::string aborted;  // SUMO's cause of death ("" when the run ended normally)
   int replans = 0;
   double wall_s = 0.0;
 };
 
 // Runs one scenario variant. Throws on bad input (unknown vehicle, unreachable
-// goal, SUMO failing); status.json then says "failed" with the message.
+// goal, SUMO failing to start); status.json then says "failed" with the
+// message. When SUMO dies mid-run (bridge::SumoDied: a fatal libsumo error, a
+// killed or lost server) nothing is thrown: the outcome's `aborted` names the
+// cause, metrics.json is written from what was recorded with "aborted", and
+// status.json says "failed". metrics.json is also checkpointed once per
+// simulated second ("partial": true) while the run goes on.
+// metrics.json's "passed"/"verdict" judge the run by scenario.expect.
 RunOutcome RunScenario(const Scenario& scenario, const RunOptions& options);
+
+// After the process that ran `run_dir`'s simulation died without finishing
+// (SUMO aborted it, a signal killed it): metrics.json is rewritten from its
+// last checkpoint (or, without one, from the run's identity alone) with
+// "aborted": cause, "passed": false, and status.json set to `state`
+// ("failed" or "interrupted") with the cause.
+void RecordAbnormalEnd(const std::string& run_dir, const RunInfo& info, const std::string& cause,
+                       const std::string& state);
+
+// `autonovi run`'s exit codes.
+constexpr int kExitBadInput = 2;
+constexpr int kExitSumoDied = 3;
+constexpr int kExitInterrupted = 130;
+
+// RunScenario in a child process (experiments/process_pool.h RunSupervised),
+// so that nothing is lost when SUMO aborts the process: returns 0 when the run
+// ended normally (report() was called in the child with its outcome),
+// kExitBadInput for bad input, kExitSumoDied when SUMO died (in the child, or
+// the child was killed by a signal: RecordAbnormalEnd), kExitInterrupted on SIGINT.
+int RunScenarioSupervised(const Scenario& scenario, const RunOptions& options,
+                          const std::function<void(const RunOutcome&)>& report);
 
 // A scenario built from a user's own SUMO configuration (experiments/sumocfg.h:
 // any form SUMO accepts): the ego departs on `from_edge` at `depart_s`

@@ -129,12 +129,23 @@ std::vector<std::string> ResolveList(const std::vector<std::string>& rels, const
 // ---- events ----------------------------------------------------------------
 
 EventTrigger ParseTrigger(const json& j, const Ctx& c) {
-  CheckKeys(j, c, {"time_s", "ego_distance_m", "to", "not_before_s"});
+  CheckKeys(j, c, {"time_s", "ego_distance_m", "to", "not_before_s", "after", "delay_s"});
   EventTrigger t;
   t.not_before_s = NumberIn(j, "not_before_s", c, 0.0, 0.0, 1e6);
   const bool has_time = j.contains("time_s");
   const bool has_dist = j.contains("ego_distance_m");
-  if (has_time == has_dist) c.Fail("needs exactly one of 'time_s' or 'ego_distance_m'");
+  const bool has_after = j.contains("after");
+  if (int(has_time) + int(has_dist) + int(has_after) != 1) {
+    c.Fail("needs exactly one of 'time_s', 'ego_distance_m' or 'after'");
+  }
+  if (!has_after && j.contains("delay_s")) c.Key("delay_s").Fail("'delay_s' only goes with 'after'");
+  if (has_after) {
+    t.after_event = String(j.at("after"), c.Key("after"));
+    if (t.after_event.empty()) c.Key("after").Fail("empty event id");
+    t.delay_s = NumberIn(j, "delay_s", c, 0.0, 0.0, 1e6);
+    if (j.contains("to")) c.Key("to").Fail("'to' only goes with 'ego_distance_m'");
+    return t;
+  }
   if (has_time) {
     t.time_s = NumberIn(j, "time_s", c, 0.0, 0.0, 1e6);
     if (j.contains("to")) c.Key("to").Fail("'to' only goes with 'ego_distance_m'");
@@ -236,6 +247,12 @@ std::vector<EventSpec> ParseEvents(const json& doc, const Ctx& c) {
     out.push_back(ParseEvent(a[i], i, ce.Index(i)));
     if (!ids.insert(out.back().id).second) ce.Index(i).Fail("duplicate event id '" + out.back().id + "'");
   }
+  for (size_t i = 0; i < out.size(); ++i) {
+    const std::string& after = out[i].trigger.after_event;
+    if (!after.empty() && (ids.count(after) == 0 || after == out[i].id)) {
+      ce.Index(i).Key("trigger").Key("after").Fail("no other event has the id '" + after + "'");
+    }
+  }
   return out;
 }
 
@@ -273,10 +290,38 @@ std::vector<Goal> ParseGoals(const json& doc, const Ctx& c) {
   return out;
 }
 
+// "expect": the declared outcome (experiments/outcome.h).
+Expectation ParseExpect(const json& doc, const Ctx& c) {
+  Expectation e;
+  if (!doc.contains("expect")) return e;
+  const json& j = doc.at("expect");
+  const Ctx ce = c.Key("expect");
+  CheckKeys(j, ce,
+            {"reach_goals", "max_collisions_at_fault", "max_collisions", "obey_signals", "obey_stop_signs",
+             "must_depart"});
+  auto flag = [&](const char* key, bool def) {
+    if (!j.contains(key)) return def;
+    if (!j.at(key).is_boolean()) ce.Key(key).Fail("expected true or false, got " + TypeName(j.at(key)));
+    return j.at(key).get<bool>();
+  };
+  auto count = [&](const char* key, double def) {
+    const double v = NumberIn(j, key, ce, def, 0.0, 1000.0);
+    if (v != std::floor(v)) ce.Key(key).Fail("expected a whole number");
+    return static_cast<int>(v);
+  };
+  e.reach_goals = flag("reach_goals", e.reach_goals);
+  e.max_collisions_at_fault = count("max_collisions_at_fault", e.max_collisions_at_fault);
+  if (j.contains("max_collisions")) e.max_collisions = count("max_collisions", 0);
+  e.obey_signals = flag("obey_signals", e.obey_signals);
+  e.obey_stop_signs = flag("obey_stop_signs", e.obey_stop_signs);
+  e.must_depart = flag("must_depart", e.must_depart);
+  return e;
+}
+
 const std::set<std::string> kTopKeys = {
     "name",        "description", "network",   "route_files", "additional_files", "sumo_options",
     "step_length_s", "end_time_s", "mu",       "ego",         "goals",            "events",
-    "variants"};
+    "expect",      "variants"};
 
 Scenario ParseDocument(const json& doc, const Ctx& c, const std::string& data_dir) {
   CheckKeys(doc, c, kTopKeys);
@@ -296,6 +341,7 @@ Scenario ParseDocument(const json& doc, const Ctx& c, const std::string& data_di
   s.ego = ParseEgo(Require(doc, "ego", c), c.Key("ego"));
   s.goals = ParseGoals(doc, c);
   s.events = ParseEvents(doc, c);
+  s.expect = ParseExpect(doc, c);
   return s;
 }
 

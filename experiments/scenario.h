@@ -21,6 +21,8 @@
 //                                               visited in turn
 //     "events": [ {"id", "type", "actor", "trigger": {...}, params...} ],
 //                                               see experiments/events.h
+//     "expect": {"reach_goals": true, "max_collisions_at_fault": 0, ...},
+//                                               what passing means: experiments/outcome.h
 //     "variants": [ {"name": "adjacent", "description": "...", <overrides>} ]
 //   }
 // A variant overrides top-level fields like a JSON merge patch (RFC 7386:
@@ -37,6 +39,7 @@
 
 #include "controller/geometry.h"
 #include "experiments/events.h"
+#include "experiments/outcome.h"
 
 namespace autonovi::experiments {
 
@@ -80,6 +83,7 @@ struct Scenario {
   EgoStart ego;
   std::vector<Goal> goals;
   std::vector<EventSpec> events;
+  Expectation expect;       // what passing means ("expect", experiments/outcome.h)
 
   // "<name>" or "<name>:<variant>".
   std::string FullName() const;

@@ -28,11 +28,15 @@ struct Column {
   const char* header;
 };
 const Column kColumns[] = {
+    {"/passed", "passed"},
     {"/completed", "completed"},
     {"/travel_time_s", "travel_time_s"},
     {"/distance_m", "distance_m"},
     {"/collisions", "collisions"},
+    {"/collisions_at_fault", "collisions_at_fault"},
     {"/sumo_collisions", "sumo_collisions"},
+    {"/depart_delay_s", "depart_delay_s"},
+    {"/max_standstill_s", "max_standstill_s"},
     {"/min_gap_m/vehicle", "min_gap_vehicle_m"},
     {"/min_gap_m/pedestrian", "min_gap_pedestrian_m"},
     {"/min_gap_m/cyclist", "min_gap_cyclist_m"},
@@ -97,6 +101,9 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
   for (size_t i = 0; i < runs.size(); ++i) {
     metrics[i] = ReadRunMetrics(runs[i].run_dir, &errors[i]);
     if (metrics[i].empty()) ++sum.failed;
+    auto& pd = sum.passed_by_driver[runs[i].driver];
+    ++pd.second;
+    if (metrics[i].value("passed", false)) ++pd.first;
     if (runs[i].driver == "autonovi" && metrics[i].contains("collisions")) {
       sum.collisions += metrics[i]["collisions"].get<int>();
     }
@@ -131,10 +138,17 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
   std::ofstream f(p);
   if (!f) throw std::runtime_error(fmt::format("cannot write {}", p.string()));
   f << "# AutonoVi-SUMO benchmark suite\n\n";
-  f << fmt::format("{} runs, {} failed, {} geometric collisions in AutonoVi runs.\n\n", sum.runs,
-                   sum.failed, sum.collisions);
+  f << "| driver | passed | failed |\n|---|---|---|\n";
+  for (const auto& [driver, pd] : sum.passed_by_driver) {
+    f << fmt::format("| {} | {} | {} |\n", driver, pd.first, pd.second - pd.first);
+  }
+  f << "\nA run passes when it meets its scenario's declared outcome (`expect`, see metrics.json "
+       "`verdict`).\n\n";
+  f << fmt::format("{} runs, {} failed to produce metrics, {} geometric collisions in AutonoVi runs.\n\n",
+                   sum.runs, sum.failed, sum.collisions);
   f << plot_note;
-  const char* shown[] = {"/completed", "/travel_time_s", "/collisions", "/min_gap_m/vehicle",
+  const char* shown[] = {"/passed", "/completed", "/travel_time_s", "/collisions", "/collisions_at_fault",
+                         "/min_gap_m/vehicle",
                          "/min_gap_m/pedestrian", "/min_gap_m/cyclist", "/min_ttc_s",
                          "/red_light_violations", "/stop_sign_violations", "/lane_changes",
                          "/max_abs_accel_mps2", "/max_abs_lat_accel_mps2", "/max_abs_jerk_mps3",
@@ -168,6 +182,18 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
       f << " " << cell("autonovi") << " \\| " << cell("sumo") << " |";
     }
     f << "\n";
+  }
+  bool any_verdict = false;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    if (metrics[i].empty() || metrics[i].value("passed", true)) continue;
+    if (!any_verdict) f << "\n## Runs that did not meet their declared outcome\n\n";
+    any_verdict = true;
+    std::string why;
+    for (const auto& r : metrics[i].value("verdict", nlohmann::json::array())) {
+      const std::string s = r.is_string() ? r.get<std::string>() : r.dump();
+      if (s.rfind("failed", 0) == 0) why += (why.empty() ? "" : "; ") + s.substr(s.find(' ') + 1);
+    }
+    f << "- " << runs[i].scenario << " " << runs[i].vehicle << " " << runs[i].driver << ": " << why << "\n";
   }
   bool any_error = false;
   for (size_t i = 0; i < runs.size(); ++i) {

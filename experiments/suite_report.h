@@ -2,7 +2,9 @@
 // Markdown report with AutonoVi and SUMO's driver side by side.
 #pragma once
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -29,6 +31,8 @@ struct SuiteSummary {
   int runs = 0;
   int failed = 0;      // no metrics.json
   int collisions = 0;  // summed over AutonoVi runs
+  // Declared outcomes ("passed" in metrics.json) per driver: {passed, judged}.
+  std::map<std::string, std::pair<int, int>> passed_by_driver;
 };
 
 // Writes OUT/results.csv and OUT/report.md; with plots, runs

@@ -206,9 +206,11 @@ void SuddenStop(const std::string& variant, const std::string& vehicle) {
 // ---- Car entering ------------------------------------------------------------------------
 // The blocker stops across the right lane (one lane) or both lanes near x = 306.
 // One lane blocked: the ego brakes and steers into the free lane and passes.
-// Both blocked: it stops short.
+// Both blocked: it stops short, and once the blocker has driven off the road
+// it goes on and reaches the goal (the scenario's full length).
 void CarEntering(const std::string& variant, const std::string& vehicle) {
-  const Run r = RunVariant("car_entering:" + variant, vehicle, 20.0);
+  const bool both = variant.find("both") != std::string::npos;
+  const Run r = RunVariant("car_entering:" + variant, vehicle, both ? 70.0 : 20.0);
   ExpectNoCollision(r);
   EXPECT_GE(MinOf(r.trace, "gap_vehicle_m"), 0.5);
   const Csv& c = r.trace;
@@ -226,8 +228,9 @@ void CarEntering(const std::string& variant, const std::string& vehicle) {
     EXPECT_GE(dy_max, 2.0) << "did not steer into the free lane";
     EXPECT_LT(v_min, v0 - 0.5) << "did not brake while swerving";
   } else {
-    EXPECT_LT(c.Num(last, x), 306.0) << "drove through the blocked road";
-    EXPECT_LT(c.Num(last, v), 0.5) << "did not stop";
+    EXPECT_LT(v_min, 0.5) << "did not stop short of the blocker";
+    EXPECT_GT(c.Num(last, x), 315.0) << "did not go on once the blocker had left";
+    EXPECT_TRUE(r.out.metrics.completed) << "did not reach the goal";
   }
 }
 

@@ -1,0 +1,80 @@
+// Collision categories (bridge/collision_audit.h ClassifyContact) on hand-made
+// contacts: who moved into whom along the contact normal, after nuPlan's
+// at-fault rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bridge/collision_audit.h"
+
+namespace autonovi::bridge {
+namespace {
+
+// A car-sized box at (x, y) with heading h (rad).
+OrientedBox Car(double x, double y, double h = 0.0) { return OrientedBox{Vec2(x, y), h, 4.5, 1.8}; }
+Vec2 V(double vx, double vy) { return Vec2(vx, vy); }
+
+TEST(ClassifyContact, EgoFrontIntoAStandingCarIsAtFault) {
+  // Ego heading +x at 5 m/s, its front touching the standing car's rear.
+  EXPECT_EQ(ClassifyContact(Car(0, 0), V(5, 0), Car(4.45, 0), V(0, 0), false, 0.0), CollisionCategory::kEgoAtFault);
+}
+
+TEST(ClassifyContact, EgoFrontIntoASlowerLeaderIsAtFault) {
+  EXPECT_EQ(ClassifyContact(Car(0, 0), V(10, 0), Car(4.45, 0), V(6, 0), false, 0.0), CollisionCategory::kEgoAtFault);
+}
+
+TEST(ClassifyContact, StruckFromBehindWhileStoppedIsRearEnded) {
+  EXPECT_EQ(ClassifyContact(Car(0, 0), V(0, 0), Car(-4.45, 0), V(8, 0), false, 0.0), CollisionCategory::kRearEnded);
+}
+
+TEST(ClassifyContact, StruckFromBehindWhileSlowerIsRearEnded) {
+  EXPECT_EQ(ClassifyContact(Car(0, 0), V(3, 0), Car(-4.45, 0), V(9, 0), false, 0.0), CollisionCategory::kRearEnded);
+}
+
+TEST(ClassifyContact, SideSwipedByACarChangingLanesIsNotAtFault) {
+  // The other, alongside on the left, moves right into the ego, which keeps its lane.
+  const OrientedBox other = Car(0.5, 1.75, -0.15);
+  const Vec2 v_other = 12.0 * Vec2(std::cos(-0.15), std::sin(-0.15));
+  EXPECT_EQ(ClassifyContact(Car(0, 0), V(12, 0), other, v_other, false, 0.0), CollisionCategory::kOther);
+}
+
+TEST(ClassifyContact, EgoChangingLanesIntoACarIsAtFault) {
+  // The ego, heading a little left, moves into a car that keeps its lane.
+  const double h = 0.15;
+  EXPECT_EQ(ClassifyContact(Car(0, 0, h), 12.0 * Vec2(std::cos(h), std::sin(h)), Car(0.5, 1.85), V(12, 0), false, 0.0),
+            CollisionCategory::kEgoAtFault);
+}
+
+TEST(ClassifyContact, APedestrianWalkingIntoAStandingEgoIsNotAtFault) {
+  const OrientedBox ped{Vec2(0.0, 1.1), -M_PI / 2, 0.3, 0.5};
+  EXPECT_EQ(ClassifyContact(Car(0, 0), V(0, 0), ped, V(0, -1.4), false, 0.0), CollisionCategory::kOther);
+}
+
+TEST(ClassifyContact, TheEgoDrivingIntoAPedestrianIsAtFault) {
+  const OrientedBox ped{Vec2(2.35, 0.0), M_PI / 2, 0.3, 0.5};
+  EXPECT_EQ(ClassifyContact(Car(0, 0), V(4, 0), ped, V(0, 1.2), false, 0.0), CollisionCategory::kEgoAtFault);
+}
+
+TEST(ClassifyContact, AContactAtTheFirstStepIsAtInsertion) {
+  EXPECT_EQ(ClassifyContact(Car(0, 0), V(0, 0), Car(4.0, 0), V(10, 0), true, 0.0), CollisionCategory::kAtInsertion);
+}
+
+TEST(CollisionAudit, TheCategoryIsKeptForTheWholeContact) {
+  CollisionAudit audit;
+  Neighbor n;
+  n.id = "lead";
+  n.box = Car(4.45, 0);
+  auto hits = audit.Check(1.0, Car(0, 0), 5.0, {n});
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_TRUE(hits[0].new_contact);
+  EXPECT_EQ(hits[0].category, CollisionCategory::kEgoAtFault);
+  // Next step the ego has stopped; the contact goes on with its first category.
+  hits = audit.Check(1.05, Car(0.1, 0), 0.0, {n});
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_FALSE(hits[0].new_contact);
+  EXPECT_EQ(hits[0].category, CollisionCategory::kEgoAtFault);
+  EXPECT_EQ(audit.contacts(), 1);
+}
+
+}  // namespace
+}  // namespace autonovi::bridge
