@@ -52,8 +52,10 @@ double MsSince(Clock::time_point t0) {
 }
 
 // status.json, replaced atomically (write to a temporary file, then rename).
-void WriteStatus(const std::string& dir, const std::string& state, const std::string& error = "") {
+void WriteStatus(const std::string& dir, const std::string& state, const std::string& error = "",
+                 int sumo_pid = -1) {
   nlohmann::json j{{"state", state}};
+  if (sumo_pid > 0) j["sumo_pid"] = sumo_pid;  // libtraci: the SUMO server process
   if (!error.empty()) j["error"] = error;
   // The process that runs the simulation (with libsumo: the one SUMO lives in).
   if (state == "running") j["pid"] = static_cast<long>(getpid());
@@ -511,6 +513,53 @@ double DefaultEndTime(const RoadMap& map, const Scenario& sc, const dynamics::Ve
 
 }  // namespace
 
+namespace {
+
+// A SUMO XML output cut off by the death of its process: truncated after the
+// last complete record and closed, so that readers (replay, plots) can use it.
+void CloseCutOffXml(const fs::path& path, const std::string& root, const std::string& record_end) {
+  if (!fs::exists(path)) return;
+  std::string text;
+  {
+    std::ifstream f(path, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  if (text.find("</" + root + ">") != std::string::npos) return;
+  // SUMO writes a header comment first; the cut may fall inside it.
+  const size_t comment = text.find("<!--");
+  size_t body = 0;
+  if (comment != std::string::npos) {
+    const size_t comment_end = text.find("-->", comment);
+    if (comment_end == std::string::npos) text += "\n-->\n";
+    body = comment_end == std::string::npos ? text.size() : comment_end + 3;
+  }
+  size_t root_at = text.find("<" + root + ">", body);
+  if (root_at == std::string::npos) root_at = text.find("<" + root + " ", body);
+  if (root_at == std::string::npos) {
+    text += "<" + root + ">\n</" + root + ">\n";
+  } else {
+    const size_t root_open_end = text.find('>', root_at);
+    const size_t last = text.rfind(record_end);
+    size_t cut = root_open_end == std::string::npos ? text.size() : root_open_end + 1;
+    if (last != std::string::npos && root_open_end != std::string::npos && last > root_open_end) {
+      cut = last + record_end.size();
+    }
+    text.resize(cut);
+    text += "\n</" + root + ">\n";
+  }
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+// SUMO's XML outputs of a run whose SUMO died.
+void CloseCutOffOutputs(const std::string& run_dir) {
+  CloseCutOffXml(fs::path(run_dir) / "fcd.xml", "fcd-export", "</timestep>");
+  CloseCutOffXml(fs::path(run_dir) / "collisions.xml", "collisions", "/>");
+  CloseCutOffXml(fs::path(run_dir) / "ssm.xml", "SSMLog", "</conflict>");
+}
+
+}  // namespace
+
 RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
   if (opt.out_dir.empty()) throw std::invalid_argument("RunScenario: out_dir is required");
   Scenario sc = scenario;
@@ -535,6 +584,7 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
     }
     if (!sc.step_length_note.empty()) fmt::print(stderr, "autonovi run: {}\n", sc.step_length_note);
     cx.session = std::make_unique<bridge::Session>(MakeSessionConfig(cx), &cx.map);
+    if (cx.session->server_pid() > 0) WriteStatus(opt.out_dir, "running", "", cx.session->server_pid());
     if (!sc.events.empty()) cx.events = std::make_unique<EventScheduler>(sc.events);
     // Background traffic runs alone until the ego departs.
     while (cx.session->time_s() + 1e-9 < sc.ego.depart_s) cx.session->Step();
@@ -586,49 +636,15 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
   if (aborted.empty()) {
     WriteStatus(opt.out_dir, "done");
   } else {
+    CloseCutOffOutputs(opt.out_dir);
     WriteStatus(opt.out_dir, "failed", aborted);
   }
   return out;
 }
 
-namespace {
-
-// A SUMO XML output cut off by the death of its process: truncated after the
-// last complete record and closed, so that readers (replay, plots) can use it.
-void CloseCutOffXml(const fs::path& path, const std::string& root, const std::string& record_end) {
-  if (!fs::exists(path)) return;
-  std::string text;
-  {
-    std::ifstream f(path, std::ios::binary);
-    text.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-  }
-  if (text.find("</" + root + ">") != std::string::npos) return;
-  const size_t header_end = text.rfind("-->");
-  const size_t body = header_end == std::string::npos ? 0 : header_end + 3;
-  const size_t root_at = text.find("<" + root, body);
-  if (root_at == std::string::npos) {
-    text += "<" + root + ">\n</" + root + ">\n";
-  } else {
-    const size_t root_open_end = text.find('>', root_at);
-    const size_t last = text.rfind(record_end);
-    size_t cut = root_open_end == std::string::npos ? text.size() : root_open_end + 1;
-    if (last != std::string::npos && root_open_end != std::string::npos && last > root_open_end) {
-      cut = last + record_end.size();
-    }
-    text.resize(cut);
-    text += "\n</" + root + ">\n";
-  }
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-}
-
-}  // namespace
-
 void RecordAbnormalEnd(const std::string& run_dir, const RunInfo& info, const std::string& cause,
                        const std::string& state) {
-  CloseCutOffXml(fs::path(run_dir) / "fcd.xml", "fcd-export", "</timestep>");
-  CloseCutOffXml(fs::path(run_dir) / "collisions.xml", "collisions", "/>");
-  CloseCutOffXml(fs::path(run_dir) / "ssm.xml", "SSMLog", "</conflict>");
+  CloseCutOffOutputs(run_dir);
   const fs::path path = fs::path(run_dir) / "metrics.json";
   nlohmann::json j;
   try {

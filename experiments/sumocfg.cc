@@ -114,10 +114,26 @@ std::string SumoRejection(const std::string& cfg, const std::string& log) {
   return fmt::format("{}:{}: {}", cfg, line_no, problem);
 }
 
+// Every file the configuration names must exist; line_of(option) says where.
+template <class LineOf>
+void CheckFilesExist(const SumoConfig& c, const LineOf& line_of) {
+  if (!fs::exists(c.net_file)) {
+    throw UserError(fmt::format("{}:{}: net-file '{}' does not exist", c.file, line_of("net-file"), c.net_file));
+  }
+  for (const auto& [option, list] : {std::make_pair("route-files", &c.route_files),
+                                     std::make_pair("additional-files", &c.additional_files)}) {
+    for (const std::string& p : *list) {
+      if (!fs::exists(p)) {
+        throw UserError(fmt::format("{}:{}: {} entry '{}' does not exist", c.file, line_of(option), option, p));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 SumoConfig ParseSumoConfigXml(const std::string& xml_text, const std::string& file,
-                              const std::string& base_dir) {
+                              const std::string& base_dir, bool check_files) {
   if (xml_text.size() > kMaxConfigBytes) {
     throw UserError(fmt::format("{}:0: larger than {} bytes; not a SUMO configuration", file, kMaxConfigBytes));
   }
@@ -181,14 +197,7 @@ SumoConfig ParseSumoConfigXml(const std::string& xml_text, const std::string& fi
   if (c.net_file.empty()) {
     throw UserError(fmt::format("{}:{}: the configuration names no net-file", file, root->GetLineNum()));
   }
-  if (!fs::exists(c.net_file)) {
-    throw UserError(fmt::format("{}:{}: net-file '{}' does not exist", file, net_line, c.net_file));
-  }
-  for (const auto* list : {&c.route_files, &c.additional_files}) {
-    for (const std::string& p : *list) {
-      if (!fs::exists(p)) throw UserError(fmt::format("{}:0: file '{}' does not exist", file, p));
-    }
-  }
+  if (check_files) CheckFilesExist(c, [&](const char* option) { return option == std::string("net-file") ? net_line : 0; });
   return c;
 }
 
@@ -228,8 +237,10 @@ SumoConfig ReadSumoConfig(const std::string& path, const std::string& scratch_di
   if (rc == 127) throw std::runtime_error(fmt::format("cannot run '{}' to read {}", sumo_binary, cfg));
   if (rc != 0 || !fs::exists(copy)) throw UserError(SumoRejection(cfg, ReadSmallFile(log)));
   // SUMO rewrote every path relative to the copy; errors still name the user's file.
-  SumoConfig c = ParseSumoConfigXml(ReadSmallFile(copy), cfg, fs::path(copy).parent_path().string());
+  SumoConfig c = ParseSumoConfigXml(ReadSmallFile(copy), cfg, fs::path(copy).parent_path().string(),
+                                    /*check_files=*/false);
   c.file = cfg;
+  CheckFilesExist(c, [&](const char* option) { return LineOfOption(cfg, option); });
   return c;
 }
 

@@ -30,12 +30,12 @@ struct SumoConfig {
   std::optional<int> seed;
 };
 
-// Parses a sectioned configuration's XML text. `file` names it in errors;
-// relative paths resolve against `base_dir`. Requires a net-file; every
-// referenced file must exist. Size and depth are bounded (a configuration is
-// small): larger input is rejected, never read without limit.
+// Parses a configuration's XML text (sectioned, or flat). `file` names it in
+// errors; relative paths resolve against `base_dir`. Requires a net-file;
+// with check_files every referenced file must exist. Size is bounded (a
+// configuration is small): larger input is rejected, never read without limit.
 SumoConfig ParseSumoConfigXml(const std::string& xml_text, const std::string& file,
-                              const std::string& base_dir);
+                              const std::string& base_dir, bool check_files = true);
 
 // Normalizes `path` with SUMO (binary `sumo_binary`, default "sumo" on PATH)
 // into `scratch_dir`/normalized.sumocfg and parses it. `file` of the result is

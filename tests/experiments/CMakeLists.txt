@@ -25,3 +25,15 @@ autonovi_add_test(scenario_maneuver_test SOURCES scenario_maneuver_test.cc
   LIBS autonovi_experiments LABELS scenario sumo TIMEOUT 240)
 target_compile_definitions(scenario_maneuver_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(scenario_maneuver_test autonovi)
+# Issue "Any SUMO network": configurations read by SUMO, declared outcomes,
+# insertion, surviving SUMO's death (real SUMO and the autonovi binary).
+autonovi_add_test(sumocfg_test SOURCES sumocfg_test.cc
+  LIBS autonovi_experiments LABELS experiments sumo TIMEOUT 120)
+autonovi_add_test(outcome_test SOURCES outcome_test.cc
+  LIBS autonovi_experiments LABELS experiments scenario sumo TIMEOUT 600)
+target_compile_definitions(outcome_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
+add_dependencies(outcome_test autonovi)
+autonovi_add_test(run_robustness_test SOURCES run_robustness_test.cc
+  LIBS autonovi_experiments tinyxml2::tinyxml2 LABELS experiments sumo TIMEOUT 300)
+target_compile_definitions(run_robustness_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
+add_dependencies(run_robustness_test autonovi)

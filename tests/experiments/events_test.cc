@@ -158,5 +158,38 @@ TEST(EventsTest, TypeNamesRoundTripAndUnknownListsValid) {
   }
 }
 
+// "after" triggers fire a delay after another event; a later motion of the
+// same actor takes over from the earlier one (a blocker that leaves again).
+TEST(EventsTest, AfterTriggerAndALaterMotionTakesOver) {
+  EventSpec enter;
+  enter.id = "enter";
+  enter.type = EventType::kMoveVehicle;
+  enter.actor = "blocker";
+  enter.trigger.time_s = 1.0;
+  enter.move.from = Vec2(0, -6);
+  enter.move.to = Vec2(0, 0);
+  enter.move.heading_rad = kPi / 2;
+  enter.move.duration_s = 1.0;
+  EventSpec leave = enter;
+  leave.id = "leave";
+  leave.trigger = EventTrigger{};
+  leave.trigger.after_event = "enter";
+  leave.trigger.delay_s = 5.0;
+  leave.move.from.reset();
+  leave.move.to = Vec2(0, 12);
+  leave.move.duration_s = 2.0;
+  std::map<std::string, ActorPose> poses{{"blocker", {Vec2(0, 0), kPi / 2}}};
+  EventScheduler s({enter, leave});
+  EXPECT_EQ(s.Update(1.0, Vec2::Zero(), MapLookup(&poses)).size(), 1u);
+  EXPECT_TRUE(s.Update(5.95, Vec2::Zero(), MapLookup(&poses)).empty());
+  const auto fired = s.Update(6.0, Vec2::Zero(), MapLookup(&poses));
+  ASSERT_EQ(fired.size(), 1u);
+  EXPECT_EQ(fired[0].spec->id, "leave");
+  const auto p = s.ScriptedPoses(7.0);
+  ASSERT_EQ(p.size(), 1u) << "one pose per actor";
+  EXPECT_NEAR(p[0].position.y(), 6.0, 1e-12);
+  EXPECT_GT(p[0].speed_mps, 0.0);
+}
+
 }  // namespace
 }  // namespace autonovi::experiments

@@ -399,5 +399,37 @@ TEST(SsmTest, ParsesFreshSumoOutput) {
   fs::remove(out);
 }
 
+// The longest standstill, and the contact categories of metrics.json.
+TEST(MetricsTest, LongestStandstillAndCollisionCategories) {
+  auto acc = Acc();
+  // Moves 2 s, stands 3 s, moves 1 s, stands 1 s.
+  double x = 0.0;
+  for (int k = 0; k <= 140; ++k) {
+    const double t = k * kDt;
+    const bool stands = (t > 2.0 && t <= 5.0) || t > 6.0;
+    const double v = stands ? 0.0 : 5.0;
+    x += v * kDt;
+    StepSample s = Ego(t, x, 0.0, 0.0, v);
+    s.road_heading_rad = 0.0;
+    if (k == 60) {  // struck from behind while standing
+      NeighborSample n;
+      n.id = "follower";
+      n.box = Box(x - 4.45, 0.0);
+      n.velocity = Vec2(6.0, 0.0);
+      s.neighbors.push_back(n);
+    }
+    acc.Add(s);
+  }
+  const RunMetrics m = acc.Result();
+  EXPECT_NEAR(m.max_standstill_s, 3.0, kDt + 1e-9);
+  EXPECT_EQ(m.collisions, 1);
+  EXPECT_EQ(m.collisions_rear_ended, 1);
+  EXPECT_EQ(m.collisions_ego_at_fault, 0);
+  const nlohmann::json j = MetricsToJson(m);
+  EXPECT_EQ(j["collisions_at_fault"], 0);
+  EXPECT_EQ(j["collisions_by_category"]["rear_ended"], 1);
+  EXPECT_EQ(j["collision_categories"][0], "rear_ended");
+}
+
 }  // namespace
 }  // namespace autonovi::experiments

@@ -1,0 +1,181 @@
+// A run survives what SUMO and the world throw at it (issue "Any SUMO
+// network"), against the real SUMO and the real autonovi binary:
+//   * the ego enters a busy lane under SUMO's insertion rule, never on top of
+//     an actor (both drivers);
+//   * SUMO aborting the process (SIGABRT, what a failed assertion raises) or a
+//     killed SUMO server (libtraci) ends the run with exit 3, status "failed",
+//     a metrics.json with "aborted", and SUMO's XML outputs closed validly.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <tinyxml2.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "csv_table.h"
+#include "experiments/cli_registry.h"
+#include "experiments/runner.h"
+#include "experiments/scenario.h"
+
+namespace autonovi::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path TestDir(const std::string& name) {
+  const fs::path d = fs::path(AUTONOVI_TEST_TMP_DIR) / "run_robustness" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+nlohmann::json ReadJson(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) return nlohmann::json();
+  try {
+    return nlohmann::json::parse(f);
+  } catch (const std::exception&) {
+    return nlohmann::json();
+  }
+}
+
+// A car standing on the ego's departure spot (hw0 lane 1, 30 m) for 6 s, and a
+// flow at 28 m/s from behind in the same lane.
+fs::path BusyLaneScenario(const fs::path& dir) {
+  std::ofstream r(dir / "busy.rou.xml");
+  r << R"(<routes>
+  <vType id="car" vClass="passenger" length="4.5" width="1.8" maxSpeed="28" speedDev="0"/>
+  <route id="hw" edges="hw0 hw1"/>
+  <vehicle id="parked" type="car" route="hw" depart="0" departLane="1" departPos="32" departSpeed="0">
+    <stop lane="hw0_1" endPos="32" duration="6"/>
+  </vehicle>
+  <flow id="from_behind" type="car" route="hw" begin="0" end="60" period="3" departLane="1" departSpeed="max"/>
+</routes>
+)";
+  r.close();
+  const std::string net = (fs::path(DataDir()) / "networks/highway/highway.net.xml").string();
+  std::ofstream s(dir / "busy.json");
+  s << R"({"name": "busy", "network": ")" << net << R"(", "route_files": [")" << (dir / "busy.rou.xml").string()
+    << R"("], "end_time_s": 40,
+  "ego": {"edge": "hw0", "lane": 1, "pos_m": 30, "speed_mps": 0, "depart_s": 1},
+  "goals": [{"edge": "hw1"}]})";
+  s.close();
+  return dir / "busy.json";
+}
+
+void ExpectInsertedWithoutContact(const std::string& driver) {
+  const fs::path dir = TestDir("busy_" + driver);
+  const Scenario sc = LoadScenario(BusyLaneScenario(dir).string(), DataDir());
+  RunOptions o;
+  o.driver = ParseDriver(driver);
+  o.out_dir = (dir / "run").string();
+  o.quiet = true;
+  const RunOutcome out = RunScenario(sc, o);
+  const RunMetrics& m = out.metrics;
+  EXPECT_TRUE(m.departed);
+  // The parked car holds the spot for 6 s: the ego cannot have entered earlier.
+  EXPECT_GE(m.depart_delay_s, 5.0);
+  EXPECT_EQ(m.collisions_at_insertion, 0);
+  EXPECT_EQ(m.collisions_ego_at_fault, 0);
+  const test_support::Csv trace = test_support::ReadCsv(dir / "run" / "trace.csv");
+  ASSERT_FALSE(trace.rows.empty());
+  const double gap0 = trace.Num(0, trace.Col("gap_vehicle_m"));
+  if (!std::isnan(gap0)) EXPECT_GT(gap0, 0.0) << "touching at the departure instant";
+  // The audit's categories are written per contact.
+  const test_support::Csv audit = test_support::ReadCsv(dir / "run" / "collisions.csv");
+  for (size_t i = 0; i < audit.rows.size(); ++i) EXPECT_NE(audit.Str(i, audit.Col("category")), "at_insertion");
+}
+
+TEST(Insertion, OntoABusyLaneNeverOverlapsAutonovi) { ExpectInsertedWithoutContact("autonovi"); }
+TEST(Insertion, OntoABusyLaneNeverOverlapsSumoDriver) { ExpectInsertedWithoutContact("sumo"); }
+
+// Starts `autonovi run ...`; returns its pid.
+pid_t Spawn(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  EXPECT_GT(pid, 0);
+  return pid;
+}
+
+// Waits until status.json names `key` and the ego log has `rows` rows.
+long WaitForRunning(const fs::path& dir, const std::string& key, size_t rows) {
+  for (int i = 0; i < 600; ++i) {
+    const nlohmann::json s = ReadJson(dir / "status.json");
+    if (s.is_object() && s.value("state", "") == "running" && s.contains(key)) {
+      std::ifstream f(dir / "ego_log.csv");
+      size_t n = 0;
+      for (std::string line; std::getline(f, line);) ++n;
+      if (n > rows) return s[key].get<long>();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return -1;
+}
+
+int WaitExit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+void ExpectAbortRecorded(const fs::path& dir, const std::string& cause_part) {
+  const nlohmann::json status = ReadJson(dir / "status.json");
+  EXPECT_EQ(status.value("state", ""), "failed");
+  const nlohmann::json m = ReadJson(dir / "metrics.json");
+  ASSERT_TRUE(m.is_object()) << "no metrics.json";
+  ASSERT_TRUE(m.contains("aborted"));
+  EXPECT_NE(m["aborted"].get<std::string>().find(cause_part), std::string::npos) << m["aborted"];
+  EXPECT_FALSE(m.value("passed", true));
+  EXPECT_FALSE(m.contains("partial"));
+  EXPECT_GT(m.value("steps", 0), 10) << "what was recorded before the abort is kept";
+  for (const char* xml : {"fcd.xml", "collisions.xml"}) {
+    tinyxml2::XMLDocument doc;
+    EXPECT_EQ(doc.LoadFile((dir / xml).string().c_str()), tinyxml2::XML_SUCCESS) << xml << " is not closed";
+  }
+}
+
+TEST(SumoDeath, AnAbortInTheSimulationProcessGivesExit3AndKeepsTheMetrics) {
+  const fs::path dir = TestDir("abort");
+  const pid_t pid = Spawn({AUTONOVI_BIN, "run", "highway:traffic", "--out", (dir / "run").string()}, dir / "log");
+  const long sim_pid = WaitForRunning(dir / "run", "pid", 40);
+  ASSERT_GT(sim_pid, 0) << "the run never got going";
+  ASSERT_NE(sim_pid, pid) << "SUMO must run in a child of autonovi run";
+  kill(static_cast<pid_t>(sim_pid), SIGABRT);
+  EXPECT_EQ(WaitExit(pid), kExitSumoDied);
+  ExpectAbortRecorded(dir / "run", "signal 6");
+}
+
+TEST(SumoDeath, AKilledSumoServerGivesExit3AndKeepsTheMetrics) {
+  const fs::path dir = TestDir("killed_server");
+  const pid_t pid = Spawn({AUTONOVI_BIN, "run", "highway:traffic", "--backend", "libtraci", "--out",
+                           (dir / "run").string()},
+                          dir / "log");
+  const long sumo_pid = WaitForRunning(dir / "run", "sumo_pid", 40);
+  ASSERT_GT(sumo_pid, 0) << "the run never got going";
+  kill(static_cast<pid_t>(sumo_pid), SIGKILL);
+  EXPECT_EQ(WaitExit(pid), kExitSumoDied);
+  ExpectAbortRecorded(dir / "run", "SUMO connection lost");
+}
+
+}  // namespace
+}  // namespace autonovi::experiments
