@@ -37,3 +37,14 @@ autonovi_add_test(run_robustness_test SOURCES run_robustness_test.cc
   LIBS autonovi_experiments tinyxml2::tinyxml2 LABELS experiments sumo TIMEOUT 300)
 target_compile_definitions(run_robustness_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(run_robustness_test autonovi)
+# The corpus (issue 10): case.json, headline maths and the report on
+# hand-made run directories (no SUMO) ...
+autonovi_add_test(corpus_test SOURCES corpus_test.cc
+  LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
+# ... and a 6-case corpus generated with SUMO's tools and run with both drivers
+# against the real SUMO (1-2 minutes on 2 cores). gtest_discover_tests keeps only
+# the first of several labels, so the label is just "corpus".
+autonovi_add_test(corpus_run_test SOURCES corpus_run_test.cc
+  LIBS autonovi_experiments LABELS corpus TIMEOUT 600)
+target_compile_definitions(corpus_run_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
+add_dependencies(corpus_run_test autonovi)
