@@ -150,6 +150,8 @@ struct Session::Impl {
   bool closed = false;
   bool place_ego = false;
   bool first_ego_step = false;  // the next audit is the ego's first step in SUMO
+  std::vector<std::string> rejected_route;  // the last route SUMO refused (not retried)
+  std::vector<std::string> warnings;
   double depart_delay_s = 0.0;
   std::unordered_map<std::string, double> actor_length;  // MoveActor: vehicle lengths by id
 
@@ -231,7 +233,17 @@ void Session::Impl::SyncRoute() {
   if (e.route_index >= 0 && static_cast<size_t>(e.route_index) < e.route.size()) {
     have.assign(e.route.begin() + e.route_index, e.route.end());
   }
-  if (have != want) sumo->SetRoute(ego.id, want);
+  if (have == want || want == rejected_route) return;
+  try {
+    sumo->SetRoute(ego.id, want);
+  } catch (const SumoError& e) {
+    // SUMO's route only keeps its bookkeeping (signals ahead, FCD) in step
+    // with the project's route, which moves the ego; a route SUMO refuses
+    // (its own connectivity view differs) is recorded, not fatal.
+    rejected_route = want;
+    warnings.push_back(fmt::format("t={:.2f} s: SUMO refused the ego's route from '{}': {}", raw.time_s,
+                                   want.front(), e.what()));
+  }
 }
 
 void Session::Impl::ReadAndAudit() {
@@ -351,9 +363,16 @@ bool Session::AddEgo(const EgoSpec& spec) {
     m.sumo->AddRoute(route_id, spec.route);
     const double t_request = m.raw.time_s;
     if (spec.depart_pos_m) {
+      // Like any SUMO vehicle: SUMO inserts it at its departure pose once its
+      // insertion rule holds, retrying every step; the subscriptions made
+      // while it waits deliver the first snapshot of the step that inserts it.
       m.sumo->AddVehicle(spec.id, route_id, t.id, std::to_string(spec.depart_lane),
                          fmt::format("{:.3f}", *spec.depart_pos_m), fmt::format("{:.3f}", spec.speed_mps));
-      // SUMO retries the insertion every step until its rule holds.
+      if (!spec.sumo_driven) {
+        m.sumo->SetSpeedMode(spec.id, 0);
+        m.sumo->SetLaneChangeMode(spec.id, 0);
+      }
+      m.sumo->SubscribeEgo(spec.id, m.cfg.sensing_radius_m + kContextMarginM);
       bool departed = false;
       while (!departed) {
         if (m.raw.time_s - t_request > spec.max_depart_wait_s + 1e-9) {
@@ -361,15 +380,22 @@ bool Session::AddEgo(const EgoSpec& spec) {
           return false;
         }
         m.sumo->Step();
-        for (const std::string& id : m.sumo->DepartedIds()) departed = departed || id == spec.id;
-        m.sumo->ReadStep("", &m.raw);
         ++m.steps;
+        for (const std::string& id : m.sumo->DepartedIds()) departed = departed || id == spec.id;
+        if (!departed) m.sumo->ReadStep("", &m.raw);
       }
-    } else {
-      m.sumo->AddVehicle(spec.id, route_id, t.id, "best", "0", "0");
+      // SUMO's departure time is the start of the step that inserted the ego.
+      m.depart_delay_s = std::max(0.0, m.raw.time_s - t_request);
+      m.has_ego = true;
+      m.config_json["ego"] = EgoJson(spec);
+      WriteJsonFile(m.Run("config.json").string(), m.config_json);
+      m.pose = EgoPose{spec.center, spec.heading_rad, spec.speed_mps, 0.0};
+      m.first_ego_step = true;
+      m.ReadAndAudit();
+      m.WriteStepRows();
+      return true;
     }
-    // SUMO's departure time is the start of the step that inserted the ego.
-    m.depart_delay_s = std::max(0.0, m.raw.time_s - m.cfg.step_s - t_request);
+    m.sumo->AddVehicle(spec.id, route_id, t.id, "best", "0", "0");
     if (!spec.sumo_driven) {
       m.sumo->SetSpeedMode(spec.id, 0);
       m.sumo->SetLaneChangeMode(spec.id, 0);
@@ -395,6 +421,7 @@ bool Session::AddEgo(const EgoSpec& spec) {
 }
 
 double Session::depart_delay_s() const { return impl_->depart_delay_s; }
+const std::vector<std::string>& Session::warnings() const { return impl_->warnings; }
 
 void Session::AddVehicle(const TrafficVehicleSpec& s) {
   Impl& m = *impl_;

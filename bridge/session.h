@@ -206,6 +206,8 @@ class Session {
   bool AddEgo(const EgoSpec& spec);
   // Simulated seconds between the AddEgo call and the ego's insertion.
   double depart_delay_s() const;
+  // What went wrong without ending the run (e.g. SUMO refusing a route), in order.
+  const std::vector<std::string>& warnings() const;
   void AddVehicle(const TrafficVehicleSpec& spec);
   // A pedestrian walking along `edges` (sidewalks) from depart_pos_m to arrival_pos_m.
   void AddPedestrian(const std::string& id, const std::vector<std::string>& edges,

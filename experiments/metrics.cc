@@ -354,6 +354,7 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
   }
   j["steps"] = m.steps;
   if (!m.aborted.empty()) j["aborted"] = m.aborted;
+  j["bridge_warnings"] = m.bridge_warnings;
   if (m.verdict) {
     j["passed"] = m.verdict->passed;
     j["verdict"] = m.verdict->reasons;

@@ -152,6 +152,7 @@ struct RunMetrics {
   // Longest stretch with speed below stop_speed_mps (from the first sample).
   double max_standstill_s = 0.0;
   std::string aborted;         // SUMO's cause of death; "" when the run ended normally
+  std::vector<std::string> bridge_warnings;  // Session::warnings(): survived SUMO refusals
   std::optional<Verdict> verdict;  // declared outcome (experiments/outcome.h)
   std::optional<double> min_gap_vehicle_m, min_gap_pedestrian_m, min_gap_cyclist_m,
       min_gap_obstruction_m;

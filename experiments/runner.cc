@@ -625,6 +625,7 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
   RunOutcome out;
   out.metrics = cx.metrics.Result();
   out.metrics.aborted = aborted;
+  if (cx.session) out.metrics.bridge_warnings = cx.session->warnings();
   out.metrics.verdict = Judge(sc.expect, out.metrics, aborted, end_time_s);
   out.aborted = aborted;
   out.run_dir = opt.out_dir;

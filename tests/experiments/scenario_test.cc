@@ -110,7 +110,8 @@ TEST(ScenarioTest, VariantsOverrideFieldsAndMergeEventsById) {
   ASSERT_TRUE(slow.ego.desired_speed_mps);
   EXPECT_DOUBLE_EQ(*slow.ego.desired_speed_mps, 4.47);
   EXPECT_EQ(slow.ego.edge, "m0");  // not overridden: kept from the base
-  ASSERT_EQ(both.events.size(), 1u);
+  ASSERT_EQ(both.events.size(), 2u);  // the variant appends "blocker_leaves"
+  EXPECT_EQ(both.events[1].trigger.after_event, "blocker_enters");
   const EventSpec& e = both.events[0];
   EXPECT_EQ(e.type, EventType::kMoveVehicle);  // base fields kept
   EXPECT_DOUBLE_EQ(*e.trigger.ego_distance_m, 64.0);
@@ -219,7 +220,7 @@ TEST_F(BrokenFileTest, TypeAndRangeErrorsNameThePath) {
   EXPECT_THAT(ErrorOf("e", Doc("e", "", "[{\"type\": \"jaywalk\", \"actor\": \"p\", \"trigger\": {\"time_s\": 1}}]")),
               HasSubstr("e.json: events[0]: missing required key 'to'"));
   EXPECT_THAT(ErrorOf("f", Doc("f", "", "[{\"type\": \"set_speed\", \"actor\": \"p\", \"speed_mps\": 3, \"trigger\": {\"time_s\": 1, \"ego_distance_m\": 4}}]")),
-              HasSubstr("f.json: events[0].trigger: needs exactly one of 'time_s' or 'ego_distance_m'"));
+              HasSubstr("f.json: events[0].trigger: needs exactly one of 'time_s', 'ego_distance_m' or 'after'"));
   std::string frac = Doc("h", "");
   frac.replace(frac.find("\"lane\": 1"), 9, "\"lane\": 1.5");
   EXPECT_THAT(ErrorOf("h", frac), HasSubstr("h.json: ego.lane: expected a whole lane index"));
