@@ -11,6 +11,7 @@ add_library(autonovi_experiments
   outcome.cc
   process_pool.cc
   suite_report.cc
+  executor.cc
   corpus.cc
   corpus_report.cc
 )
@@ -31,6 +32,7 @@ add_executable(autonovi
   cmd_demo.cc
   cmd_run.cc
   cmd_suite.cc
+  cmd_status.cc
   cmd_corpus.cc
 )
 target_link_libraries(autonovi PRIVATE autonovi_experiments)

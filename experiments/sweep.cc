@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -63,22 +64,76 @@ std::vector<DensityPoint> MakeDensityPoints(const std::vector<double>& veh, cons
 
 namespace {
 
+// Limits of a sweep file: a grid axis longer than this is not a sweep anyone
+// runs (each entry multiplies the number of simulations), and a file larger
+// than kMaxSweepFileBytes is not a sweep file.
+constexpr size_t kMaxAxisLength = 10000;
+// Nesting: a sweep file is 3 levels deep (densities -> object -> value).
+constexpr int kMaxJsonDepth = 32;
+
+[[noreturn]] void Bad(const std::string& where, const std::string& problem) {
+  throw std::runtime_error(where + ": " + problem);
+}
+
+double DoubleOf(const json& j, const std::string& where) {
+  if (!j.is_number()) Bad(where, fmt::format("expected a number, got {}", j.type_name()));
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) Bad(where, "expected a finite number");
+  return v;
+}
+
+// A whole number in int's range (seeds, candidate counts, jobs).
+int IntOf(const json& j, const std::string& where) {
+  const double v = DoubleOf(j, where);
+  if (v != std::floor(v) || v < -2147483648.0 || v > 2147483647.0) {
+    Bad(where, fmt::format("expected a whole number in int range, got {}", j.dump()));
+  }
+  return j.is_number_float() ? static_cast<int>(v) : static_cast<int>(j.get<long long>());
+}
+
+std::string StringOf(const json& j, const std::string& where) {
+  if (!j.is_string()) Bad(where, fmt::format("expected a string, got {}", j.type_name()));
+  return j.get<std::string>();
+}
+
+bool BoolOf(const json& j, const std::string& where) {
+  if (!j.is_boolean()) Bad(where, fmt::format("expected true or false, got {}", j.type_name()));
+  return j.get<bool>();
+}
+
+template <typename T>
+T ValueOf(const json& j, const std::string& where) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    return StringOf(j, where);
+  } else if constexpr (std::is_same_v<T, int>) {
+    return IntOf(j, where);
+  } else {
+    return DoubleOf(j, where);
+  }
+}
+
+// A list: an array, one value, or (strings) a comma-separated string.
 template <typename T>
 std::vector<T> ListOf(const json& j, const std::string& where) {
-  if (j.is_array()) return j.get<std::vector<T>>();
+  std::vector<T> out;
+  if (j.is_array()) {
+    if (j.size() > kMaxAxisLength) Bad(where, fmt::format("more than {} values", kMaxAxisLength));
+    for (size_t i = 0; i < j.size(); ++i) out.push_back(ValueOf<T>(j[i], fmt::format("{}[{}]", where, i)));
+    return out;
+  }
   if constexpr (std::is_same_v<T, std::string>) {
     if (j.is_string()) {
-      std::vector<std::string> out;
       std::stringstream ss(j.get<std::string>());
       std::string item;
       while (std::getline(ss, item, ',')) {
         if (!item.empty()) out.push_back(item);
+        if (out.size() > kMaxAxisLength) Bad(where, fmt::format("more than {} values", kMaxAxisLength));
       }
       return out;
     }
   }
-  if (j.is_number() || j.is_string()) return {j.get<T>()};
-  throw std::runtime_error(where + ": expected a list");
+  if (j.is_number() || j.is_string()) return {ValueOf<T>(j, where)};
+  Bad(where, fmt::format("expected a list, got {}", j.type_name()));
 }
 
 }  // namespace
@@ -86,55 +141,91 @@ std::vector<T> ListOf(const json& j, const std::string& where) {
 SweepSpec ReadSweepFile(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error(fmt::format("{}: cannot open the sweep file", path));
+  const json::parser_callback_t depth_limit = [&path](int depth, json::parse_event_t, json&) {
+    if (depth > kMaxJsonDepth) Bad(path, fmt::format("values nested deeper than {} levels", kMaxJsonDepth));
+    return true;
+  };
   json j;
   try {
-    j = json::parse(f);
+    j = json::parse(f, depth_limit);
   } catch (const json::exception& e) {
     throw std::runtime_error(fmt::format("{}: not valid JSON: {}", path, e.what()));
   }
+  if (!j.is_object()) throw std::runtime_error(fmt::format("{}: expected an object, got {}", path, j.type_name()));
   static const std::set<std::string> kKeys = {"scenario", "vehicles", "densities", "pedestrians_per_hour",
                                               "cyclists_per_hour", "seeds", "candidates", "driver", "end_s",
                                               "replace_routes", "full_evaluation", "jobs", "out", "plots"};
   SweepSpec s;
   std::vector<double> veh, peds, bikes;
   std::vector<DensityPoint> explicit_points;
-  try {
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      const std::string where = fmt::format("{}: {}", path, it.key());
-      if (!kKeys.count(it.key())) throw std::runtime_error(where + ": unknown key");
-      const json& v = it.value();
-      if (it.key() == "scenario") s.scenario = v.get<std::string>();
-      if (it.key() == "vehicles") s.vehicles = ListOf<std::string>(v, where);
-      if (it.key() == "seeds") s.seeds = ListOf<int>(v, where);
-      if (it.key() == "candidates") s.candidates = ListOf<int>(v, where);
-      if (it.key() == "driver") s.driver = v.get<std::string>();
-      if (it.key() == "end_s") s.end_s = v.get<double>();
-      if (it.key() == "replace_routes") s.replace_routes = v.get<bool>();
-      if (it.key() == "full_evaluation") s.full_evaluation = v.get<bool>();
-      if (it.key() == "jobs") s.jobs = v.get<int>();
-      if (it.key() == "out") s.out = v.get<std::string>();
-      if (it.key() == "plots") s.plots = v.get<bool>();
-      if (it.key() == "pedestrians_per_hour") peds = ListOf<double>(v, where);
-      if (it.key() == "cyclists_per_hour") bikes = ListOf<double>(v, where);
-      if (it.key() == "densities") {
-        for (const json& d : v.is_array() ? v : json::array({v})) {
-          if (d.is_number()) {
-            veh.push_back(d.get<double>());
-          } else if (d.is_object()) {
-            explicit_points.push_back({d.value("vehicles_per_km_lane", 0.0), d.value("pedestrians_per_hour", 0.0),
-                                       d.value("cyclists_per_hour", 0.0)});
-          } else {
-            throw std::runtime_error(where + ": each density is a number or an object");
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string where = fmt::format("{}: {}", path, it.key());
+    if (!kKeys.count(it.key())) throw std::runtime_error(where + ": unknown key");
+    const json& v = it.value();
+    if (it.key() == "scenario") s.scenario = StringOf(v, where);
+    if (it.key() == "vehicles") s.vehicles = ListOf<std::string>(v, where);
+    if (it.key() == "seeds") s.seeds = ListOf<int>(v, where);
+    if (it.key() == "candidates") s.candidates = ListOf<int>(v, where);
+    if (it.key() == "driver") s.driver = StringOf(v, where);
+    if (it.key() == "end_s") s.end_s = DoubleOf(v, where);
+    if (it.key() == "replace_routes") s.replace_routes = BoolOf(v, where);
+    if (it.key() == "full_evaluation") s.full_evaluation = BoolOf(v, where);
+    if (it.key() == "jobs") s.jobs = IntOf(v, where);
+    if (it.key() == "out") s.out = StringOf(v, where);
+    if (it.key() == "plots") s.plots = BoolOf(v, where);
+    if (it.key() == "pedestrians_per_hour") peds = ListOf<double>(v, where);
+    if (it.key() == "cyclists_per_hour") bikes = ListOf<double>(v, where);
+    if (it.key() == "densities") {
+      const json list = v.is_array() ? v : json::array({v});
+      if (list.size() > kMaxAxisLength) Bad(where, fmt::format("more than {} values", kMaxAxisLength));
+      for (size_t i = 0; i < list.size(); ++i) {
+        const json& d = list[i];
+        const std::string at = fmt::format("{}[{}]", where, i);
+        if (d.is_number()) {
+          veh.push_back(DoubleOf(d, at));
+        } else if (d.is_object()) {
+          DensityPoint p;
+          for (auto k = d.begin(); k != d.end(); ++k) {
+            const std::string kat = at + "." + k.key();
+            if (k.key() == "vehicles_per_km_lane") {
+              p.vehicles_per_km_lane = DoubleOf(k.value(), kat);
+            } else if (k.key() == "pedestrians_per_hour") {
+              p.pedestrians_per_hour = DoubleOf(k.value(), kat);
+            } else if (k.key() == "cyclists_per_hour") {
+              p.cyclists_per_hour = DoubleOf(k.value(), kat);
+            } else {
+              Bad(kat, "unknown key (valid: vehicles_per_km_lane, pedestrians_per_hour, cyclists_per_hour)");
+            }
           }
+          explicit_points.push_back(p);
+        } else {
+          Bad(at, "each density is a number or an object");
         }
       }
     }
-  } catch (const json::exception& e) {
+  }
+  try {
+    s.densities = MakeDensityPoints(veh, peds, bikes);
+  } catch (const std::runtime_error& e) {
     throw std::runtime_error(fmt::format("{}: {}", path, e.what()));
   }
-  s.densities = MakeDensityPoints(veh, peds, bikes);
   s.densities.insert(s.densities.end(), explicit_points.begin(), explicit_points.end());
   return s;
+}
+
+json SweepSpecJson(const SweepSpec& s) {
+  json d = json::array();
+  for (const auto& p : s.densities) {
+    d.push_back({{"vehicles_per_km_lane", p.vehicles_per_km_lane},
+                 {"pedestrians_per_hour", p.pedestrians_per_hour},
+                 {"cyclists_per_hour", p.cyclists_per_hour}});
+  }
+  json j{{"scenario", s.scenario}, {"vehicles", s.vehicles},     {"densities", d},
+         {"seeds", s.seeds},       {"candidates", s.candidates}, {"driver", s.driver},
+         {"replace_routes", s.replace_routes}, {"full_evaluation", s.full_evaluation},
+         {"jobs", s.jobs},         {"out", s.out},               {"plots", s.plots}};
+  if (s.end_s) j["end_s"] = *s.end_s;
+  return j;
 }
 
 // ------------------------------------------------------ preparing runs --
@@ -392,12 +483,52 @@ std::string FailureReason(const std::string& run_dir, const ChildResult& c) {
   return fmt::format("{} ({})", why, how);
 }
 
+// The state of a run whose process ended with `c` (local: the child; Slurm:
+// its task_exit.json).
+void ClassifyEnded(SweepRunResult& r, const ChildResult& c) {
+  if (c.exit_code == kRunBusyExitCode) {
+    r.state = "busy";
+    r.error = "run directory locked by another process";
+  } else if (c.exit_code == 0 && RunFinished(r.run_dir)) {
+    r.state = "done";
+  } else {
+    r.state = "failed";
+    r.error = c.exit_code == 0 ? "exited 0 without status.json \"done\" and metrics.json" : FailureReason(r.run_dir, c);
+  }
+}
+
+void DrawPlots(const SweepSpec& spec, const std::string& csv_path) {
+  // Debian's interpreter: it has python3-matplotlib (a PATH python3 may not).
+  const char* py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = fmt::format("{} '{}/scripts/plot_timing.py' '{}' > '{}/plots.log' 2>&1", py, DataDir(),
+                                      csv_path, spec.out);
+  if (std::system(cmd.c_str()) != 0) fmt::print("sweep: plotting failed, see {}/plots.log\n", spec.out);
+}
+
+void Count(SweepOutcome& out, const std::vector<PlannedRun>& plan) {
+  out.runs.clear();
+  out.done = out.skipped = out.failed = out.busy = out.submitted = 0;
+  for (const auto& p : plan) {
+    out.runs.push_back(p.r);
+    out.done += p.r.state == "done";
+    out.skipped += p.r.state == "skipped";
+    out.failed += p.r.state == "failed";
+    out.busy += p.r.state == "busy";
+    out.submitted += p.r.state == "submitted";
+  }
+}
+
 }  // namespace
 
 // ------------------------------------------------------------ RunSweep --
 
-SweepOutcome RunSweep(const SweepSpec& spec) {
-  Validate(spec);
+SweepOutcome RunSweep(const SweepSpec& spec_in) {
+  Validate(spec_in);
+  ValidateExecutor({spec_in.executor, spec_in.jobs, spec_in.slurm});
+  SweepSpec spec = spec_in;
+  const bool slurm = spec.executor == "slurm";
+  // Every node sees the shared filesystem from its own working directory.
+  if (slurm) spec.out = fs::absolute(spec.out).lexically_normal().string();
   Scenario sc;
   try {
     sc = LoadScenario(spec.scenario, DataDir());
@@ -410,7 +541,7 @@ SweepOutcome RunSweep(const SweepSpec& spec) {
   // The child is `<autonovi> sweep-child DIR -- <autonovi> run ...`.
   const std::string exe = spec.run_executable.empty() ? SelfExecutable() : spec.run_executable;
   SweepOutcome out;
-  std::vector<ChildJob> jobs;
+  std::vector<Task> tasks;
   std::vector<size_t> job_run;
   for (size_t i = 0; i < plan.size(); ++i) {
     PlannedRun& p = plan[i];
@@ -422,46 +553,89 @@ SweepOutcome RunSweep(const SweepSpec& spec) {
       p.r.error = "run directory locked by a process of an earlier sweep that is still running";
       ++out.busy;
     } else {
-      jobs.push_back({Prepare(p, sc, map, spec, exe), (fs::path(p.r.run_dir) / "stdout.log").string()});
+      tasks.push_back({p.r.id, Prepare(p, sc, map, spec, exe), p.r.run_dir,
+                       (fs::path(p.r.run_dir) / "stdout.log").string()});
       job_run.push_back(i);
     }
+  }
+  if (slurm) {
+    const std::string dir = NewSubmissionDir(spec.out);
+    bridge::WriteJsonFile((fs::path(dir) / "sweep.json").string(), SweepSpecJson(spec));
+    SlurmOptions so = spec.slurm;
+    if (so.job_name == "autonovi") so.job_name = "autonovi-sweep";
+    if (so.self_executable.empty()) so.self_executable = exe;
+    out.submission = SubmitToSlurm(dir, tasks, {exe, "sweep", "collect", spec.out, "--submission", dir}, so);
+    for (size_t k : job_run) plan[k].r.state = "submitted";
+    Count(out, plan);
+    fmt::print("sweep {}: {} runs ({} vehicles x {} densities x {} seeds): {} finished earlier, {} busy, {} submitted "
+               "to Slurm -> {}\n",
+               sc.FullName(), plan.size(), spec.vehicles.size(), spec.densities.size(), spec.seeds.size(), out.skipped,
+               out.busy, tasks.size(), spec.out);
+    return out;
   }
   const int n = spec.jobs > 0 ? spec.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   fmt::print("sweep {}: {} runs ({} vehicles x {} densities x {} seeds): {} finished earlier, {} busy, {} to run, "
              "{} at a time -> {}\n",
              sc.FullName(), plan.size(), spec.vehicles.size(), spec.densities.size(), spec.seeds.size(), out.skipped,
-             out.busy, jobs.size(), n, spec.out);
+             out.busy, tasks.size(), n, spec.out);
   std::fflush(stdout);
-  Progress progress(jobs.size(), isatty(STDOUT_FILENO) != 0);
-  RunChildren(jobs, n, [&](size_t k, const ChildResult& c) {
+  Progress progress(tasks.size(), isatty(STDOUT_FILENO) != 0);
+  RunTasksLocally(tasks, n, [&](size_t k, const ChildResult& c) {
     SweepRunResult& r = plan[job_run[k]].r;
-    if (c.exit_code == kRunBusyExitCode) {
-      r.state = "busy";
-      r.error = "run directory locked by another process";
-    } else if (c.exit_code == 0 && RunFinished(r.run_dir)) {
-      r.state = "done";
-    } else {
-      r.state = "failed";
-      r.error = c.exit_code == 0 ? "exited 0 without status.json \"done\" and metrics.json"
-                                 : FailureReason(r.run_dir, c);
-    }
+    ClassifyEnded(r, c);
     progress.Done(r, c.wall_s);
   });
-  out.done = out.failed = out.busy = 0;
-  for (const auto& p : plan) {
-    out.runs.push_back(p.r);
-    out.done += p.r.state == "done";
-    out.failed += p.r.state == "failed";
-    out.busy += p.r.state == "busy";
-  }
+  Count(out, plan);
   std::tie(out.csv_path, out.summary_path) = WriteSweepResults(spec.out, out.runs);
-  if (spec.plots) {
-    // Debian's interpreter: it has python3-matplotlib (a PATH python3 may not).
-    const char* py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string cmd = fmt::format("{} '{}/scripts/plot_timing.py' '{}' > '{}/plots.log' 2>&1", py, DataDir(),
-                                        out.csv_path, spec.out);
-    if (std::system(cmd.c_str()) != 0) fmt::print("sweep: plotting failed, see {}/plots.log\n", spec.out);
+  if (spec.plots) DrawPlots(spec, out.csv_path);
+  return out;
+}
+
+SweepOutcome CollectSweep(const std::string& out_dir, const std::string& submission_dir) {
+  std::string dir = submission_dir;
+  if (dir.empty()) {
+    const auto subs = SubmissionDirs(out_dir);
+    if (subs.empty()) throw UserError(fmt::format("{}: no Slurm submission (no slurm/<n>/tasks.jsonl)", out_dir));
+    dir = subs.back();
   }
+  SweepSpec spec;
+  try {
+    spec = ReadSweepFile((fs::path(dir) / "sweep.json").string());
+  } catch (const std::runtime_error& e) {
+    throw UserError(e.what());
+  }
+  Validate(spec);
+  Scenario sc;
+  try {
+    sc = LoadScenario(spec.scenario, DataDir());
+  } catch (const ScenarioError& e) {
+    throw UserError(e.what());
+  }
+  std::vector<PlannedRun> plan = Plan(spec, sc);
+  std::set<std::string> ran;
+  for (const Task& t : ReadTasks(dir)) ran.insert(t.run_dir);
+  for (PlannedRun& p : plan) {
+    const bool mine = ran.count(p.r.run_dir) > 0;
+    if (AlreadyDone(p)) {
+      p.r.state = mine ? "done" : "skipped";
+    } else if (Locked(p.r.run_dir)) {
+      p.r.state = "busy";
+      p.r.error = "run directory locked by a process that is still running";
+    } else if (!mine) {
+      p.r.state = "failed";
+      p.r.error = "not run: it was busy (locked) when the sweep was submitted";
+    } else if (const auto exit = ReadTaskExit(p.r.run_dir)) {
+      ClassifyEnded(p.r, *exit);
+    } else {
+      p.r.state = "failed";
+      p.r.error = "its task left no exit record: cancelled before it started, or killed with its task (scancel, "
+                  "time limit, node failure); see " + (fs::path(dir) / "logs").string();
+    }
+  }
+  SweepOutcome out;
+  Count(out, plan);
+  std::tie(out.csv_path, out.summary_path) = WriteSweepResults(spec.out, out.runs);
+  if (spec.plots) DrawPlots(spec, out.csv_path);
   return out;
 }
 
