@@ -32,8 +32,9 @@ echo "sanitize: build took $((t1 - t0)) s"
 cd "$ASAN_BUILD_DIR"
 echo "sanitize: unit tests and fuzz regressions under ASan + UBSan"
 # Not here: the closed-loop tests (label scenario, a few of them below) and the
-# corpus generation and runs (label corpus).
-ctest --output-on-failure -j "$JOBS" --timeout 900 -LE '^(scenario|corpus)$'
+# corpus generation and runs (label corpus), the sweeps on a local Slurm (label
+# slurm: daemons, not a unit test).
+ctest --output-on-failure -j "$JOBS" --timeout 900 -LE '^(scenario|corpus|slurm)$'
 t2=$(date +%s)
 echo "sanitize: unit tests took $((t2 - t1)) s"
 
