@@ -42,7 +42,7 @@ pid_t Spawn(const ChildJob& job) {
   if (pid == 0) {
     dup2(fd, STDOUT_FILENO);
     dup2(fd, STDERR_FILENO);
-    execv(argv[0], argv.data());
+    execvp(argv[0], argv.data());  // a bare name is looked up on PATH
     _exit(127);
   }
   close(fd);

@@ -9,7 +9,7 @@
 namespace autonovi::experiments {
 
 struct ChildJob {
-  std::vector<std::string> argv;  // argv[0] is the executable path
+  std::vector<std::string> argv;  // argv[0]: the executable (a path, or a name found on PATH)
   std::string log_file;           // stdout + stderr of the child
 };
 

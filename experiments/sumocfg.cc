@@ -1,8 +1,5 @@
 #include "experiments/sumocfg.h"
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -16,6 +13,7 @@
 #include <tinyxml2.h>
 
 #include "experiments/cli_registry.h"
+#include "experiments/process_pool.h"
 
 namespace autonovi::experiments {
 
@@ -212,28 +210,8 @@ SumoConfig ReadSumoConfig(const std::string& path, const std::string& scratch_di
   const std::string copy = (fs::absolute(scratch_dir) / "normalized.sumocfg").string();
   const std::string log = (fs::absolute(scratch_dir) / "normalize.log").string();
   fs::remove(copy);
-  const std::vector<std::string> args = {sumo_binary, "-c", cfg, "--save-configuration", copy};
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(fmt::format("cannot write {}: {}", log, std::strerror(errno)));
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fd);
-    throw std::runtime_error(fmt::format("fork failed: {}", std::strerror(errno)));
-  }
-  if (pid == 0) {
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  close(fd);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const ChildJob job{{sumo_binary, "-c", cfg, "--save-configuration", copy}, log};
+  const int rc = RunChildren({job}, 1, nullptr).front().exit_code;
   if (rc == 127) throw std::runtime_error(fmt::format("cannot run '{}' to read {}", sumo_binary, cfg));
   if (rc != 0 || !fs::exists(copy)) throw UserError(SumoRejection(cfg, ReadSmallFile(log)));
   // SUMO rewrote every path relative to the copy; errors still name the user's file.
