@@ -1,9 +1,12 @@
 #include "bridge/run_output.h"
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -103,5 +106,53 @@ std::string JsonText(const nlohmann::json& j) {
 }
 
 void WriteJsonFile(const std::string& path, const nlohmann::json& j) { WriteFileAtomically(path, JsonText(j)); }
+
+namespace {
+
+// Decimals of `unit` (the text after a key's last '_'), -1 when it is not a
+// unit: 4 significant digits.
+int UnitDecimals(const std::string& unit) {
+  static const std::pair<const char*, int> kUnits[] = {
+      {"s", 3}, {"ms", 3}, {"m", 3}, {"mps", 3}, {"mps2", 3}, {"mps3", 3}, {"rad", 4}, {"radps", 4}, {"radps2", 4}};
+  for (const auto& [name, decimals] : kUnits) {
+    if (unit == name) return decimals;
+  }
+  return -1;
+}
+
+std::string UnitOf(const std::string& key) {
+  const size_t u = key.rfind('_');
+  return u == std::string::npos ? "" : key.substr(u + 1);
+}
+
+void RoundInto(nlohmann::json& j, const std::string& unit_key) {
+  if (j.is_number_float()) {
+    j = RoundForUnit(unit_key, j.get<double>());
+  } else if (j.is_array()) {
+    for (auto& e : j) RoundInto(e, unit_key);
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      RoundInto(it.value(), UnitDecimals(UnitOf(it.key())) >= 0 ? it.key() : unit_key);
+    }
+  }
+}
+
+}  // namespace
+
+double RoundForUnit(const std::string& unit_key, double v) {
+  if (!std::isfinite(v)) return v;
+  const int decimals = UnitDecimals(UnitOf(unit_key));
+  // fmt prints the exact binary value correctly rounded to the decimals;
+  // strtod returns the double nearest to that decimal.
+  const std::string text = decimals >= 0 ? fmt::format("{:.{}f}", v, decimals) : fmt::format("{:.3e}", v);
+  const double r = std::strtod(text.c_str(), nullptr);
+  return r == 0.0 ? 0.0 : r;
+}
+
+nlohmann::json RoundByUnit(const nlohmann::json& j) {
+  nlohmann::json out = j;
+  RoundInto(out, "");
+  return out;
+}
 
 }  // namespace autonovi::bridge

@@ -86,4 +86,29 @@ std::string JsonText(const nlohmann::json& j);
 // WriteFileAtomically(path, JsonText(j)).
 void WriteJsonFile(const std::string& path, const nlohmann::json& j);
 
+// Precision of the measured numbers a run directory's JSON files hold
+// (metrics.json, summary.json, the demand of sweep_run.json, exit.json,
+// task_exit.json), by the unit their key names after its last '_':
+//   s                      1 ms    (3 decimals)
+//   ms                     1 us    (3 decimals)
+//   m, mps, mps2, mps3     1 mm, 1 mm/s, ... (3 decimals)
+//   rad, radps, radps2     0.1 mrad, 0.1 mrad/s, ... (4 decimals)
+//   anything else          4 significant digits (ratios, unitless values)
+// Each is finer than what a result can depend on: SUMO's step is a whole
+// number of milliseconds, its outputs (fcd.xml) carry centimetres, and
+// 0.1 mrad turns a point 10 m away by 1 mm. And each is coarse enough to
+// drop the binary noise of a sum (113.70000000000002 s is written 113.7).
+// Integers (counts) are written as they are. The inputs of a run (config.json, the
+// sweep parameters of sweep_run.json) are not rounded: they reproduce it.
+//
+// `v` rounded to the precision of `unit_key`'s unit (correctly rounded
+// decimal, then the nearest double; -0 becomes 0); NaN and infinities as
+// they are.
+double RoundForUnit(const std::string& unit_key, double v);
+// `j` with every floating-point number rounded by RoundForUnit. A number's
+// unit is named by its own key, else by the nearest enclosing key with a
+// known unit ("min_gap_m": {"vehicle": ...} is in metres; array elements
+// take their array's key); numbers under no unit key are unitless.
+nlohmann::json RoundByUnit(const nlohmann::json& j);
+
 }  // namespace autonovi::bridge

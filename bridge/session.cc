@@ -565,7 +565,7 @@ void Session::Close() {
                             {"api_calls", m.sumo ? m.sumo->api_calls() : 0},
                             {"audit_contacts", m.audit.contacts()},
                             {"sumo_collisions", m.sumo_collision_count}};
-  WriteJsonFile(m.Run("summary.json").string(), summary);
+  WriteJsonFile(m.Run("summary.json").string(), RoundByUnit(summary));
 }
 
 double Session::time_s() const { return impl_->raw.time_s; }

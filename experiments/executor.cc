@@ -501,13 +501,13 @@ int RunTask(const std::string& dir, size_t index) {
   char host[256] = {0};
   gethostname(host, sizeof(host) - 1);
   bridge::WriteJsonFile(ExitFile(t),
-                        json{{"exit_code", r.exit_code},
+                        bridge::RoundByUnit(json{{"exit_code", r.exit_code},
                              {"signal", r.signal},
                              {"wall_s", r.wall_s},
                              {"slurm_job", job},
                              {"host", host},
                              {"task", index},
-                             {"submission", dir}});
+                             {"submission", dir}}));
   return r.signal != 0 ? 128 + r.signal : r.exit_code;
 }
 

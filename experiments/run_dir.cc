@@ -100,11 +100,6 @@ nlohmann::json OrNull(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
-double Round(double x, int digits) {
-  const double f = std::pow(10.0, digits);
-  return std::round(x * f) / f;
-}
-
 // Typed access to a metrics.json object: a missing required key or a value
 // of the wrong type throws RunDirError "<path>: <key>: <problem>".
 struct MetricsReader {
@@ -241,8 +236,8 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
   j["sumo_collisions"] = m.sumo_collisions;
   j["sumo_collisions_without_contact"] = m.sumo_collisions_without_contact;
   j["departed"] = m.departed;
-  j["depart_delay_s"] = Round(m.depart_delay_s, 3);
-  j["max_standstill_s"] = Round(m.max_standstill_s, 3);
+  j["depart_delay_s"] = m.depart_delay_s;
+  j["max_standstill_s"] = m.max_standstill_s;
   j["min_gap_m"] = {{"vehicle", OrNull(m.min_gap_vehicle_m)},
                     {"pedestrian", OrNull(m.min_gap_pedestrian_m)},
                     {"cyclist", OrNull(m.min_gap_cyclist_m)},
@@ -277,7 +272,7 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
     j["verdict"] = m.verdict->reasons;
   }
   if (m.partial) j["partial"] = true;
-  return j;
+  return bridge::RoundByUnit(j);
 }
 
 void WriteMetricsJson(const std::string& path, const RunMetrics& m) {

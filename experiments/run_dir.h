@@ -144,7 +144,7 @@ bridge::RunConfig ReadRunConfig(const std::string& run_dir);
 
 // metrics.json is RunMetrics (experiments/metrics.h), written and read here
 // only. Keys: every field of RunMetrics (MetricsToJson lists them; absent
-// values are null); "aborted" only when SUMO ended the run, "passed" and
+// values are null; numbers rounded by their unit, bridge::RoundByUnit); "aborted" only when SUMO ended the run, "passed" and
 // "verdict" only with a declared outcome, "partial": true only in the
 // runner's once-a-second checkpoint of a run still going.
 

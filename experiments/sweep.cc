@@ -332,13 +332,13 @@ std::vector<std::string> Prepare(const PlannedRun& p, const Scenario& sc, const 
   const std::string scenario_file = WriteRunScenario(sc, dir.string(), demand, spec.replace_routes);
   bridge::WriteJsonFile((dir / "sweep_run.json").string(),
                         json{{"params", p.params},
-                             {"demand", {{"initial_vehicles", ds.initial_vehicles},
+                             {"demand", bridge::RoundByUnit({{"initial_vehicles", ds.initial_vehicles},
                                          {"flow_vehicles", ds.flow_vehicles},
                                          {"pedestrians", ds.pedestrians},
                                          {"cyclists", ds.cyclists},
                                          {"drivable_lane_km", ds.drivable_lane_km},
                                          {"entry_lanes", ds.entry_lanes},
-                                         {"warnings", ds.warnings}}}});
+                                         {"warnings", ds.warnings}})}});
   std::vector<std::string> cmd = {exe, "sweep-child", dir.string(), "--", exe, "run", scenario_file + (sc.variant.empty() ? "" : ":" + sc.variant),
                                   "--vehicle", p.r.vehicle, "--seed", std::to_string(p.r.seed),
                                   "--driver", spec.driver, "--out", dir.string(), "--force"};

@@ -4,6 +4,7 @@
 #include "experiments/run_dir.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -113,6 +114,66 @@ TEST(SplitCsvLine, PlainQuotedEmptyAndTrailingFields) {
   std::string line;
   for (size_t i = 0; i < fields.size(); ++i) line += (i ? "," : "") + bridge::CsvField(fields[i]);
   EXPECT_EQ(bridge::SplitCsvLine(line), fields);
+}
+
+TEST(RoundForUnit, PrecisionByTheKeysUnit) {
+  using bridge::RoundForUnit;
+  EXPECT_EQ(RoundForUnit("travel_time_s", 113.70000000000002), 113.7);
+  EXPECT_EQ(nlohmann::json(RoundForUnit("travel_time_s", 113.70000000000002)).dump(), "113.7");
+  EXPECT_EQ(RoundForUnit("min_ttc_s", 2.7340867497669015), 2.734);   // 1 ms
+  EXPECT_EQ(RoundForUnit("planner_ms", 0.12345678), 0.123);          // 1 us
+  EXPECT_EQ(RoundForUnit("distance_m", 76.58988703636584), 76.59);   // 1 mm
+  EXPECT_EQ(RoundForUnit("min_gap_m", 1.3249999999999997), 1.325);
+  EXPECT_EQ(RoundForUnit("max_speed_mps", 16.69871968900661), 16.699);
+  EXPECT_EQ(RoundForUnit("max_abs_accel_mps2", -3.5430096697774895), -3.543);
+  EXPECT_EQ(RoundForUnit("max_abs_jerk_mps3", 11.781606188006048), 11.782);
+  EXPECT_EQ(RoundForUnit("heading_rad", 1.23456789), 1.2346);        // 0.1 mrad
+  EXPECT_EQ(RoundForUnit("yaw_rate_radps", -0.00004), 0.0);          // no -0
+  EXPECT_EQ(RoundForUnit("yaw_accel_radps2", 0.98765), 0.9877);
+  // Unitless: 4 significant digits, whatever the magnitude.
+  EXPECT_EQ(RoundForUnit("ratio", 0.000123456), 0.0001235);
+  EXPECT_EQ(RoundForUnit("max_abs", 123456.7), 123500.0);
+  EXPECT_EQ(RoundForUnit("drivable_lane_km", 5.999999999), 6.0);
+  EXPECT_TRUE(std::isnan(RoundForUnit("x_m", std::nan(""))));
+  EXPECT_EQ(RoundForUnit("x_s", HUGE_VAL), HUGE_VAL);
+}
+
+TEST(RoundByUnit, OwnKeyElseTheEnclosingOnesUnitIntegersUntouched) {
+  const nlohmann::json in = {{"seed", 42},
+                             {"steps", 99},
+                             {"min_gap_m", {{"vehicle", 1.3249999999999997}, {"cyclist", nullptr}}},
+                             {"comfort",
+                              {{"lon_accel_mps2", {{"bound", {-4.05, 2.4}}, {"max", 3.214943332759983},
+                                                   {"outside_normal_s", 0.9000000000000004}}},
+                               {"filter", {{"poly_order", 2}, {"accel_window_s", 0.8}}}}},
+                             {"share", 0.33333333},
+                             {"name", "a_s"}};
+  const nlohmann::json want = {{"seed", 42},
+                               {"steps", 99},
+                               {"min_gap_m", {{"vehicle", 1.325}, {"cyclist", nullptr}}},
+                               {"comfort",
+                                {{"lon_accel_mps2", {{"bound", {-4.05, 2.4}}, {"max", 3.215},
+                                                     {"outside_normal_s", 0.9}}},
+                                 {"filter", {{"poly_order", 2}, {"accel_window_s", 0.8}}}}},
+                               {"share", 0.3333},
+                               {"name", "a_s"}};
+  EXPECT_EQ(bridge::RoundByUnit(in), want);
+  EXPECT_TRUE(bridge::RoundByUnit(in)["seed"].is_number_integer());
+  EXPECT_EQ(bridge::RoundByUnit(want), want);  // idempotent: a file read and written again stays the same
+}
+
+TEST(MetricsFile, NumbersAreRoundedByUnit) {
+  RunMetrics m;
+  m.travel_time_s = 113.70000000000002;
+  m.distance_m = 76.58988703636584;
+  m.min_ttc_s = 2.7340867497669015;
+  m.min_ttc_actor = "bike0";
+  m.min_ttc_time_s = 4.950000000000001;
+  const nlohmann::json j = MetricsToJson(m);
+  EXPECT_EQ(j["travel_time_s"].dump(), "113.7");
+  EXPECT_EQ(j["distance_m"].dump(), "76.59");
+  EXPECT_EQ(j["min_ttc_s"].dump(), "2.734");
+  EXPECT_EQ(j["min_ttc_time_s"].dump(), "4.95");
 }
 
 TEST(WriteFileAtomically, ReplacesWholeFileAndLeavesNoTemporary) {
