@@ -77,7 +77,9 @@ void Validate(const SessionConfig& c, const RoadMap* map) {
 }
 
 std::vector<std::string> SumoArgs(const SessionConfig& c) {
-  const fs::path run(c.run_dir);
+  // Output paths are absolute: SUMO resolves some of them (device.ssm.file)
+  // against the configuration file's folder, not the working directory.
+  const fs::path run = fs::absolute(c.run_dir);
   std::vector<std::string> a;
   if (!c.sumocfg.empty()) a.insert(a.end(), {"-c", Absolute(c.sumocfg)});
   if (!c.net_file.empty()) a.insert(a.end(), {"-n", Absolute(c.net_file)});

@@ -81,8 +81,8 @@ int Collect(const SuiteArgs& a) {
     throw UserError(fmt::format("{}: {}", file.string(), e.what()));
   }
   const SuiteSummary summary = WriteSuiteReport(out, runs, plots);
-  fmt::print("suite: {} runs, {} failed, {} collisions; report {}\n", runs.size(), summary.failed,
-             summary.collisions, (fs::path(out) / "report.md").string());
+  fmt::print("suite: {} runs, {} failed; report {}\n", runs.size(), summary.failed,
+             (fs::path(out) / "report.md").string());
   return summary.failed > 0 ? 1 : 0;
 }
 
@@ -191,11 +191,12 @@ int Suite(const SuiteArgs& args, const CLI::App* collect) {
     return 130;
   }
   const SuiteSummary summary = WriteSuiteReport(a.out, runs, !a.no_plots);
-  for (const auto& [driver, pd] : summary.passed_by_driver) {
-    fmt::print("suite: {}: {} of {} runs passed their declared outcome\n", driver, pd.first, pd.second);
+  for (const auto& [driver, t] : summary.by_driver) {
+    fmt::print("suite: {}: {} of {} runs passed their declared outcome, {} collisions ({} at fault)\n", driver,
+               t.passed, t.runs, t.collisions, t.collisions_at_fault);
   }
-  fmt::print("suite: {} runs, {} without metrics, {} AutonoVi collisions; report {}\n", runs.size(),
-             summary.failed, summary.collisions, (fs::path(a.out) / "report.md").string());
+  fmt::print("suite: {} runs, {} without metrics; report {}\n", runs.size(), summary.failed,
+             (fs::path(a.out) / "report.md").string());
   return summary.failed > 0 ? 1 : 0;
 }
 

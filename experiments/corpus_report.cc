@@ -164,6 +164,10 @@ CorpusHeadline ComputeHeadline(const std::vector<CorpusRun>& runs) {
   for (const CorpusRun& r : runs) {
     by_case[r.case_name][r.driver] = &r;
     DriverTotals& t = h.drivers[r.driver];
+    if (r.NotRun()) {
+      ++t.not_run;
+      continue;
+    }
     ++t.runs;
     if (r.Failed()) ++t.failed;
     if (r.passed) {
@@ -276,6 +280,7 @@ CorpusHeadline WriteCorpusReport(const std::string& out_dir, const std::vector<C
       f << "\n";
     };
     row("runs", [](const DriverTotals& t) { return std::to_string(t.runs); });
+    row("not run (yet)", [](const DriverTotals& t) { return std::to_string(t.not_run); });
     row("failed (SUMO died, bad input)", [](const DriverTotals& t) { return std::to_string(t.failed); });
     row("passed", [](const DriverTotals& t) { return Count(t.passed, t.passed_known, t.runs); });
     row("at-fault collisions", [](const DriverTotals& t) { return Count(t.at_fault, t.at_fault_known, t.runs); });
@@ -344,7 +349,9 @@ CorpusHeadline WriteCorpusReport(const std::string& out_dir, const std::vector<C
         << fmt::format("{:.0f}", c.route_length_m) << " |";
       for (size_t k = 0; k < drivers.size(); ++k, ++i) {
         const CorpusRun& r = runs[i];
-        if (r.Failed() && !r.has_metrics) {
+        if (r.NotRun()) {
+          f << " not run | | | | |";
+        } else if (r.Failed() && !r.has_metrics) {
           f << " FAILED | | | | |";
         } else {
           f << " " << Yn(r.passed) << (r.Failed() ? " (failed)" : "") << " | " << Int(r.collisions_at_fault)

@@ -56,7 +56,10 @@ struct CorpusRun {
   // ("lon_accel_mps2.max"); empty when the run has none.
   std::vector<MetricColumn> comfort;
 
-  bool Failed() const { return state != "done" || !has_metrics; }
+  // Not run (yet): no run directory. Neither a failure nor a result; a
+  // report of a corpus run still under way, or cut short, shows these apart.
+  bool NotRun() const { return state == "missing" && error == "not run"; }
+  bool Failed() const { return !NotRun() && (state != "done" || !has_metrics); }
 };
 
 // The row of a run from its metrics (nullopt: none) and status. Pure, for tests.
@@ -79,7 +82,8 @@ std::optional<double> GeometricMean(const std::vector<double>& values);
 std::optional<bool> IsDeadlock(const CorpusRun& autonovi, const CorpusRun& sumo);
 
 struct DriverTotals {
-  int runs = 0;
+  int runs = 0;     // runs started (a run directory exists)
+  int not_run = 0;  // cases without a run directory for this driver
   int failed = 0;
   int passed = 0, passed_known = 0;
   int collisions = 0, collisions_known = 0;

@@ -1,5 +1,6 @@
 #include "experiments/suite_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -50,6 +51,70 @@ const Column kColumns[] = {
     {"steps", "steps"},
 };
 
+// report.md's groups. A metric's key is its metrics.json key (nested keys
+// joined by '.', as MetricColumns gives them).
+struct ReportMetric {
+  const char* key;
+  const char* label;
+  const char* unit;  // "" for counts and yes/no
+  const char* definition;
+};
+struct ReportGroup {
+  const char* title;
+  bool autonovi_only;  // SUMO's driver has no values here (the planner's timings)
+  std::vector<ReportMetric> metrics;
+};
+const std::vector<ReportGroup> kReportGroups = {
+    {"Outcome",
+     false,
+     {{"passed", "passed", "", "the run met its scenario's declared outcome (`expect`)"},
+      {"completed", "completed", "", "the ego reached its last goal before the end time"},
+      {"travel_time_s", "travel time", "s", "from the ego's departure to its arrival, or to the end of the run"},
+      {"depart_delay_s", "depart delay", "s",
+       "from the requested departure to the step the ego was inserted (its lane clear, SUMO's insertion rule)"},
+      {"max_standstill_s", "longest standstill", "s", "the longest time the ego stood still (speed below 0.1 m/s)"}}},
+    {"Safety",
+     false,
+     {{"collisions", "collisions", "", "geometric contacts of the ego's box with another actor's box"},
+      {"collisions_at_fault", "at fault", "",
+       "of these, the ego's front or side moving into the other (nuPlan's at-fault rule)"},
+      {"sumo_collisions", "SUMO collisions", "", "collisions SUMO reported for the ego (its along-lane check)"},
+      {"min_gap_m.vehicle", "gap to vehicles", "m", "smallest box-to-box distance to a vehicle"},
+      {"min_gap_m.pedestrian", "gap to pedestrians", "m", "smallest box-to-box distance to a pedestrian"},
+      {"min_gap_m.cyclist", "gap to cyclists", "m", "smallest box-to-box distance to a cyclist"},
+      {"min_ttc_s", "TTC", "s",
+       "ours: every perceived actor's box against the ego's at constant velocity (the ego along its heading "
+       "or along its lane, whichever meets the actor first), horizon 10 s; README \"Two times to collision\""},
+      {"ssm_min_ttc_s", "SSM TTC", "s",
+       "SUMO's SSM device: gap along the lanes over the closing speed, vehicles only, logged below 10 s"}}},
+    {"Rules of the road",
+     false,
+     {{"red_light_violations", "red lights", "", "signal stop lines crossed on red"},
+      {"stop_sign_violations", "stop signs", "", "stop or all-way-stop lines crossed without having stopped (below 0.1 m/s) within 10 m of them"},
+      {"lane_changes", "lane changes", "", "changes between lanes of the same edge"}}},
+    {"Comfort",
+     false,
+     {{"max_abs_accel_mps2", "peak acceleration", "m/s^2", "largest |longitudinal acceleration| per step"},
+      {"max_abs_lat_accel_mps2", "peak lateral acceleration", "m/s^2", "largest |speed x yaw rate|, low-pass filtered (tau 0.1 s)"},
+      {"max_abs_jerk_mps3", "peak jerk", "m/s^3", "largest |derivative of the low-pass filtered (tau 0.1 s) acceleration|"},
+      {"max_speed_mps", "top speed", "m/s", "largest speed"},
+      {"comfort.time_outside_normal_s", "outside bounds, normal", "s",
+       "time any smoothed quantity is outside nuPlan's comfort bounds, outside emergencies (metrics.json `comfort`)"},
+      {"comfort.time_outside_emergency_s", "outside bounds, emergency", "s",
+       "the same, during emergencies (the planner's flag, or braking harder than 4.05 m/s^2 is needed)"}}},
+    {"Planner timing",
+     true,
+     {{"planner_ms.p50", "median", "ms", "wall time of one planning update, median over the run"},
+      {"planner_ms.p99", "99th percentile", "ms", "the same, 99th percentile"},
+      {"planner_ms.max", "max", "ms", "the same, maximum"}}},
+};
+
+std::string DriverLabel(const std::string& d) {
+  if (d == "autonovi") return "AutonoVi";
+  if (d == "sumo") return "SUMO driver";
+  return d;
+}
+
 std::string Cell(const std::vector<MetricColumn>& m, const char* key) {
   const nlohmann::json* v = FindMetric(m, key);
   if (v == nullptr || v->is_null()) return "";
@@ -74,13 +139,17 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
   std::vector<std::string> errors(runs.size());
   for (size_t i = 0; i < runs.size(); ++i) {
     read[i] = ReadMetricsJson(runs[i].run_dir, &errors[i]);
-    if (!read[i]) ++sum.failed;
-    auto& pd = sum.passed_by_driver[runs[i].driver];
-    ++pd.second;
-    if (!read[i]) continue;
+    DriverTotals& t = sum.by_driver[runs[i].driver];
+    ++t.runs;
+    if (!read[i]) {
+      ++sum.failed;
+      ++t.no_metrics;
+      continue;
+    }
     metrics[i] = MetricColumns(*read[i]);
-    if (read[i]->verdict && read[i]->verdict->passed) ++pd.first;
-    if (runs[i].driver == "autonovi") sum.collisions += read[i]->collisions;
+    if (read[i]->verdict) (read[i]->verdict->passed ? t.passed : t.not_passed) += 1;
+    t.collisions += read[i]->collisions;
+    t.collisions_at_fault += read[i]->collisions_ego_at_fault;
   }
   // results.csv: one row per run.
   {
@@ -107,39 +176,36 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
                                         DataDir(), out_dir, out_dir);
     if (std::system(cmd.c_str()) != 0) plot_note = "Plotting failed: see plots.log.\n\n";
   }
-  // report.md: per scenario and vehicle, the two drivers side by side.
+  // report.md: a headline per driver, then one table per group of metrics
+  // (a row per scenario, vehicle and driver), each metric with its unit and
+  // definition under the table.
   const fs::path p = fs::path(out_dir) / "report.md";
   std::ofstream f(p);
   if (!f) throw std::runtime_error(fmt::format("cannot write {}", p.string()));
-  f << "# AutonoVi-SUMO benchmark suite\n\n";
-  f << "| driver | passed | failed |\n|---|---|---|\n";
-  for (const auto& [driver, pd] : sum.passed_by_driver) {
-    f << fmt::format("| {} | {} | {} |\n", driver, pd.first, pd.second - pd.first);
+  std::vector<std::string> drivers;
+  for (const SuiteRun& r : runs) {
+    if (std::find(drivers.begin(), drivers.end(), r.driver) == drivers.end()) drivers.push_back(r.driver);
   }
-  f << "\nA run passes when it meets its scenario's declared outcome (`expect`, see metrics.json "
-       "`verdict`).\n\n";
-  f << fmt::format("{} runs, {} failed to produce metrics, {} geometric collisions in AutonoVi runs.\n\n",
-                   sum.runs, sum.failed, sum.collisions);
-  f << plot_note;
-  f << "Times to collision (s, minimum over the run): `min_ttc_s` is ours, every perceived actor's "
-       "box against the ego's, both at constant velocity (the ego along its heading or along its lane, "
-       "whichever meets the actor first), horizon 10 s; `ssm_min_ttc_s` is SUMO's SSM device, lane based "
-       "(gap along the lanes over the closing speed, vehicles only). README: \"Two times to collision\".\n\n";
-  const char* shown[] = {"passed", "completed", "travel_time_s", "collisions", "collisions_at_fault",
-                         "min_gap_m.vehicle",
-                         "min_gap_m.pedestrian", "min_gap_m.cyclist", "min_ttc_s", "ssm_min_ttc_s",
-                         "red_light_violations", "stop_sign_violations", "lane_changes",
-                         "max_abs_accel_mps2", "max_abs_lat_accel_mps2", "max_abs_jerk_mps3",
-                         "max_speed_mps", "planner_ms.p50"};
-  f << "Each cell is `AutonoVi | SUMO driver`.\n\n| scenario | vehicle |";
-  for (const char* s : shown) {
-    for (const Column& c : kColumns) {
-      if (std::string(c.key) == s) f << " " << c.header << " |";
-    }
-  }
-  f << "\n|---|---|";
-  for (size_t i = 0; i < std::size(shown); ++i) f << "---|";
+  f << "# AutonoVi-SUMO benchmark suite\n\n| | ";
+  for (const auto& d : drivers) f << DriverLabel(d) << " | ";
+  f << "\n|---|";
+  for (size_t k = 0; k < drivers.size(); ++k) f << "---|";
   f << "\n";
+  auto headline = [&](const char* label, auto value) {
+    f << "| " << label << " | ";
+    for (const auto& d : drivers) f << value(sum.by_driver.at(d)) << " | ";
+    f << "\n";
+  };
+  headline("runs", [](const SuiteSummary::DriverTotals& t) { return t.runs; });
+  headline("passed", [](const SuiteSummary::DriverTotals& t) { return t.passed; });
+  headline("failed (declared outcome not met)", [](const SuiteSummary::DriverTotals& t) { return t.not_passed; });
+  headline("failed (no metrics: SUMO died, bad input)", [](const SuiteSummary::DriverTotals& t) { return t.no_metrics; });
+  headline("collisions (geometric)", [](const SuiteSummary::DriverTotals& t) { return t.collisions; });
+  headline("collisions, ego at fault", [](const SuiteSummary::DriverTotals& t) { return t.collisions_at_fault; });
+  f << "\nA run passes when it meets its scenario's declared outcome (`expect` in the scenario JSON; "
+       "the reasons are metrics.json `verdict`). n/a: the quantity does not apply or was not "
+       "recorded (no pedestrian met, no SSM conflict, SUMO's driver has no planner).\n\n";
+  f << plot_note;
   std::map<std::pair<std::string, std::string>, std::map<std::string, size_t>> rows;
   std::vector<std::pair<std::string, std::string>> order;
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -147,17 +213,33 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
     if (!rows.count(key)) order.push_back(key);
     rows[key][runs[i].driver] = i;
   }
-  for (const auto& key : order) {
-    f << "| " << key.first << " | " << key.second << " |";
-    const auto& by = rows[key];
-    for (const char* s : shown) {
-      auto cell = [&](const std::string& d) {
-        auto it = by.find(d);
-        if (it == by.end()) return std::string("");
-        if (!read[it->second]) return std::string("FAILED");
-        return Cell(metrics[it->second], s);
-      };
-      f << " " << cell("autonovi") << " \\| " << cell("sumo") << " |";
+  for (const ReportGroup& g : kReportGroups) {
+    f << "## " << g.title << "\n\n| scenario | vehicle | driver |";
+    for (const ReportMetric& m : g.metrics) f << " " << m.label << " |";
+    f << "\n|---|---|---|";
+    for (size_t k = 0; k < g.metrics.size(); ++k) f << "---|";
+    f << "\n";
+    for (const auto& key : order) {
+      for (const auto& d : drivers) {
+        const auto it = rows[key].find(d);
+        if (it == rows[key].end()) continue;
+        if (g.autonovi_only && d != "autonovi") continue;
+        f << "| " << key.first << " | " << key.second << " | " << DriverLabel(d) << " |";
+        for (const ReportMetric& m : g.metrics) {
+          if (!read[it->second]) {
+            f << " FAILED |";
+            continue;
+          }
+          const std::string c = Cell(metrics[it->second], m.key);
+          f << " " << (c.empty() ? "n/a" : c) << " |";
+        }
+        f << "\n";
+      }
+    }
+    f << "\n";
+    for (const ReportMetric& m : g.metrics) {
+      f << "- **" << m.label << "**" << (m.unit[0] != '\0' ? fmt::format(" ({})", m.unit) : "") << ", `"
+        << m.key << "`: " << m.definition << "\n";
     }
     f << "\n";
   }

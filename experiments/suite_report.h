@@ -24,11 +24,16 @@ struct SuiteRun {
 bool RunFinished(const std::string& run_dir);
 
 struct SuiteSummary {
+  struct DriverTotals {
+    int runs = 0;
+    int passed = 0;      // met the declared outcome
+    int not_passed = 0;  // judged and not met
+    int no_metrics = 0;  // no metrics.json (SUMO died, bad input)
+    int collisions = 0, collisions_at_fault = 0;
+  };
   int runs = 0;
-  int failed = 0;      // no metrics.json
-  int collisions = 0;  // summed over AutonoVi runs
-  // Declared outcomes ("passed" in metrics.json) per driver: {passed, judged}.
-  std::map<std::string, std::pair<int, int>> passed_by_driver;
+  int failed = 0;  // no metrics.json
+  std::map<std::string, DriverTotals> by_driver;
 };
 
 // Writes OUT/results.csv and OUT/report.md; with plots, runs

@@ -7,6 +7,8 @@ autonovi_add_test(run_dir_test SOURCES run_dir_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 # Replay of run directories in sumo-gui (under Xvfb) through the libtraci backend.
 autonovi_add_test(replay_test SOURCES replay_test.cc LIBS autonovi_experiments z LABELS experiments TIMEOUT 120)
+autonovi_add_test(suite_report_test SOURCES suite_report_test.cc
+  LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 autonovi_add_test(events_test SOURCES events_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 autonovi_add_test(comfort_test SOURCES comfort_test.cc

@@ -195,6 +195,23 @@ TEST(Profile, WritesIntoTheCurrentDirectoryByDefault) {
   EXPECT_EQ(fs::last_write_time(checked_in), before);
 }
 
+// A relative --out is the working directory's, for every output file: SUMO
+// resolves some output options (device.ssm.file) against the configuration's
+// folder, so the bridge hands it absolute paths.
+TEST(RelativeOut, EveryOutputLandsInTheRunDirectoryNotBesideTheConfiguration) {
+  const std::string cfg = HighwayConfig();
+  const fs::path cwd = EarlierOutput("relative_out_cwd");
+  fs::remove(cwd / "mine.txt");
+  const std::string cmd = "cd " + cwd.string() + " && " + AUTONOVI_BIN + " run --sumocfg " + cfg +
+                          " --from hw0 --to hw1 --end 5 --out rel > out.log 2>&1";
+  const int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << Slurp(cwd / "out.log");
+  for (const char* f : {"ssm.xml", "fcd.xml", "collisions.xml", "sumo.log", "metrics.json"}) {
+    EXPECT_TRUE(fs::exists(cwd / "rel" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(fs::path(cfg).parent_path() / "rel")) << "outputs beside the configuration";
+}
+
 TEST(Cli, AnUnknownCommandIsNamed) {
   const Result r = RunCli({"unknown_named", "", "frobnicate", "", false});
   EXPECT_EQ(r.exit_code, 2);

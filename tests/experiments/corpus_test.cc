@@ -321,7 +321,12 @@ TEST(Report, EveryCaseAndDriverWithFailuresAndNa) {
   const auto cases = HandCases(out / "corpus");
   const CorpusHeadline h = WriteCorpusReport(out.string(), cases, {"autonovi", "sumo"});
   EXPECT_EQ(h.drivers.at("autonovi").failed, 2);
-  EXPECT_EQ(h.drivers.at("sumo").failed, 1);
+  EXPECT_EQ(h.drivers.at("autonovi").not_run, 0);
+  // A case not run is not a failure: a report of a corpus run still under
+  // way counts it apart.
+  EXPECT_EQ(h.drivers.at("sumo").failed, 0);
+  EXPECT_EQ(h.drivers.at("sumo").not_run, 1);
+  EXPECT_EQ(h.drivers.at("sumo").runs, 2);
 
   const std::string csv = Slurp(out / "corpus.csv");
   std::stringstream ss(csv);
@@ -339,13 +344,15 @@ TEST(Report, EveryCaseAndDriverWithFailuresAndNa) {
 
   const std::string md = Slurp(out / "corpus.md");
   for (const auto& c : cases) EXPECT_THAT(md, HasSubstr("| " + c.name + " |"));
-  EXPECT_THAT(md, HasSubstr("| failed (SUMO died, bad input) | 2 | 1 |"));
+  EXPECT_THAT(md, HasSubstr("| failed (SUMO died, bad input) | 2 | 0 |"));
+  EXPECT_THAT(md, HasSubstr("| not run (yet) | 0 | 1 |"));
   EXPECT_THAT(md, HasSubstr("AutonoVi completes 1 of the 1 cases SUMO's driver completes"));
   EXPECT_THAT(md, HasSubstr("geometric mean over the 1 cases both complete: 1.000"));
   EXPECT_THAT(md, HasSubstr("## By kind"));
   EXPECT_THAT(md, HasSubstr("| grid | 3 | 1 (of 2 runs with the field) |"));
   EXPECT_THAT(md, HasSubstr("## Failed runs"));
-  EXPECT_THAT(md, HasSubstr("002-spider SUMO driver: not run"));
+  EXPECT_THAT(md, ::testing::Not(HasSubstr("002-spider SUMO driver: not run")));
+  EXPECT_THAT(md, ::testing::ContainsRegex("\\| 002-spider \\|.* not run \\|"));
 }
 
 TEST(Report, ComfortColumnsOnlyWhenRunsReportThem) {
