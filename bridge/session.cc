@@ -225,13 +225,13 @@ void Session::Impl::SyncRoute() {
   if (have == want || want == rejected_route) return;
   try {
     sumo->SetRoute(ego.id, want);
-  } catch (const SumoError& e) {
+  } catch (const SumoError& err) {
     // SUMO's route only keeps its bookkeeping (signals ahead, FCD) in step
     // with the project's route, which moves the ego; a route SUMO refuses
     // (its own connectivity view differs) is recorded, not fatal.
     rejected_route = want;
     warnings.push_back(fmt::format("t={:.2f} s: SUMO refused the ego's route from '{}': {}", raw.time_s,
-                                   want.front(), e.what()));
+                                   want.front(), err.what()));
   }
 }
 

@@ -139,7 +139,7 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
   std::vector<std::string> errors(runs.size());
   for (size_t i = 0; i < runs.size(); ++i) {
     read[i] = ReadMetricsJson(runs[i].run_dir, &errors[i]);
-    DriverTotals& t = sum.by_driver[runs[i].driver];
+    SuiteSummary::DriverTotals& t = sum.by_driver[runs[i].driver];
     ++t.runs;
     if (!read[i]) {
       ++sum.failed;

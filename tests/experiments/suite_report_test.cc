@@ -37,27 +37,29 @@ std::string Slurp(const fs::path& p) {
   return ss.str();
 }
 
-// A run directory with status.json done and metrics.json = defaults + values.
-SuiteRun Run(const fs::path& out, const std::string& driver, const json& values) {
+// A run directory with status.json done and metrics.json from m.
+SuiteRun MakeRun(const fs::path& out, const std::string& driver, const RunMetrics& m) {
   const fs::path d = out / ("runs/highway-hatchback-" + driver);
   fs::create_directories(d);
-  json m = MetricsToJson(RunMetrics{});
-  m.update(values);
-  std::ofstream(d / "metrics.json") << m.dump();
+  std::ofstream(d / "metrics.json") << MetricsToJson(m).dump();
   std::ofstream(d / "status.json") << R"({"state": "done"})";
   return {"highway", "hatchback", driver, 42, d.string()};
 }
 
 TEST(SuiteReport, HeadlinePerDriverGroupsWithUnitsAndNa) {
   const fs::path out = Scratch("groups");
-  std::vector<SuiteRun> runs = {
-      Run(out, "autonovi",
-          {{"completed", true}, {"passed", true}, {"travel_time_s", 42.5}, {"collisions", 1},
-           {"collisions_at_fault", 0}, {"verdict", json::array({"passed: reached the goal"})}}),
-      Run(out, "sumo",
-          {{"completed", false}, {"passed", false}, {"collisions", 2}, {"collisions_at_fault", 1},
-           {"verdict", json::array({"failed: did not reach the goal"})}}),
-  };
+  RunMetrics av;
+  av.completed = true;
+  av.travel_time_s = 42.5;
+  av.collisions = 1;
+  av.collisions_rear_ended = 1;
+  av.verdict = Verdict{true, {"ok: reached the goal"}};
+  RunMetrics su;
+  su.collisions = 2;
+  su.collisions_ego_at_fault = 1;
+  su.collisions_other = 1;
+  su.verdict = Verdict{false, {"failed: did not reach the goal"}};
+  std::vector<SuiteRun> runs = {MakeRun(out, "autonovi", av), MakeRun(out, "sumo", su)};
   const SuiteSummary s = WriteSuiteReport(out.string(), runs, false);
   EXPECT_EQ(s.by_driver.at("autonovi").passed, 1);
   EXPECT_EQ(s.by_driver.at("sumo").not_passed, 1);
@@ -89,7 +91,9 @@ TEST(SuiteReport, HeadlinePerDriverGroupsWithUnitsAndNa) {
 
 TEST(SuiteReport, ARunWithoutMetricsIsFailedInEveryGroup) {
   const fs::path out = Scratch("failed");
-  std::vector<SuiteRun> runs = {Run(out, "autonovi", {{"completed", true}, {"passed", true}})};
+  RunMetrics av;
+  av.completed = true;
+  std::vector<SuiteRun> runs = {MakeRun(out, "autonovi", av)};
   const fs::path dead = out / "runs/highway-hatchback-sumo";
   fs::create_directories(dead);
   std::ofstream(dead / "status.json") << R"({"state": "failed", "error": "SUMO died"})";
