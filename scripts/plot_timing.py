@@ -18,12 +18,15 @@ set-up costs, is left out unless --keep-first). Writes, next to the CSV unless -
     total_time.png                total planning update time: histogram and
                                   vs the number of nearby entities
     total_vs_density.png          p50 / p99 of the update time per run vs the
-                                  sweep's density (vehicles/km/lane)
+                                  sweep's density (vehicles/km/lane): median
+                                  over the runs of a density, bars from the
+                                  smallest to the largest, and a fit
     timing_fits.json              slope, intercept, R^2 and point count of
                                   every linear fit
 
 Each scatter has a least-squares line y = a + b x and its R^2 = 1 - SS_res /
-SS_tot. Only Debian's python3-matplotlib and python3-numpy are needed.
+SS_tot. No point is cut off: when the slowest updates are more than 10x the
+90th percentile the axis is logarithmic. Only Debian's python3-matplotlib and python3-numpy are needed.
 """
 import argparse
 import csv
@@ -124,6 +127,36 @@ def medians_per_x(x, y, min_points=3, max_bins=40):
     return gx, gy
 
 
+def wide_range(y):
+    """True when y's maximum is more than 10x its 90th percentile and every
+    value is positive: a linear axis would squash the bulk into its bottom
+    tenth, so the plots switch to a log axis rather than cut the maximum off."""
+    y = np.asarray(y, dtype=float)
+    if len(y) == 0 or np.min(y) <= 0:
+        return False
+    return float(np.max(y)) > 10.0 * float(np.percentile(y, 90))
+
+
+def density_fit(ax, runs, key, marker, label):
+    """Per density: the median over the runs of each run's p50 (or p99), with
+    error bars from the smallest to the largest run; a least-squares line
+    through the per-run values and its R^2."""
+    d = np.array([r["density"] for r in runs])
+    v = np.array([r[key] for r in runs])
+    ux = np.unique(d)
+    med = np.array([float(np.median(v[d == x])) for x in ux])
+    lo = med - np.array([float(np.min(v[d == x])) for x in ux])
+    hi = np.array([float(np.max(v[d == x])) for x in ux]) - med
+    line = ax.errorbar(ux, med, yerr=[lo, hi], fmt=marker, capsize=3,
+                       label=f"{label}: median over runs, bars min..max")
+    a, b, r2 = linear_fit(d, v)
+    if len(ux) >= 2 and np.isfinite(b):
+        xs = np.linspace(float(np.min(d)), float(np.max(d)), 50)
+        ax.plot(xs, a + b * xs, "-", lw=1.2, color=line[0].get_color(),
+                label=f"{label} fit y = {a:.4g} + {b:.4g} x, R\u00b2 = {r2:.3f}")
+    return {"intercept": a, "slope": b, "r2": r2, "points": int(len(v)), "densities": int(len(ux))}
+
+
 def scatter_fit(ax, x, y, xlabel, ylabel, title, color):
     a, b, r2 = linear_fit(x, y)
     ax.scatter(x, y, s=4, alpha=0.25, color=color, label="planning updates")
@@ -139,12 +172,15 @@ def scatter_fit(ax, x, y, xlabel, ylabel, title, color):
         if np.isfinite(mb):
             ax.plot(xs, ma + mb * xs, "--", color="black", lw=1.5,
                     label=f"fit (medians) y = {ma:.4g} + {mb:.4g} x, R\u00b2 = {mr2:.3f}")
-    if len(gy):
-        # Scale to the bulk of the updates; outliers beyond are off the chart
-        # (they are still in the all-updates fit and in timing_fits.json).
-        ax.set_ylim(0, max(3.0 * float(np.percentile(gy, 90)), 1.5 * float(np.percentile(y, 90))))
+    # Every point stays on the chart: a log axis when the slowest updates
+    # (the OS scheduling another process mid-update) are far above the bulk.
+    log = wide_range(y)
+    if log:
+        ax.set_yscale("log")
+    else:
+        ax.set_ylim(0, 1.05 * float(np.max(y)) if len(y) else 1.0)
     ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
+    ax.set_ylabel(ylabel + (" (log scale)" if log else ""))
     ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, loc="upper left")
@@ -192,7 +228,11 @@ def main():
 
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))
     t = u["total_ms"]
-    a1.hist(t, bins=60, color="tab:purple", alpha=0.8)
+    if wide_range(t):  # log-spaced bins over the whole range: the slowest update is drawn
+        a1.hist(t, bins=np.geomspace(float(np.min(t)), float(np.max(t)), 61), color="tab:purple", alpha=0.8)
+        a1.set_xscale("log")
+    else:
+        a1.hist(t, bins=60, range=(0.0, float(np.max(t))), color="tab:purple", alpha=0.8)
     for q, ls in ((50, "--"), (99, ":")):
         v = float(np.percentile(t, q))
         a1.axvline(v, color="black", ls=ls, label=f"p{q} = {v:.3f} ms")
@@ -209,9 +249,9 @@ def main():
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    d = np.array([r["density"] for r in runs])
-    ax.plot(d, [r["p50"] for r in runs], "o", label="p50 per run")
-    ax.plot(d, [r["p99"] for r in runs], "^", label="p99 per run")
+    fits["p50_vs_density"] = density_fit(ax, runs, "p50", "o", "p50 of a run")
+    fits["p99_vs_density"] = density_fit(ax, runs, "p99", "^", "p99 of a run")
+    ax.set_ylim(0, 1.1 * max(r["p99"] for r in runs))
     ax.set_xlabel("density (vehicles / km / lane)")
     ax.set_ylabel("planning update time (ms)")
     ax.set_title("Planning update time vs demand density")
@@ -224,6 +264,10 @@ def main():
     with open(os.path.join(out, "timing_fits.json"), "w") as f:
         json.dump(fits, f, indent=2)
     for name, fit in fits.items():
+        if "median_fit" not in fit:
+            print(f"{name}: y = {fit['intercept']:.5g} + {fit['slope']:.5g} x, R^2 = {fit['r2']:.3f} "
+                  f"({fit['points']} runs, {fit['densities']} densities)")
+            continue
         mf = fit["median_fit"]
         print(f"{name}: y = {fit['intercept']:.5g} + {fit['slope']:.5g} x, R^2 = {fit['r2']:.3f} "
               f"({fit['points']} updates); medians: y = {mf['intercept']:.5g} + {mf['slope']:.5g} x, "
