@@ -6,6 +6,8 @@
 //   build/bin/bench_planner --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+
 #include <random>
 #include <string>
 #include <vector>
@@ -175,4 +177,42 @@ BENCHMARK(BM_CostEvaluation)
 }  // namespace
 }  // namespace autonovi
 
-BENCHMARK_MAIN();
+// "***WARNING*** Library was built as DEBUG" comes from Debian's
+// libbenchmark, which is compiled without NDEBUG; it says nothing about this
+// program. What matters for the figures is how the planner was compiled:
+// that goes into the benchmark's context (and its JSON output), and an
+// unoptimized build refuses to run unless --allow-unoptimized is given.
+int main(int argc, char** argv) {
+#ifdef __OPTIMIZE__
+  const bool optimized = true;
+#else
+  const bool optimized = false;
+#endif
+  bool allow = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]) == "--allow-unoptimized") {
+      allow = true;
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  if (!optimized && !allow) {
+    std::fprintf(stderr,
+                 "bench_planner: the planner was compiled without optimization (build type %s); its timings "
+                 "mean nothing. Build with -DCMAKE_BUILD_TYPE=RelWithDebInfo or Release, or pass "
+                 "--allow-unoptimized.\n",
+                 AUTONOVI_BUILD_TYPE);
+    return 2;
+  }
+  benchmark::AddCustomContext("autonovi_build_type", AUTONOVI_BUILD_TYPE);
+  benchmark::AddCustomContext("autonovi_optimized", optimized ? "yes" : "no");
+  benchmark::AddCustomContext("benchmark_library_note",
+                              "a 'Library was built as DEBUG' warning is about Debian's libbenchmark, not this program");
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
