@@ -2,7 +2,7 @@
 // (experiments/replay.h): recorded poses, not re-simulated.
 //
 //   autonovi replay RUN_DIR [--speed X] [--from T] [--to T] [--screenshot DIR]
-//                   [--every K] [--size WxH] [--zoom Z] [--no-track]
+//                   [--every K] [--size WxH] [--zoom Z | --span M] [--no-track]
 //                   [--allow-truncated] [--headless] [--backend-binary sumo-gui]
 #include <cstdio>
 #include <limits>
@@ -24,7 +24,8 @@ struct ReplayArgs {
   std::string screenshot_dir;
   int every = 1;
   std::string size = "1024x768";
-  double zoom = 500.0;
+  double zoom = 0.0;
+  double span_m = 80.0;
   bool no_track = false;
   bool allow_truncated = false;
   bool headless = false;
@@ -40,7 +41,8 @@ void ParseSize(const std::string& s, int* w, int* h) {
 int Replay(const ReplayArgs& a) {
   RequireNonNegative("--speed", a.speed);
   RequireAtLeast("--every", a.every, 1);
-  RequirePositive("--zoom", a.zoom);
+  RequireNonNegative("--zoom", a.zoom);
+  RequirePositive("--span", a.span_m);
   if (a.from_s > a.to_s) {
     throw BadArgument("--from", fmt::format("{}", a.from_s), fmt::format("is after --to {}", a.to_s));
   }
@@ -62,6 +64,7 @@ int Replay(const ReplayArgs& a) {
   o.screenshot_every = a.every;
   ParseSize(a.size, &o.width_px, &o.height_px);
   o.zoom = a.zoom;
+  o.view_span_m = a.span_m;
   o.track_ego = !a.no_track;
   o.headless = a.headless;
   o.binary = a.binary;
@@ -90,7 +93,9 @@ const CommandRegistrar kRegistrar(
                      "Write PNG frames to DIR (under a private Xvfb when DISPLAY is unset)");
       app.add_option("--every", a->every, "With --screenshot: every K-th recorded step")->capture_default_str();
       app.add_option("--size", a->size, "Screenshot size WIDTHxHEIGHT")->capture_default_str();
-      app.add_option("--zoom", a->zoom, "sumo-gui zoom (larger = closer)")->capture_default_str();
+      app.add_option("--zoom", a->zoom, "sumo-gui zoom in percent (larger = closer); 0: frame --span metres")
+          ->capture_default_str();
+      app.add_option("--span", a->span_m, "with --zoom 0: metres across the view around the ego")->capture_default_str();
       app.add_flag("--no-track", a->no_track, "Do not make the view follow the ego");
       app.add_flag("--allow-truncated", a->allow_truncated, "Replay the complete steps of a cut fcd.xml");
       app.add_flag("--headless", a->headless, "Run sumo-gui under a private Xvfb even if DISPLAY is set");

@@ -211,27 +211,43 @@ class Player {
     Shape(kGuidePoly, ov ? ov->guide : std::vector<Vec2>{}, {0, 200, 255, 255}, 0.35, 100, &guide_);
     Shape(kTrajPoly, ov ? ov->trajectory : std::vector<Vec2>{}, {0, 170, 0, 255}, 0.25, 101, &traj_);  // over the arc
     const std::string behavior = BehaviorAt(f.time_s, ov);
+    const std::string label = ReplayLabel(behavior, f.time_s);
     const FcdActor* ego = nullptr;
     for (const auto& a : f.actors) {
       if (a.id == rec_.ego_id) ego = &a;
     }
-    if (behavior.empty() || ego == nullptr) return;
+    if (ego == nullptr) return;
     // The label sits 7 m to the ego's left (SUMO angle: clockwise from north).
     const double h = kPi / 2 - ego->angle_deg * kPi / 180.0;
     const double x = ego->x_m - 7.0 * std::sin(h), y = ego->y_m + 7.0 * std::cos(h);
     if (!poi_) {
       // Transparent marker: only its type (the label) is visible.
-      sumo_.AddPoi(kBehaviorPoi, x, y, {255, 140, 0, 0}, behavior, 110, 0.5, 0.5);
+      sumo_.AddPoi(kBehaviorPoi, x, y, {255, 140, 0, 0}, label, 110, 0.5, 0.5);
       poi_ = true;
     } else {
       sumo_.SetPoiPosition(kBehaviorPoi, x, y);
+      sumo_.SetPoiType(kBehaviorPoi, label);
     }
     if (behavior != shown_behavior_) {
-      sumo_.SetPoiType(kBehaviorPoi, behavior);
       if (traj_) sumo_.SetPolygonType(kTrajPoly, behavior);
       shown_behavior_ = behavior;
     }
   }
+
+ public:
+  // The network's extent (bounding box of its lanes), for the default zoom.
+  std::pair<double, double> NetworkExtent() const {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const Lane& l : map_.lanes()) {
+      for (const Vec2& q : l.center.points()) {
+        x0 = std::min(x0, q.x()), y0 = std::min(y0, q.y());
+        x1 = std::max(x1, q.x()), y1 = std::max(y1, q.y());
+      }
+    }
+    return x1 < x0 ? std::make_pair(0.0, 0.0) : std::make_pair(x1 - x0, y1 - y0);
+  }
+
+ private:
 
   const RunRecording& rec_;
   const ReplayOptions& o_;
@@ -245,6 +261,22 @@ class Player {
   std::string shown_behavior_;
 };
 
+}  // namespace
+
+std::string ReplayFrameName(double time_s) { return fmt::format("frame_{:010.3f}s.png", time_s); }
+
+double ReplayZoom(double network_width_m, double network_height_m, double span_m) {
+  if (!(span_m > 0.0)) throw std::invalid_argument(fmt::format("ReplayZoom: span {} m is not positive", span_m));
+  return std::max(100.0, 100.0 * std::max(network_width_m, network_height_m) / span_m);
+}
+
+std::string ReplayLabel(const std::string& behavior, double time_s) {
+  const std::string t = fmt::format("t = {:.2f} s", time_s);
+  return behavior.empty() ? t : behavior + "  " + t;
+}
+
+namespace {
+
 std::string MakeTempDir() {
   std::string tmpl = (fs::temp_directory_path() / "autonovi-replay-XXXXXX").string();
   if (mkdtemp(tmpl.data()) == nullptr) throw ReplayError("cannot create a temporary directory");
@@ -255,7 +287,8 @@ std::string MakeTempDir() {
 void Play(const RunRecording& rec, const ReplayOptions& o, SumoBackend& sumo, ReplayResult* result) {
   Player player(rec, o, sumo);
   const bool shots = !o.screenshot_dir.empty();
-  sumo.GuiSetZoom(kView, o.zoom);
+  const auto [net_w, net_h] = player.NetworkExtent();
+  sumo.GuiSetZoom(kView, o.zoom > 0.0 ? o.zoom : ReplayZoom(net_w, net_h, o.view_span_m));
   const auto t0 = std::chrono::steady_clock::now();
   for (size_t k = 0; k < rec.fcd.frames.size(); ++k) {
     const FcdFrame& f = rec.fcd.frames[k];
@@ -263,7 +296,7 @@ void Play(const RunRecording& rec, const ReplayOptions& o, SumoBackend& sumo, Re
     player.TrackEgo();
     if (shots && k % static_cast<size_t>(o.screenshot_every) == 0) {
       // sumo-gui writes the picture while drawing the next step.
-      const std::string png = (fs::path(o.screenshot_dir) / fmt::format("frame_{:05d}.png", k)).string();
+      const std::string png = (fs::path(o.screenshot_dir) / ReplayFrameName(f.time_s)).string();
       sumo.GuiScreenshot(kView, png, o.width_px, o.height_px);
       result->screenshots.push_back(png);
     }

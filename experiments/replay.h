@@ -29,13 +29,14 @@ using ReplayError = RunDirError;
 
 struct ReplayOptions {
   double speed = 1.0;                  // x real time; 0 = as fast as possible
-  std::string screenshot_dir;          // non-empty: PNG frames frame_<NNNNN>.png here
+  std::string screenshot_dir;          // non-empty: PNG frames named by sim time (ReplayFrameName) here
   int screenshot_every = 1;            // every k-th recorded step
   int width_px = 1024;                 // screenshot size
   int height_px = 768;
   std::string binary = "sumo-gui";
   bool track_ego = true;
-  double zoom = 500.0;                 // sumo-gui zoom (percent; larger = closer)
+  double zoom = 0.0;                   // sumo-gui zoom (percent; larger = closer); 0: ReplayZoom of view_span_m
+  double view_span_m = 80.0;           // with zoom 0: metres across the view around the ego
   bool headless = false;               // run under a private Xvfb even if DISPLAY is set
   double connect_timeout_s = 30.0;
   std::function<void(const std::string&)> log;  // progress / warnings (may be empty)
@@ -51,6 +52,22 @@ struct ReplayResult {
 // sumo-gui cannot be started (message with sumo-gui's output), when no display
 // is available without screenshots, or when the connection is lost.
 ReplayResult Replay(const RunRecording& rec, const ReplayOptions& options);
+
+// A frame's file name: its sim time in seconds, zero-padded so that names
+// sort in time order ("frame_000012.350s.png" at t = 12.35 s).
+std::string ReplayFrameName(double time_s);
+
+// The sumo-gui zoom that shows span_m metres across the view. sumo-gui's
+// zoom is the width of its first view (the whole network, fitted to its
+// larger side) over the current view's width, in percent
+// (GUIDanielPerspectiveChanger::getZoom), so zoom = 100 * extent / span.
+// Never below 100 (the whole network). Throws std::invalid_argument for
+// a span that is not positive.
+double ReplayZoom(double network_width_m, double network_height_m, double span_m);
+
+// The label shown beside the ego: its behavior state (if recorded) and the
+// sim time ("lane_follow  t = 12.35 s").
+std::string ReplayLabel(const std::string& behavior, double time_s);
 
 // 0-255 RGB of the ego in the replay (tests look for it in screenshots).
 constexpr int kReplayEgoRgb[3] = {255, 0, 255};

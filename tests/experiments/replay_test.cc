@@ -299,6 +299,28 @@ fs::path MakeRealRun() {
   return d;
 }
 
+TEST(ReplayView, FramesAreNamedBySimTimeInTimeOrder) {
+  EXPECT_EQ(ReplayFrameName(12.35), "frame_000012.350s.png");
+  EXPECT_EQ(ReplayFrameName(0.0), "frame_000000.000s.png");
+  // Lexicographic order is time order (what a video tool globs).
+  EXPECT_LT(ReplayFrameName(9.95), ReplayFrameName(10.0));
+  EXPECT_LT(ReplayFrameName(99.95), ReplayFrameName(100.0));
+}
+
+TEST(ReplayView, ZoomShowsTheSpanAroundTheEgoAndNeverLessThanTheNetwork) {
+  // A 2 km network seen 80 m across: 2000 / 80 = 25 x the whole-network view.
+  EXPECT_DOUBLE_EQ(ReplayZoom(2000.0, 500.0, 80.0), 2500.0);
+  EXPECT_DOUBLE_EQ(ReplayZoom(300.0, 900.0, 90.0), 1000.0);  // the larger side sets the first view
+  // A network smaller than the span: the whole network (100 %), never further out.
+  EXPECT_DOUBLE_EQ(ReplayZoom(50.0, 20.0, 80.0), 100.0);
+  EXPECT_THROW(ReplayZoom(100.0, 100.0, 0.0), std::invalid_argument);
+}
+
+TEST(ReplayView, TheLabelShowsTheSimTime) {
+  EXPECT_EQ(ReplayLabel("lane_follow", 12.345), "lane_follow  t = 12.35 s");
+  EXPECT_EQ(ReplayLabel("", 3.0), "t = 3.00 s");  // SUMO's driver: no behavior recorded
+}
+
 TEST(ReplayPlay, RendersFramesShowingTheEgo) {
   const fs::path run = MakeRealRun();
   const RunRecording rec = LoadRunRecording(run.string());
@@ -309,12 +331,14 @@ TEST(ReplayPlay, RendersFramesShowingTheEgo) {
   o.screenshot_every = 10;
   o.width_px = 640;
   o.height_px = 480;
-  o.zoom = 5000;
+  // The default view: 80 m around the ego, whatever the network's size.
   o.headless = true;  // private Xvfb: no display needed
   o.speed = 0;
   const ReplayResult r = Replay(rec, o);
   EXPECT_EQ(r.frames, static_cast<int>(rec.fcd.frames.size()));
   ASSERT_GE(r.screenshots.size(), 4u);
+  // Named by sim time: frame k is the recording's k-th step.
+  EXPECT_EQ(fs::path(r.screenshots[1]).filename().string(), ReplayFrameName(rec.fcd.frames[10].time_s));
   for (size_t i = 1; i < r.screenshots.size(); ++i) {  // frame 0: the view is not tracking yet
     SCOPED_TRACE(r.screenshots[i]);
     ASSERT_TRUE(fs::exists(r.screenshots[i]));
