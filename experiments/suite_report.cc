@@ -215,7 +215,9 @@ SuiteSummary WriteSuiteReport(const std::string& out_dir, const std::vector<Suit
   }
   for (const ReportGroup& g : kReportGroups) {
     f << "## " << g.title << "\n\n| scenario | vehicle | driver |";
-    for (const ReportMetric& m : g.metrics) f << " " << m.label << " |";
+    for (const ReportMetric& m : g.metrics) {
+      f << " " << m.label << (m.unit[0] != '\0' ? fmt::format(" ({})", m.unit) : "") << " |";
+    }
     f << "\n|---|---|---|";
     for (size_t k = 0; k < g.metrics.size(); ++k) f << "---|";
     f << "\n";

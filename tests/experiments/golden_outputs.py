@@ -57,7 +57,7 @@ REPLAY = ("replay_bicycle", "run_bicycle_adjacent_autonovi",
           ["replay", "{run}", "--headless", "--screenshot", "{out}", "--every", "100", "--from", "1", "--to", "2",
            "--size", "320x240"])
 
-TIMING_NAME = re.compile(r"(^|[_ .])ms($|[_ ./])|wall")
+TIMING_NAME = re.compile(r"(^|[_ .(])ms($|[_ ./)])|wall")
 
 
 def is_timing_name(name):

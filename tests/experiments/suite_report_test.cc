@@ -75,7 +75,8 @@ TEST(SuiteReport, HeadlinePerDriverGroupsWithUnitsAndNa) {
     EXPECT_THAT(md, HasSubstr(group)) << group;
   }
   EXPECT_THAT(md, HasSubstr("| highway | hatchback | AutonoVi | yes | yes | 42.5 |"));
-  // Each metric has its unit and definition.
+  // Each metric has its unit (in its column's header too) and definition.
+  EXPECT_THAT(md, HasSubstr("| travel time (s) |"));
   EXPECT_THAT(md, HasSubstr("- **travel time** (s), `travel_time_s`: "));
   EXPECT_THAT(md, HasSubstr("- **peak jerk** (m/s^3), `max_abs_jerk_mps3`: "));
   // No gap to a pedestrian was recorded: n/a, never an empty cell.
