@@ -77,7 +77,9 @@ void Validate(const SessionConfig& c, const RoadMap* map) {
 }
 
 std::vector<std::string> SumoArgs(const SessionConfig& c) {
-  const fs::path run(c.run_dir);
+  // Output paths are absolute: SUMO resolves some of them (device.ssm.file)
+  // against the configuration file's folder, not the working directory.
+  const fs::path run = fs::absolute(c.run_dir);
   std::vector<std::string> a;
   if (!c.sumocfg.empty()) a.insert(a.end(), {"-c", Absolute(c.sumocfg)});
   if (!c.net_file.empty()) a.insert(a.end(), {"-n", Absolute(c.net_file)});
@@ -223,13 +225,13 @@ void Session::Impl::SyncRoute() {
   if (have == want || want == rejected_route) return;
   try {
     sumo->SetRoute(ego.id, want);
-  } catch (const SumoError& e) {
+  } catch (const SumoError& err) {
     // SUMO's route only keeps its bookkeeping (signals ahead, FCD) in step
     // with the project's route, which moves the ego; a route SUMO refuses
     // (its own connectivity view differs) is recorded, not fatal.
     rejected_route = want;
     warnings.push_back(fmt::format("t={:.2f} s: SUMO refused the ego's route from '{}': {}", raw.time_s,
-                                   want.front(), e.what()));
+                                   want.front(), err.what()));
   }
 }
 
