@@ -1,8 +1,12 @@
 #!/usr/bin/python3
 """Plots of a suite (or any directory of runs): for every scenario variant,
-PNGs of the ego's speed profile, its path over the network, and its gaps to
-the nearest vehicle / pedestrian / cyclist over time, each with one line per
-vehicle x driver (AutonoVi solid, SUMO's driver dashed).
+PNGs of the ego's speed profile, its lateral position along the route (the
+distance from the road's right edge against the distance driven: lane changes
+and swerves are steps and bumps), and its gaps to the nearest vehicle /
+pedestrian / cyclist over time (one panel per kind the runs met), each with
+one line per vehicle x driver (colour by vehicle, AutonoVi solid, SUMO's driver
+dashed; later lines thinner with shifted markers, so identical lines stay
+visible).
 
 Usage: scripts/plot_runs.py OUT_DIR [--data-dir DIR]
 
@@ -11,8 +15,8 @@ trace.csv beside it (written by experiments/metrics.cc WriteTraceCsv: time_s,
 x_m, y_m, speed_mps, gap_*_m, ttc_s, ...). Writes OUT_DIR/plots/<kind>_<id>.png
 and OUT_DIR/plots/plots.md (a Markdown list of the images), plus three overview
 figures with one panel per scenario variant: OUT_DIR/speed_profiles.png,
-OUT_DIR/ego_paths.png and OUT_DIR/gaps.png (the nearest gap of any type). Lane shapes for the
-path plots come from the scenario's network (experiments/scenarios/<name>.json
+OUT_DIR/ego_paths.png and OUT_DIR/gaps.png (the nearest gap of any type). The lanes for the
+lateral position come from the scenario's network (experiments/scenarios/<name>.json
 -> "network", relative to the data dir, default: this repository).
 Only Debian's python3-matplotlib and python3-numpy are needed.
 """
@@ -48,6 +52,7 @@ def read_trace(path):
     cols = {}
     if not rows:
         return cols
+    cols["_lanes"] = [r.get(LANE, "") for r in rows]
     for key in rows[0].keys():
         if key in (LANE, TTC_ACTOR):  # the text columns
             continue
@@ -70,8 +75,10 @@ def find_runs(out_dir):
     return runs
 
 
-def lane_shapes(scenario, data_dir):
-    """Polylines of the normal lanes of the scenario's network ([] if unknown)."""
+def lane_table(scenario, data_dir):
+    """The lanes of the scenario's network: lane id -> (centre line as an Nx2
+    array, centre's distance from its edge's right border in m). Internal
+    (junction) lanes included. {} when the network is unknown."""
     name = scenario.split(":")[0]
     spath = os.path.join(data_dir, "experiments", "scenarios", name + ".json")
     try:
@@ -79,56 +86,91 @@ def lane_shapes(scenario, data_dir):
             net = json.load(f)["network"]
         root = ET.parse(os.path.join(data_dir, net)).getroot()
     except (OSError, ValueError, KeyError, ET.ParseError):
-        return []
-    shapes = []
+        return {}
+    table = {}
     for edge in root.iter("edge"):
-        if edge.get("function"):
-            continue
-        for lane in edge.iter("lane"):
+        lanes = sorted(edge.iter("lane"), key=lambda l: int(l.get("index", "0")))
+        right = 0.0  # SUMO's lane 0 is the rightmost
+        for lane in lanes:
+            width = float(lane.get("width", "3.2"))
             pts = [tuple(float(v) for v in p.split(",")[:2]) for p in lane.get("shape", "").split()]
             if len(pts) >= 2:
-                shapes.append(np.array(pts))
-    return shapes
+                table[lane.get("id")] = (np.array(pts), right + 0.5 * width)
+            right += width
+    return table
+
+
+def signed_offset(shape, p):
+    """Signed distance of point p from the polyline (left of its direction > 0)."""
+    a, b = shape[:-1], shape[1:]
+    d = b - a
+    l2 = np.maximum(np.sum(d * d, axis=1), 1e-12)
+    u = np.clip(np.sum((p - a) * d, axis=1) / l2, 0.0, 1.0)
+    q = a + u[:, None] * d
+    dist = np.hypot(p[0] - q[:, 0], p[1] - q[:, 1])
+    k = int(np.argmin(dist))
+    cross = d[k, 0] * (p[1] - a[k, 1]) - d[k, 1] * (p[0] - a[k, 0])
+    return float(dist[k]) if cross >= 0 else -float(dist[k])
+
+
+def route_profile(t, lanes):
+    """Distance driven (m, along the ego's own path) and lateral position: the
+    ego centre's distance from the right border of the road it is on (its
+    lane's place among the edge's lanes plus its offset from the lane's centre
+    line). A lane change is a step of one lane width. NaN where the lane is
+    unknown (off-lane, inside a junction, or the network could not be read)."""
+    if X not in t or len(t[X]) == 0:
+        return None, None
+    x, y = t[X], t[Y]
+    step = np.hypot(np.diff(x), np.diff(y))
+    dist = np.concatenate([[0.0], np.cumsum(np.nan_to_num(step))])
+    lat = np.full(len(x), np.nan)
+    for i, lane in enumerate(t.get("_lanes", [])):
+        # Inside a junction (internal lanes ':...') lanes cross and overlap:
+        # no lateral position there, the line has a gap.
+        if lane in lanes and not lane.startswith(":") and np.isfinite(x[i]) and np.isfinite(y[i]):
+            shape, centre = lanes[lane]
+            lat[i] = centre + signed_offset(shape, np.array([x[i], y[i]]))
+    return dist, lat
 
 
 def label(m):
     return f"{m.get('vehicle', '?')} / {m.get('driver', '?')}"
 
 
-def style(m):
+VEHICLE_MARKERS = {"hatchback": "o", "sports": "s", "suv": "^"}
+
+
+def style(m, i=0, n=1):
+    """Colour by vehicle, line style by driver. Lines drawn later are thinner
+    and carry markers at places shifted per line, so a line drawn exactly over
+    another still shows both."""
     return dict(color=VEHICLE_COLORS.get(m.get("vehicle"), "black"),
-                linestyle=DRIVER_STYLES.get(m.get("driver"), ":"), linewidth=1.4)
+                linestyle=DRIVER_STYLES.get(m.get("driver"), ":"),
+                linewidth=max(0.8, 2.6 - 0.5 * i), marker=VEHICLE_MARKERS.get(m.get("vehicle"), "x"),
+                markersize=4, markevery=(0.1 * i / max(1, n), 0.1), alpha=0.9)
 
 
 def draw_speed(ax, runs, title):
-    for r in runs:
+    for i, r in enumerate(runs):
         t = r["trace"]
         if TIME in t:
-            ax.plot(t[TIME], t[SPEED], label=label(r["metrics"]), **style(r["metrics"]))
+            ax.plot(t[TIME], t[SPEED], label=label(r["metrics"]), **style(r["metrics"], i, len(runs)))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("ego speed (m/s)")
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
 
 
-def draw_path(ax, runs, title, shapes):
-    xs, ys = [], []
-    for r in runs:
-        t = r["trace"]
-        if X in t and len(t[X]):
-            ax.plot(t[X], t[Y], label=label(r["metrics"]), **style(r["metrics"]))
-            xs.extend([np.nanmin(t[X]), np.nanmax(t[X])])
-            ys.extend([np.nanmin(t[Y]), np.nanmax(t[Y])])
-    for s in shapes:
-        ax.plot(s[:, 0], s[:, 1], color="0.8", linewidth=0.8, zorder=0)
-    if xs:
-        pad = 20.0
-        ax.set_xlim(min(xs) - pad, max(xs) + pad)
-        ax.set_ylim(min(ys) - pad, max(ys) + pad)
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
+def draw_path(ax, runs, title, lanes):
+    for i, r in enumerate(runs):
+        dist, lat = route_profile(r["trace"], lanes)
+        if dist is not None and np.any(np.isfinite(lat)):
+            ax.plot(dist, lat, label=label(r["metrics"]), **style(r["metrics"], i, len(runs)))
+    ax.set_xlabel("distance driven (m)")
+    ax.set_ylabel("from the road's right edge (m)")
     ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
 
 
 def nearest_gap(t):
@@ -143,12 +185,21 @@ def nearest_gap(t):
     return out
 
 
-def draw_gap(ax, runs, title, key=None):
+def has_gap(runs, key=None):
+    """True when some run has a finite gap of this kind (any kind for None)."""
     for r in runs:
+        g = nearest_gap(r["trace"]) if key is None else r["trace"].get(key)
+        if g is not None and np.any(np.isfinite(g)):
+            return True
+    return False
+
+
+def draw_gap(ax, runs, title, key=None):
+    for i, r in enumerate(runs):
         t = r["trace"]
         g = nearest_gap(t) if key is None else t.get(key)
         if g is not None and np.any(np.isfinite(g)):
-            ax.plot(t[TIME], g, label=label(r["metrics"]), **style(r["metrics"]))
+            ax.plot(t[TIME], g, label=label(r["metrics"]), **style(r["metrics"], i, len(runs)))
     ax.set_ylabel("nearest gap (m)" if key is None else key.replace("_m", " (m)").replace("_", " "))
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
@@ -170,7 +221,7 @@ def save(fig, path):
     plt.close(fig)
 
 
-def per_scenario(group, scenario, plot_dir, shapes):
+def per_scenario(group, scenario, plot_dir, lanes):
     sid = scenario.replace(":", "-").replace("/", "_")
     files = [f"speed_{sid}.png", f"path_{sid}.png", f"gaps_{sid}.png"]
     fig, ax = plt.subplots(figsize=(8, 4.5))
@@ -178,13 +229,16 @@ def per_scenario(group, scenario, plot_dir, shapes):
     legend_once(fig, ax)
     fig.tight_layout(rect=(0, 0.08, 1, 1))
     save(fig, os.path.join(plot_dir, files[0]))
-    fig, ax = plt.subplots(figsize=(8, 6.5))
-    draw_path(ax, group, f"{scenario}: ego paths (grey: lane centre lines)", shapes)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    draw_path(ax, group, f"{scenario}: lateral position along the route (a lane change is a step)", lanes)
     legend_once(fig, ax)
     fig.tight_layout(rect=(0, 0.08, 1, 1))
     save(fig, os.path.join(plot_dir, files[1]))
-    fig, axes = plt.subplots(len(GAP_KEYS), 1, figsize=(8, 7.5), sharex=True)
-    for ax, (key, name) in zip(axes, GAP_KEYS):
+    # One panel per kind of actor the runs met (no empty panels).
+    kinds = [(k, n) for k, n in GAP_KEYS if has_gap(group, k)] or GAP_KEYS[:1]
+    fig, axes = plt.subplots(len(kinds), 1, figsize=(8, 2.5 * len(kinds) + 1.0), sharex=True, squeeze=False)
+    axes = axes[:, 0]
+    for ax, (key, name) in zip(axes, kinds):
         draw_gap(ax, group, f"{scenario}: closest {name}" if ax is axes[0] else f"closest {name}", key)
     axes[-1].set_xlabel("time (s)")
     legend_once(fig, axes)
@@ -193,12 +247,17 @@ def per_scenario(group, scenario, plot_dir, shapes):
     return files
 
 
-def overview(by_scenario, out_dir, shapes_of):
-    names = sorted(by_scenario)
-    ncols = 3
-    nrows = max(1, (len(names) + ncols - 1) // ncols)
+def overview(by_scenario, out_dir, lanes_of):
     for fname, kind in (("speed_profiles.png", "speed"), ("ego_paths.png", "path"),
                         ("gaps.png", "gap")):
+        # Only scenarios with something to draw get a panel.
+        if kind == "gap":
+            names = [n for n in sorted(by_scenario) if has_gap(by_scenario[n])]
+        else:
+            names = [n for n in sorted(by_scenario) if any(TIME in r["trace"] for r in by_scenario[n])]
+        names = names or sorted(by_scenario)
+        ncols = min(3, len(names))
+        nrows = max(1, (len(names) + ncols - 1) // ncols)
         fig, axes = plt.subplots(nrows, ncols, figsize=(5 * ncols, 3.4 * nrows), squeeze=False)
         for i, ax in enumerate(np.ravel(axes)):
             if i >= len(names):
@@ -208,7 +267,7 @@ def overview(by_scenario, out_dir, shapes_of):
             if kind == "speed":
                 draw_speed(ax, group, names[i])
             elif kind == "path":
-                draw_path(ax, group, names[i], shapes_of(names[i]))
+                draw_path(ax, group, names[i], lanes_of(names[i]))
             else:
                 draw_gap(ax, group, names[i])
                 ax.set_xlabel("time (s)")
@@ -231,21 +290,21 @@ def main(argv=None):
         by_scenario.setdefault(r["metrics"].get("scenario", "?"), []).append(r)
     plot_dir = os.path.join(args.out_dir, "plots")
     os.makedirs(plot_dir, exist_ok=True)
-    shapes_cache = {}
+    lanes_cache = {}
 
-    def shapes_of(scenario):
+    def lanes_of(scenario):
         base = scenario.split(":")[0]
-        if base not in shapes_cache:
-            shapes_cache[base] = lane_shapes(scenario, args.data_dir)
-        return shapes_cache[base]
+        if base not in lanes_cache:
+            lanes_cache[base] = lane_table(scenario, args.data_dir)
+        return lanes_cache[base]
 
     lines = ["# Plots", ""]
     for scenario in sorted(by_scenario):
         by_scenario[scenario].sort(
             key=lambda r: (r["metrics"].get("vehicle", ""), r["metrics"].get("driver", "")))
-        files = per_scenario(by_scenario[scenario], scenario, plot_dir, shapes_of(scenario))
+        files = per_scenario(by_scenario[scenario], scenario, plot_dir, lanes_of(scenario))
         lines += [f"## {scenario}", ""] + [f"![{f[:-4]}]({f})" for f in files] + [""]
-    overview(by_scenario, args.out_dir, shapes_of)
+    overview(by_scenario, args.out_dir, lanes_of)
     with open(os.path.join(plot_dir, "plots.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"plot_runs: {3 * len(by_scenario)} plots in {plot_dir}, overviews in {args.out_dir}")

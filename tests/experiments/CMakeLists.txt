@@ -15,6 +15,9 @@ autonovi_add_test(comfort_test SOURCES comfort_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 autonovi_add_test(metrics_test SOURCES metrics_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 120)
+# The plot script's geometry (lateral position, panels) on hand-made lanes.
+add_test(NAME plot_runs_unit_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_runs_unit_test.py)
+set_tests_properties(plot_runs_unit_test PROPERTIES LABELS experiments TIMEOUT 60)
 autonovi_add_test(plot_runs_test SOURCES plot_runs_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 180)
 # Density demand and sweeps (issue 6): against the real SUMO / autonovi binary.
