@@ -101,16 +101,17 @@ def lane_table(scenario, data_dir):
 
 
 def signed_offset(shape, p):
-    """Signed distance of point p from the polyline (left of its direction > 0)."""
+    """Signed distance of point p from the polyline, left of its direction
+    positive: the perpendicular distance to the line of its nearest segment
+    (also beyond the polyline's ends, where a car entering or leaving a lane
+    still is)."""
     a, b = shape[:-1], shape[1:]
     d = b - a
     l2 = np.maximum(np.sum(d * d, axis=1), 1e-12)
     u = np.clip(np.sum((p - a) * d, axis=1) / l2, 0.0, 1.0)
     q = a + u[:, None] * d
-    dist = np.hypot(p[0] - q[:, 0], p[1] - q[:, 1])
-    k = int(np.argmin(dist))
-    cross = d[k, 0] * (p[1] - a[k, 1]) - d[k, 1] * (p[0] - a[k, 0])
-    return float(dist[k]) if cross >= 0 else -float(dist[k])
+    k = int(np.argmin(np.hypot(p[0] - q[:, 0], p[1] - q[:, 1])))
+    return float((d[k, 0] * (p[1] - a[k, 1]) - d[k, 1] * (p[0] - a[k, 0])) / np.sqrt(l2[k]))
 
 
 def route_profile(t, lanes):
@@ -167,6 +168,8 @@ def draw_path(ax, runs, title, lanes):
         dist, lat = route_profile(r["trace"], lanes)
         if dist is not None and np.any(np.isfinite(lat)):
             ax.plot(dist, lat, label=label(r["metrics"]), **style(r["metrics"], i, len(runs)))
+    ax.set_ylim(bottom=min(0.0, ax.get_ylim()[0]), top=max(4.0, ax.get_ylim()[1]))  # at least a lane
+    ax.ticklabel_format(axis="y", useOffset=False)
     ax.set_xlabel("distance driven (m)")
     ax.set_ylabel("from the road's right edge (m)")
     ax.set_title(title, fontsize=9)

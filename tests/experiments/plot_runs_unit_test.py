@@ -30,6 +30,11 @@ class LateralPosition(unittest.TestCase):
         np.testing.assert_allclose(d, [0.0, np.hypot(10, 0.5), np.hypot(10, 0.5) + np.hypot(10, 2.7)])
         np.testing.assert_allclose(lat, [1.6, 2.1, 4.8])  # 0.5 m left of lane 0's centre
 
+    def test_before_a_lanes_start_the_offset_is_perpendicular(self):
+        # 2 m before lane e_0 starts, on its centre line extended: offset 0, not 2 m.
+        _, lat = plot_runs.route_profile(trace([-2.0], [-4.8], ["e_0"]), LANES)
+        np.testing.assert_allclose(lat, [1.6])
+
     def test_a_lane_change_is_a_step_of_one_lane_width(self):
         _, lat = plot_runs.route_profile(trace([0, 1], [-4.8, -1.6], ["e_0", "e_1"]), LANES)
         self.assertAlmostEqual(lat[1] - lat[0], 3.2)
