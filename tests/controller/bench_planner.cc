@@ -8,6 +8,7 @@
 
 #include <cstdio>
 
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -173,6 +174,21 @@ void BM_CostEvaluation(benchmark::State& st) {
 BENCHMARK(BM_CostEvaluation)
     ->Arg(25)->Arg(50)->Arg(100)->Arg(150)->Arg(200)->Arg(400)->Arg(800)
     ->Unit(benchmark::kMicrosecond);
+
+// One step of the kinematic state evolution q toward a target control
+// (dynamics/profile.h EvolveToward), the inner loop of every rollout; targets
+// alternate so that both the saturated and the settling branch are timed.
+void BM_EvolveToward(benchmark::State& st) {
+  const auto p = dynamics::ProfileFor("suv", 0.7, std::string(AUTONOVI_DATA_DIR) + "/dynamics/profiles");
+  dynamics::KinematicState x{0.0, 0.0, 0.0, 12.0, 0.0};
+  std::int64_t i = 0;
+  for (auto _ : st) {
+    x = dynamics::EvolveToward(x, (i & 1024) ? 20.0 : 5.0, (i & 512) ? 0.05 : -0.05, 0.1, p);
+    benchmark::DoNotOptimize(x);
+    ++i;
+  }
+}
+BENCHMARK(BM_EvolveToward)->Unit(benchmark::kNanosecond);
 
 }  // namespace
 }  // namespace autonovi

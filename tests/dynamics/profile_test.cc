@@ -3,9 +3,7 @@
 // mu interpolation.
 #include "dynamics/profile.h"
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <random>
 #include <string>
@@ -175,20 +173,8 @@ TEST(Profile, EvolveTowardSaturatesThenSettles) {
   EXPECT_EQ(x.speed_mps, 0.0);  // never backwards
 }
 
-TEST(Profile, EvolveTowardIsCheap) {
-  const auto p = ProfileFor("suv", 0.7, kProfileDir);
-  KinematicState x{0.0, 0.0, 0.0, 12.0, 0.0};
-  const int n = 2000000;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < n; ++i) {
-    x = EvolveToward(x, (i & 1024) ? 20.0 : 5.0, (i & 512) ? 0.05 : -0.05, 0.1, p);
-  }
-  const double ns =
-      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / n;
-  std::printf("EvolveToward: %.1f ns per call\n", ns);
-  EXPECT_TRUE(std::isfinite(x.x_m));
-  EXPECT_LT(ns, 2000.0);  // generous bound for a loaded 2-core CI and sanitizers (target ~50 ns)
-}
+// EvolveToward's cost per call is measured by bench_planner
+// (BM_EvolveToward), not by a timed unit test.
 
 TEST(Profile, FileRoundTripAndErrors) {
   auto p = ConstantProfile();
