@@ -26,7 +26,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "bridge/run_output.h"
 #include "experiments/cli_registry.h"
 #include "experiments/corpus.h"
 #include "experiments/corpus_report.h"
@@ -176,8 +175,9 @@ int Run(const CorpusArgs& a) {
     ++done;
     const bool ok = r.exit_code == 0;
     if (!ok) ++failed;
-    nlohmann::json ex{{"exit_code", r.exit_code}, {"signal", r.signal}, {"wall_s", r.wall_s}};
-    bridge::WriteJsonFile((fs::path(dirs[k]) / "exit.json").string(), bridge::RoundByUnit(ex));
+    TaskExit record;
+    record.result = r;
+    WriteTaskExit((fs::path(dirs[k]) / "exit.json").string(), record);
     Progress(tty, done, todo.size(), failed,
              fmt::format("{}: {} ({:.1f} s)", what[k],
                          ok ? "ok" : fmt::format("FAILED exit {}{}", r.exit_code,

@@ -104,7 +104,12 @@ std::optional<double> RequiredDeceleration(const OrientedBox& ego, double ego_sp
 // Samples in increasing time order (at least one); throws std::invalid_argument otherwise.
 ComfortReport EvaluateComfort(const std::vector<ComfortSample>& samples, const ComfortConfig& config = {});
 
-// metrics.json's "comfort" object (flat keys, units in the names).
+// metrics.json's "comfort" object: "filter" (method, order, windows), one
+// object per quantity ("lon_accel_mps2": {"min", "max", "bound": [lo, hi],
+// "outside_normal_s", "outside_emergency_s"}; a symmetric one has "max_abs"
+// and "bound": its limit), then time_outside_normal_s,
+// time_outside_emergency_s and emergency_s. Units are in the quantities'
+// names.
 nlohmann::json ComfortToJson(const ComfortReport& r, const ComfortConfig& config = {});
 
 }  // namespace autonovi::experiments

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "bridge/run_output.h"
+#include "experiments/executor.h"
 #include "experiments/run_dir.h"
 
 namespace autonovi::experiments {
@@ -18,16 +20,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::optional<json> ReadJsonFile(const fs::path& p) {
-  std::ifstream f(p);
-  if (!f) return std::nullopt;
-  try {
-    return json::parse(f);
-  } catch (const json::exception&) {
-    return std::nullopt;
-  }
-}
 
 // The last non-empty line of the run's output (exit 2 leaves no status.json
 // and says "autonovi run: error: ..."; a dying SUMO prints its assertion).
@@ -46,14 +38,13 @@ std::string Real(const std::optional<double>& v, int digits = 1) {
   return v ? fmt::format("{:.{}f}", *v, digits) : "n/a";
 }
 
-std::string CsvField(std::string s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c == '\n' ? ' ' : c;
+// corpus.csv keeps one line per run: a multi-line text (an error quoting
+// SUMO's output) is joined with spaces.
+std::string OneLine(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
   }
-  return out + "\"";
+  return s;
 }
 
 std::string MdCell(std::string s) {
@@ -126,10 +117,8 @@ CorpusRun ReadCorpusRun(const std::string& case_name, const std::string& driver,
     } else {
       // exit.json: written by `corpus run` when the child ends.
       std::string how = state == "missing" ? "no status.json" : "run did not finish (state " + state + ")";
-      if (const auto ex = ReadJsonFile(dir / "exit.json")) {
-        const int sig = ex->value("signal", 0);
-        how += sig != 0 ? fmt::format(", killed by signal {}", sig)
-                        : fmt::format(", exit {}", ex->value("exit_code", -1));
+      if (const auto ex = ReadTaskExit(run_dir)) {
+        how += ex->signal != 0 ? fmt::format(", killed by signal {}", ex->signal) : fmt::format(", exit {}", ex->exit_code);
       }
       const std::string last = LastLine(dir / "stdout.log");
       error = last.empty() ? how : how + ": " + last;
@@ -229,33 +218,46 @@ CorpusHeadline WriteCorpusReport(const std::string& out_dir, const std::vector<C
   }
   fs::create_directories(out_dir);
   {
-    const fs::path p = fs::path(out_dir) / "corpus.csv";
-    std::ofstream f(p);
-    if (!f) throw std::runtime_error(fmt::format("cannot write {}", p.string()));
-    f << "case,kind,vehicle,density,route_length_m,driver,state,error,passed,completed,collisions,"
-         "collisions_at_fault,travel_time_s,depart_delay_s,max_standstill_s,aborted,verdict";
-    for (const auto& k : comfort_keys) f << ",comfort_" << k;
-    f << ",run_dir\n";
+    std::vector<std::string> header = {"case",     "kind",   "vehicle",   "density",    "route_length_m",
+                                       "driver",   "state",  "error",     "passed",     "completed",
+                                       "collisions", "collisions_at_fault", "travel_time_s", "depart_delay_s",
+                                       "max_standstill_s", "aborted", "verdict"};
+    for (const auto& k : comfort_keys) header.push_back("comfort_" + k);
+    header.push_back("run_dir");
+    bridge::CsvWriter f;
+    f.Open((fs::path(out_dir) / "corpus.csv").string(), header);
     size_t i = 0;
     for (const CorpusCase& c : cases) {
       for (size_t k = 0; k < drivers.size(); ++k, ++i) {
         const CorpusRun& r = runs[i];
         std::string verdict;
         for (const auto& v : r.verdict) verdict += (verdict.empty() ? "" : "; ") + v;
-        f << CsvField(c.name) << "," << c.generator.value("kind", "") << "," << c.vehicle << ","
-          << c.generator.value("density", "") << "," << fmt::format("{:.0f}", c.route_length_m) << "," << r.driver
-          << "," << r.state << "," << CsvField(r.error) << "," << Yn(r.passed) << "," << Yn(r.completed) << ","
-          << Int(r.collisions) << "," << Int(r.collisions_at_fault) << "," << Real(r.travel_time_s, 2) << ","
-          << Real(r.depart_delay_s, 2) << "," << Real(r.max_standstill_s, 2) << "," << CsvField(r.aborted) << ","
-          << CsvField(verdict);
+        std::vector<std::string> row = {c.name,
+                                        c.generator.value("kind", ""),
+                                        c.vehicle,
+                                        c.generator.value("density", ""),
+                                        fmt::format("{:.0f}", c.route_length_m),
+                                        r.driver,
+                                        r.state,
+                                        OneLine(r.error),
+                                        Yn(r.passed),
+                                        Yn(r.completed),
+                                        Int(r.collisions),
+                                        Int(r.collisions_at_fault),
+                                        Real(r.travel_time_s, 2),
+                                        Real(r.depart_delay_s, 2),
+                                        Real(r.max_standstill_s, 2),
+                                        OneLine(r.aborted),
+                                        OneLine(verdict)};
         for (const auto& key : comfort_keys) {
           std::string cell = "n/a";
           if (const json* v = FindMetric(r.comfort, key); v != nullptr && !v->is_null()) {
             cell = v->is_number() ? fmt::format("{:.3g}", v->get<double>()) : v->dump();
           }
-          f << "," << CsvField(cell);
+          row.push_back(OneLine(cell));
         }
-        f << "," << CsvField(r.run_dir) << "\n";
+        row.push_back(r.run_dir);
+        f.Row(row);
       }
     }
   }

@@ -500,15 +500,19 @@ int RunTask(const std::string& dir, size_t index) {
   }
   char host[256] = {0};
   gethostname(host, sizeof(host) - 1);
-  bridge::WriteJsonFile(ExitFile(t),
-                        bridge::RoundByUnit(json{{"exit_code", r.exit_code},
-                             {"signal", r.signal},
-                             {"wall_s", r.wall_s},
-                             {"slurm_job", job},
-                             {"host", host},
-                             {"task", index},
-                             {"submission", dir}}));
+  WriteTaskExit(ExitFile(t), {r, true, job, host, dir, index});
   return r.signal != 0 ? 128 + r.signal : r.exit_code;
+}
+
+void WriteTaskExit(const std::string& path, const TaskExit& e) {
+  json j{{"exit_code", e.result.exit_code}, {"signal", e.result.signal}, {"wall_s", e.result.wall_s}};
+  if (e.array_task) {
+    j["slurm_job"] = e.slurm_job;
+    j["host"] = e.host;
+    j["task"] = e.task;
+    j["submission"] = e.submission;
+  }
+  bridge::WriteJsonFile(path, bridge::RoundByUnit(j));
 }
 
 std::optional<ChildResult> ReadTaskExit(const std::string& run_dir) {

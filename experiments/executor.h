@@ -119,8 +119,21 @@ std::vector<std::string> SubmissionDirs(const std::string& out_dir);
 // (128 + signal when killed).
 int RunTask(const std::string& submission_dir, size_t index);
 
-// RUN_DIR/task_exit.json (else RUN_DIR/exit.json, the corpus's record) as a
-// ChildResult; nullopt when absent or unreadable.
+// How a run's process ended: RUN_DIR/task_exit.json (written by `autonovi
+// task`) and RUN_DIR/exit.json (written by `corpus run` for each local child)
+// hold the same object, {"exit_code", "signal", "wall_s"} and, for an array
+// task, where it ran ("slurm_job", "host", "task", "submission"). wall_s is
+// rounded to 1 ms (bridge::RoundByUnit).
+struct TaskExit {
+  ChildResult result;
+  bool array_task = false;  // the fields below are written only for an array task
+  std::string slurm_job, host, submission;
+  size_t task = 0;
+};
+// Writes `path` atomically.
+void WriteTaskExit(const std::string& path, const TaskExit& exit);
+// RUN_DIR/task_exit.json (else RUN_DIR/exit.json) as a ChildResult; nullopt
+// when absent or unreadable.
 std::optional<ChildResult> ReadTaskExit(const std::string& run_dir);
 
 // `autonovi status OUT`: progress from the run directories (OUT/runs/* and

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include <fmt/format.h>
 #include <tinyxml2.h>
 
 #include "bridge/collision_audit.h"
@@ -342,28 +343,16 @@ RunMetrics MetricsAccumulator::Evaluate(bool with_comfort) const {
 }
 
 void WriteTraceCsv(const std::string& path, const std::vector<MetricsAccumulator::TraceRow>& rows) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write trace");
-  for (size_t i = 0; i < TraceCsvColumns().size(); ++i) out << (i ? "," : "") << TraceCsvColumns()[i];
-  out << "\n";
-  auto opt = [&out](const std::optional<double>& v) {
-    out << ',';
-    if (v) out << *v;
-  };
-  out.precision(10);
+  bridge::CsvWriter csv;
+  csv.Open(path, TraceCsvColumns());
+  // 10 significant digits; an absent value is an empty cell.
+  const auto num = [](double v) { return fmt::format("{:.10g}", v); };
+  const auto opt = [&num](const std::optional<double>& v) { return v ? num(*v) : std::string(); };
   for (const auto& r : rows) {
-    out << r.time_s << ',' << r.x_m << ',' << r.y_m << ',' << r.heading_rad << ',' << r.speed_mps
-        << ',' << r.accel_mps2 << ',' << r.lat_accel_mps2 << ',' << r.jerk_mps3 << ','
-        << r.lane_id;
-    opt(r.gap_vehicle_m);
-    opt(r.gap_pedestrian_m);
-    opt(r.gap_cyclist_m);
-    opt(r.ttc_s);
-    out << ',' << r.ttc_actor;
-    opt(r.planner_ms);
-    out << '\n';
+    csv.Row({num(r.time_s), num(r.x_m), num(r.y_m), num(r.heading_rad), num(r.speed_mps), num(r.accel_mps2),
+             num(r.lat_accel_mps2), num(r.jerk_mps3), r.lane_id, opt(r.gap_vehicle_m), opt(r.gap_pedestrian_m),
+             opt(r.gap_cyclist_m), opt(r.ttc_s), r.ttc_actor, opt(r.planner_ms)});
   }
-  if (!out) throw std::runtime_error(path + ": write failed");
 }
 
 std::optional<SsmMinTtc> ParseSsmMinTtc(const std::string& path, const std::string& vehicle_id) {

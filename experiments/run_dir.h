@@ -7,7 +7,25 @@
 // (tests/experiments/run_dir_test.cc), and so is the column schema the Python
 // plots read (experiments/run_dir_schema.json).
 //
-// Each file has one writer and one reader. The JSON files are structs:
+// Each file has one writer and at most one reader in the program (a file
+// without one is read by people, and by tests, which split its lines with
+// bridge::SplitCsvLine):
+//   config.json          bridge::RunConfigToJson (session) / ReadRunConfig
+//   status.json          WriteRunStatus (runner) / ReadRunStatus
+//   metrics.json         WriteMetricsJson (runner) / ReadMetricsJson
+//   ego_log.csv          Session (bridge::EgoLogBaseColumns + EgoLogExtraCells) / LoadRunRecording (behavior)
+//   planner.csv          PlannerCsvWriter / ReadPlannerCsv
+//   plan_overlay.csv     PlanOverlayWriter / ReadPlanOverlay
+//   trace.csv            WriteTraceCsv (experiments/metrics.h) / scripts/plot_runs.py
+//   collisions.csv, sumo_collisions.csv, summary.json
+//                        Session (bridge/session.cc) / none
+//   sweep_run.json       WriteSweepRun / ReadSweepRun (experiments/sweep.h)
+//   exit.json, task_exit.json
+//                        WriteTaskExit / ReadTaskExit (experiments/executor.h)
+// The names the Python scripts read (CSV columns, metrics.json and
+// sweep_run.json keys, sweep.csv's columns) are repeated in
+// experiments/run_dir_schema.json, which a test compares with this module.
+// The JSON files are structs:
 // config.json is bridge::RunConfig (bridge/run_config.h, because the session
 // in bridge/ writes it), status.json RunStatus and metrics.json RunMetrics
 // (below), each with its (de)serialisation in one place.

@@ -312,11 +312,10 @@ json RunParams(const SweepSpec& spec, const Scenario& sc, const std::string& veh
 // Finished earlier with the same parameters.
 bool AlreadyDone(const PlannedRun& p) {
   if (!RunFinished(p.r.run_dir)) return false;
-  std::ifstream f(fs::path(p.r.run_dir) / "sweep_run.json");
-  if (!f) return true;  // pre-existing result without bookkeeping: trust it
   try {
-    return json::parse(f).value("params", json()) == p.params;
-  } catch (const json::exception&) {
+    const std::optional<SweepRunRecord> rec = ReadSweepRun(p.r.run_dir);
+    return !rec || rec->params == p.params;  // without bookkeeping (a pre-existing result): trust it
+  } catch (const RunDirError&) {
     return false;
   }
 }
@@ -330,15 +329,7 @@ std::vector<std::string> Prepare(const PlannedRun& p, const Scenario& sc, const 
   const std::string demand = fs::absolute(dir / "demand.rou.xml").string();
   const DemandSummary ds = WriteDemand(map, DemandFor(sc, spec, p.r.density, p.r.seed), demand);
   const std::string scenario_file = WriteRunScenario(sc, dir.string(), demand, spec.replace_routes);
-  bridge::WriteJsonFile((dir / "sweep_run.json").string(),
-                        json{{"params", p.params},
-                             {"demand", bridge::RoundByUnit({{"initial_vehicles", ds.initial_vehicles},
-                                         {"flow_vehicles", ds.flow_vehicles},
-                                         {"pedestrians", ds.pedestrians},
-                                         {"cyclists", ds.cyclists},
-                                         {"drivable_lane_km", ds.drivable_lane_km},
-                                         {"entry_lanes", ds.entry_lanes},
-                                         {"warnings", ds.warnings}})}});
+  WriteSweepRun(dir.string(), {p.params, ds});
   std::vector<std::string> cmd = {exe, "sweep-child", dir.string(), "--", exe, "run", scenario_file + (sc.variant.empty() ? "" : ":" + sc.variant),
                                   "--vehicle", p.r.vehicle, "--seed", std::to_string(p.r.seed),
                                   "--driver", spec.driver, "--out", dir.string(), "--force"};
@@ -513,6 +504,93 @@ void Count(SweepOutcome& out, const std::vector<PlannedRun>& plan) {
 }
 
 }  // namespace
+
+namespace {
+
+json SweepRunJson(const SweepRunRecord& r) {
+  json j{{"params", r.params}};
+  if (r.demand) {
+    const DemandSummary& ds = *r.demand;
+    j["demand"] = bridge::RoundByUnit({{"initial_vehicles", ds.initial_vehicles},
+                                       {"flow_vehicles", ds.flow_vehicles},
+                                       {"pedestrians", ds.pedestrians},
+                                       {"cyclists", ds.cyclists},
+                                       {"drivable_lane_km", ds.drivable_lane_km},
+                                       {"entry_lanes", ds.entry_lanes},
+                                       {"warnings", ds.warnings}});
+  }
+  return j;
+}
+
+void KeysInto(const json& j, const std::string& prefix, std::vector<std::string>* out) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (it->is_object()) {
+      KeysInto(*it, key, out);
+    } else {
+      out->push_back(key);
+    }
+  }
+}
+
+}  // namespace
+
+void WriteSweepRun(const std::string& run_dir, const SweepRunRecord& record) {
+  bridge::WriteJsonFile((fs::path(run_dir) / "sweep_run.json").string(), SweepRunJson(record));
+}
+
+std::optional<SweepRunRecord> ReadSweepRun(const std::string& run_dir) {
+  const fs::path p = fs::path(run_dir) / "sweep_run.json";
+  std::ifstream f(p);
+  if (!f) return std::nullopt;
+  const auto bad = [&p](const std::string& what) { return RunDirError(fmt::format("{}: {}", p.string(), what)); };
+  json j;
+  try {
+    j = json::parse(f);
+  } catch (const json::exception& e) {
+    throw bad(fmt::format("not valid JSON: {}", e.what()));
+  }
+  if (!j.is_object() || !j.contains("params") || !j["params"].is_object()) throw bad("no \"params\" object");
+  SweepRunRecord r;
+  r.params = j["params"];
+  if (!j.contains("demand")) return r;
+  const json& d = j["demand"];
+  if (!d.is_object()) throw bad(fmt::format("demand: expected an object, got {}", d.dump()));
+  DemandSummary ds;
+  const std::pair<const char*, int*> counts[] = {{"initial_vehicles", &ds.initial_vehicles},
+                                                 {"flow_vehicles", &ds.flow_vehicles},
+                                                 {"pedestrians", &ds.pedestrians},
+                                                 {"cyclists", &ds.cyclists},
+                                                 {"entry_lanes", &ds.entry_lanes}};
+  for (const auto& [key, field] : counts) {
+    if (!d.contains(key)) continue;
+    if (!d[key].is_number_integer()) throw bad(fmt::format("demand.{}: expected an integer, got {}", key, d[key].dump()));
+    *field = d[key].get<int>();
+  }
+  if (d.contains("drivable_lane_km")) {
+    if (!d["drivable_lane_km"].is_number()) {
+      throw bad(fmt::format("demand.drivable_lane_km: expected a number, got {}", d["drivable_lane_km"].dump()));
+    }
+    ds.drivable_lane_km = d["drivable_lane_km"].get<double>();
+  }
+  if (d.contains("warnings")) {
+    if (!d["warnings"].is_array()) throw bad("demand.warnings: expected an array of strings");
+    for (const json& w : d["warnings"]) {
+      if (!w.is_string()) throw bad("demand.warnings: expected an array of strings");
+      ds.warnings.push_back(w.get<std::string>());
+    }
+  }
+  r.demand = ds;
+  return r;
+}
+
+std::vector<std::string> SweepRunKeys() {
+  const SweepRunRecord r{RunParams(SweepSpec{}, Scenario{}, "", DensityPoint{}, 0, 0), DemandSummary{}};
+  std::vector<std::string> keys;
+  KeysInto(SweepRunJson(r), "", &keys);
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
 
 // ------------------------------------------------------------ RunSweep --
 
@@ -714,17 +792,17 @@ std::string Num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) :
 struct RunRow {
   const SweepRunResult* run;
   std::optional<PlannerStats> stats;
-  json demand;
+  std::optional<DemandSummary> demand;
   std::optional<RunMetrics> metrics;
 };
 
 RunRow Collect(const SweepRunResult& r) {
-  RunRow row{&r, std::nullopt, json::object(), std::nullopt};
+  RunRow row{&r, std::nullopt, std::nullopt, std::nullopt};
   const fs::path dir(r.run_dir);
   try {
-    std::ifstream f(dir / "sweep_run.json");
-    if (f) row.demand = json::parse(f).value("demand", json::object());
-  } catch (const std::exception&) {
+    if (const auto rec = ReadSweepRun(r.run_dir)) row.demand = rec->demand;
+  } catch (const RunDirError&) {
+    // An unreadable sweep_run.json leaves the demand cells empty.
   }
   if (r.state == "done" || r.state == "skipped") {
     row.metrics = ReadMetricsJson(r.run_dir);
@@ -738,7 +816,7 @@ RunRow Collect(const SweepRunResult& r) {
   return row;
 }
 
-const char* kStatColumns[] = {"planner_updates", "total_ms_p50", "total_ms_p99", "total_ms_mean", "total_ms_max",
+constexpr const char* kStatColumns[] = {"planner_updates", "total_ms_p50", "total_ms_p99", "total_ms_mean", "total_ms_max",
                               "collision_ms_per_trajectory", "cost_ms_per_candidate", "neighbors_mean",
                               "neighbors_max", "candidates_mean", "costed_mean", "collision_checked_mean"};
 
@@ -764,20 +842,19 @@ void WriteCsv(const fs::path& path, const std::vector<RunRow>& rows) {
   }
   std::ostringstream f;
   {
-    f << "run_id,vehicle,vehicles_per_km_lane,pedestrians_per_hour,cyclists_per_hour,seed,candidates,state,error,"
-         "run_dir,"
-         "demand_initial_vehicles,demand_flow_vehicles,demand_pedestrians,demand_cyclists";
-    for (const char* c : kStatColumns) f << "," << c;
+    const std::vector<std::string>& columns = SweepCsvColumns();
+    for (size_t c = 0; c < columns.size(); ++c) f << (c ? "," : "") << columns[c];
     for (const auto& k : metric_keys) f << "," << Csv("m." + k);
     f << "\n";
     for (size_t i = 0; i < rows.size(); ++i) {
       const SweepRunResult& r = *rows[i].run;
-      const json& d = rows[i].demand;
+      const std::optional<DemandSummary>& d = rows[i].demand;
       f << Csv(r.id) << "," << r.vehicle << "," << Num(r.density.vehicles_per_km_lane) << ","
         << Num(r.density.pedestrians_per_hour) << "," << Num(r.density.cyclists_per_hour) << "," << r.seed << "," << r.candidates << ","
         << r.state << "," << Csv(r.error) << "," << Csv(r.run_dir);
-      for (const char* k : {"initial_vehicles", "flow_vehicles", "pedestrians", "cyclists"}) {
-        f << "," << (d.contains(k) ? std::to_string(d[k].get<long>()) : "");
+      for (const int n : {d ? d->initial_vehicles : 0, d ? d->flow_vehicles : 0, d ? d->pedestrians : 0,
+                          d ? d->cyclists : 0}) {
+        f << "," << (d ? std::to_string(n) : "");
       }
       for (const auto& c : StatCells(rows[i].stats)) f << "," << c;
       for (const auto& k : metric_keys) {
@@ -865,6 +942,18 @@ void WriteSummary(const fs::path& path, const std::vector<RunRow>& rows) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& SweepCsvColumns() {
+  static const std::vector<std::string> c = [] {
+    std::vector<std::string> v = {"run_id", "vehicle", "vehicles_per_km_lane", "pedestrians_per_hour",
+                                  "cyclists_per_hour", "seed", "candidates", "state", "error", "run_dir",
+                                  "demand_initial_vehicles", "demand_flow_vehicles", "demand_pedestrians",
+                                  "demand_cyclists"};
+    v.insert(v.end(), std::begin(kStatColumns), std::end(kStatColumns));
+    return v;
+  }();
+  return c;
+}
 
 std::pair<std::string, std::string> WriteSweepResults(const std::string& out_dir,
                                                       const std::vector<SweepRunResult>& runs) {

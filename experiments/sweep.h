@@ -41,6 +41,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/demand.h"
 #include "experiments/executor.h"
 
 namespace autonovi::experiments {
@@ -124,6 +125,27 @@ SweepOutcome RunSweep(const SweepSpec& spec);
 // task_exit.json of its task, else "failed: never ran") and writes sweep.csv,
 // summary.md and the plots as the local executor does.
 SweepOutcome CollectSweep(const std::string& out_dir, const std::string& submission_dir);
+
+// RUN_DIR/sweep_run.json, written by the sweep before the run starts and read
+// when a sweep starts again (the same params keep a finished run) and when it
+// collects (sweep.csv's demand columns). The demand's numbers are rounded by
+// unit (bridge::RoundByUnit); the params, the run's inputs, are written as
+// they are.
+struct SweepRunRecord {
+  nlohmann::json params;  // the run's grid point (SweepRunKeys: "params.*")
+  std::optional<DemandSummary> demand;
+};
+void WriteSweepRun(const std::string& run_dir, const SweepRunRecord& record);
+// nullopt when RUN_DIR/sweep_run.json does not exist; throws RunDirError
+// (experiments/run_dir.h) naming the file when it is not JSON, has no
+// "params" object or a demand value of the wrong type.
+std::optional<SweepRunRecord> ReadSweepRun(const std::string& run_dir);
+// Every key WriteSweepRun writes, nested keys joined with '.', sorted (the
+// "sweep_run" list of experiments/run_dir_schema.json).
+std::vector<std::string> SweepRunKeys();
+// sweep.csv's columns before its metric columns, which are "m." + a
+// metrics.json key (MetricColumns), in the order the runs report them.
+const std::vector<std::string>& SweepCsvColumns();
 
 // Planner timing statistics of one planner.csv (per planning update).
 struct PlannerStats {

@@ -21,6 +21,15 @@ import subprocess
 import sys
 import time
 
+import run_dir_schema  # scripts/run_dir_schema.py
+
+# The names read below, from experiments/run_dir_schema.json.
+SCENARIO, VEHICLE, DRIVER, SEED, DENSITY, PEDS, BIKES, CANDIDATES, END, REPLACE, FULL = (
+    k.split(".", 1)[1] for k in run_dir_schema.sweep_run(
+        "params.scenario", "params.vehicle", "params.driver", "params.seed", "params.vehicles_per_km_lane",
+        "params.pedestrians_per_hour", "params.cyclists_per_hour", "params.candidates", "params.end_s",
+        "params.replace_routes", "params.full_evaluation"))
+STATE, = run_dir_schema.columns("sweep.csv", "state")
 READ_BY_COLLECT = ["status.json", "metrics.json", "planner.csv", "sweep_run.json"]
 
 
@@ -31,18 +40,18 @@ def build(template, n, out):
     with open(os.path.join(template, "sweep_run.json")) as f:
         run = json.load(f)
     params = run["params"]
-    scenario = params["scenario"]
+    scenario = params[SCENARIO]
     run_id_prefix = scenario.replace(":", "-")
-    peds, bikes = params.get("pedestrians_per_hour", 0.0), params.get("cyclists_per_hour", 0.0)
+    peds, bikes = params.get(PEDS, 0.0), params.get(BIKES, 0.0)
     label = (f"-p{peds:g}" if peds > 0 else "") + (f"-c{bikes:g}" if bikes > 0 else "")
     tasks = []
     for k in range(1, n + 1):
-        d = os.path.join(out, "runs", f"{run_id_prefix}-{params['vehicle']}-d{k}{label}-s1")
+        d = os.path.join(out, "runs", f"{run_id_prefix}-{params[VEHICLE]}-d{k}{label}-s1")
         os.makedirs(d)
         for name in READ_BY_COLLECT:
             src = os.path.join(template, name)
             if name == "sweep_run.json":
-                p = dict(params, vehicles_per_km_lane=float(k), seed=1)
+                p = dict(params, **{DENSITY: float(k), SEED: 1})
                 with open(os.path.join(d, name), "w") as f:
                     json.dump(dict(run, params=p), f)
             else:
@@ -50,15 +59,15 @@ def build(template, n, out):
         tasks.append({"id": os.path.basename(d), "argv": ["true"], "run_dir": d, "log": os.path.join(d, "stdout.log")})
     spec = {
         "scenario": scenario,
-        "vehicles": [params["vehicle"]],
+        "vehicles": [params[VEHICLE]],
         "densities": [{"vehicles_per_km_lane": float(k), "pedestrians_per_hour": peds, "cyclists_per_hour": bikes}
                       for k in range(1, n + 1)],
         "seeds": [1],
-        "candidates": [params.get("candidates", 0)],
-        "driver": params["driver"],
-        "end_s": params["end_s"],
-        "replace_routes": params["replace_routes"],
-        "full_evaluation": params["full_evaluation"],
+        "candidates": [params.get(CANDIDATES, 0)],
+        "driver": params[DRIVER],
+        "end_s": params[END],
+        "replace_routes": params[REPLACE],
+        "full_evaluation": params[FULL],
         "out": out,
         "plots": False,
     }
@@ -92,8 +101,8 @@ def main():
         csv_path = os.path.join(out, "sweep.csv")
         with open(csv_path) as f:
             rows = list(csv.DictReader(f))
-        if len(rows) != n or any(r["state"] != "done" for r in rows):
-            sys.exit(f"N={n}: sweep.csv has {len(rows)} rows, states {sorted(set(r['state'] for r in rows))}")
+        if len(rows) != n or any(r[STATE] != "done" for r in rows):
+            sys.exit(f"N={n}: sweep.csv has {len(rows)} rows, states {sorted(set(r[STATE] for r in rows))}")
         size = os.path.getsize(csv_path)
         print(f"{n},{best:.3f},{1000 * best / n:.3f},{size}")
         sys.stdout.flush()

@@ -10,7 +10,8 @@ visible).
 
 Usage: scripts/plot_runs.py OUT_DIR [--data-dir DIR]
 
-Reads every OUT_DIR/**/metrics.json (keys: scenario, vehicle, driver) and the
+Reads every OUT_DIR/**/metrics.json (keys: scenario, vehicle, driver; the names come from
+experiments/run_dir_schema.json through scripts/run_dir_schema.py) and the
 trace.csv beside it (written by experiments/metrics.cc WriteTraceCsv: time_s,
 x_m, y_m, speed_mps, gap_*_m, ttc_s, ...). Writes OUT_DIR/plots/<kind>_<id>.png
 and OUT_DIR/plots/plots.md (a Markdown list of the images), plus three overview
@@ -43,6 +44,7 @@ TIME, X, Y, SPEED, LANE, TTC_ACTOR, GAP_VEHICLE, GAP_PEDESTRIAN, GAP_CYCLIST = r
     "trace.csv", "time_s", "x_m", "y_m", "speed_mps", "lane_id", "ttc_actor", "gap_vehicle_m",
     "gap_pedestrian_m", "gap_cyclist_m")
 GAP_KEYS = ((GAP_VEHICLE, "vehicle"), (GAP_PEDESTRIAN, "pedestrian"), (GAP_CYCLIST, "cyclist"))
+M_SCENARIO, M_VEHICLE, M_DRIVER = run_dir_schema.metrics("scenario", "vehicle", "driver")
 
 
 def read_trace(path):
@@ -136,7 +138,7 @@ def route_profile(t, lanes):
 
 
 def label(m):
-    return f"{m.get('vehicle', '?')} / {m.get('driver', '?')}"
+    return f"{m.get(M_VEHICLE, '?')} / {m.get(M_DRIVER, '?')}"
 
 
 VEHICLE_MARKERS = {"hatchback": "o", "sports": "s", "suv": "^"}
@@ -146,9 +148,9 @@ def style(m, i=0, n=1):
     """Colour by vehicle, line style by driver. Lines drawn later are thinner
     and carry markers at places shifted per line, so a line drawn exactly over
     another still shows both."""
-    return dict(color=VEHICLE_COLORS.get(m.get("vehicle"), "black"),
-                linestyle=DRIVER_STYLES.get(m.get("driver"), ":"),
-                linewidth=max(0.8, 2.6 - 0.5 * i), marker=VEHICLE_MARKERS.get(m.get("vehicle"), "x"),
+    return dict(color=VEHICLE_COLORS.get(m.get(M_VEHICLE), "black"),
+                linestyle=DRIVER_STYLES.get(m.get(M_DRIVER), ":"),
+                linewidth=max(0.8, 2.6 - 0.5 * i), marker=VEHICLE_MARKERS.get(m.get(M_VEHICLE), "x"),
                 markersize=4, markevery=(0.1 * i / max(1, n), 0.1), alpha=0.9)
 
 
@@ -290,7 +292,7 @@ def main(argv=None):
         return 2
     by_scenario = {}
     for r in runs:
-        by_scenario.setdefault(r["metrics"].get("scenario", "?"), []).append(r)
+        by_scenario.setdefault(r["metrics"].get(M_SCENARIO, "?"), []).append(r)
     plot_dir = os.path.join(args.out_dir, "plots")
     os.makedirs(plot_dir, exist_ok=True)
     lanes_cache = {}
@@ -304,7 +306,7 @@ def main(argv=None):
     lines = ["# Plots", ""]
     for scenario in sorted(by_scenario):
         by_scenario[scenario].sort(
-            key=lambda r: (r["metrics"].get("vehicle", ""), r["metrics"].get("driver", "")))
+            key=lambda r: (r["metrics"].get(M_VEHICLE, ""), r["metrics"].get(M_DRIVER, "")))
         files = per_scenario(by_scenario[scenario], scenario, plot_dir, lanes_of(scenario))
         lines += [f"## {scenario}", ""] + [f"![{f[:-4]}]({f})" for f in files] + [""]
     overview(by_scenario, args.out_dir, lanes_of)

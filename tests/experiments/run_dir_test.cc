@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -16,7 +17,9 @@
 
 #include "bridge/run_config.h"
 #include "dynamics/vehicle_params.h"
+#include "experiments/executor.h"
 #include "experiments/replay.h"
+#include "experiments/sweep.h"
 
 namespace autonovi::experiments {
 namespace {
@@ -455,6 +458,112 @@ TEST(MetricsFile, ColumnsAreEveryScalarWithNestedKeysJoined) {
   EXPECT_EQ(*FindMetric(c, "passed"), false);
   EXPECT_EQ(*FindMetric(c, "comfort.lon_jerk_mps3.max_abs"), 5.0);
   EXPECT_EQ(*FindMetric(c, "comfort.lon_accel_mps2.min"), -1.25);
+}
+
+// The lists of `section` in the schema file equal `want`; the message shows
+// the line the file should hold.
+void ExpectSchemaList(const nlohmann::json& schema, const std::string& section, const std::vector<std::string>& want) {
+  ASSERT_TRUE(schema.contains(section)) << "experiments/run_dir_schema.json has no \"" << section << "\"";
+  EXPECT_EQ(schema.at(section).get<std::vector<std::string>>(), want)
+      << "experiments/run_dir_schema.json \"" << section << "\" differs from the C++ module; it should be:\n  \""
+      << section << "\": " << nlohmann::json(want).dump();
+}
+
+// Every key metrics.json can hold (the optional ones included), nested keys
+// joined with '.', an array as one key, sorted.
+std::vector<std::string> MetricKeys() {
+  RunMetrics m = SampleMetrics();  // every optional part present
+  m.aborted = "aborted";
+  m.partial = true;
+  std::vector<std::string> keys;
+  const std::function<void(const nlohmann::json&, const std::string&)> walk = [&](const nlohmann::json& j,
+                                                                                   const std::string& prefix) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
+      if (it->is_object()) {
+        walk(*it, key);
+      } else {
+        keys.push_back(key);
+      }
+    }
+  };
+  walk(MetricsToJson(m), "");
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+TEST(RunDirSchemaFile, MetricsSweepRunAndSweepCsvNamesAreTheModules) {
+  const nlohmann::json schema = nlohmann::json::parse(Slurp(kRoot / "experiments" / "run_dir_schema.json"));
+  ExpectSchemaList(schema, "metrics", MetricKeys());
+  ExpectSchemaList(schema, "sweep_run", SweepRunKeys());
+  ExpectSchemaList(schema, "sweep_csv", SweepCsvColumns());
+}
+
+TEST(RunDirSchemaFile, MetricKeysHoldEveryKeyWritten) {
+  const std::vector<std::string> keys = MetricKeys();
+  for (const char* k : {"travel_time_s", "min_gap_m.vehicle", "planner_ms.p99", "comfort.lon_accel_mps2.bound",
+                        "comfort.filter.method", "verdict", "passed", "aborted", "partial", "collided_with"}) {
+    EXPECT_NE(std::find(keys.begin(), keys.end(), k), keys.end()) << k;
+  }
+}
+
+TEST(SweepRunFile, WrittenAndReadBackTheSame) {
+  const fs::path dir = fs::path(AUTONOVI_TEST_TMP_DIR) / "run_dir_test_sweep_run";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  EXPECT_FALSE(ReadSweepRun(dir.string()).has_value());
+  SweepRunRecord r;
+  r.params = {{"scenario", "highway:empty"}, {"vehicles_per_km_lane", 12.345678}, {"seed", 3}};
+  DemandSummary d;
+  d.initial_vehicles = 59;
+  d.flow_vehicles = 3;
+  d.drivable_lane_km = 5.999999999;
+  d.entry_lanes = 3;
+  d.warnings = {"no sidewalk"};
+  r.demand = d;
+  WriteSweepRun(dir.string(), r);
+  const auto back = ReadSweepRun(dir.string());
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->params, r.params);  // inputs as they are (a sweep started again compares them)
+  ASSERT_TRUE(back->demand.has_value());
+  EXPECT_EQ(back->demand->initial_vehicles, 59);
+  EXPECT_EQ(back->demand->flow_vehicles, 3);
+  EXPECT_EQ(back->demand->entry_lanes, 3);
+  EXPECT_EQ(back->demand->drivable_lane_km, 6.0);  // measured: rounded
+  EXPECT_EQ(back->demand->warnings, d.warnings);
+  std::ofstream(dir / "sweep_run.json") << R"({"params": {}, "demand": {"cyclists": "two"}})";
+  try {
+    ReadSweepRun(dir.string());
+    ADD_FAILURE() << "read a demand count that is a string";
+  } catch (const RunDirError& e) {
+    EXPECT_NE(std::string(e.what()).find((dir / "sweep_run.json").string() + ": demand.cyclists: expected an integer"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(TaskExitFile, WrittenAndReadBack) {
+  const fs::path dir = fs::path(AUTONOVI_TEST_TMP_DIR) / "run_dir_test_task_exit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  EXPECT_FALSE(ReadTaskExit(dir.string()).has_value());
+  TaskExit corpus;  // a corpus run's exit.json
+  corpus.result = {2, 0, 1.23456789};
+  WriteTaskExit((dir / "exit.json").string(), corpus);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir / "exit.json")),
+            (nlohmann::json{{"exit_code", 2}, {"signal", 0}, {"wall_s", 1.235}}));
+  auto back = ReadTaskExit(dir.string());
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->exit_code, 2);
+  EXPECT_EQ(back->wall_s, 1.235);
+  // An array task's task_exit.json is read before exit.json.
+  WriteTaskExit((dir / "task_exit.json").string(), {{-1, 15, 0.5}, true, "7_3", "node1", "/sub/1", 3});
+  const nlohmann::json j = nlohmann::json::parse(Slurp(dir / "task_exit.json"));
+  EXPECT_EQ(j.at("slurm_job"), "7_3");
+  EXPECT_EQ(j.at("task"), 3);
+  back = ReadTaskExit(dir.string());
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->signal, 15);
 }
 
 }  // namespace
