@@ -2,9 +2,8 @@
 # Installs what is missing, builds, and runs every test with ctest; then the
 # sanitizer step (scripts/sanitize.sh: ASan + UBSan build in build-asan, unit
 # and scenario tests under the sanitizers, fuzz campaigns of the file
-# readers) when AUTONOVI_SKIP_SANITIZE=0. For now the default skips it (1):
-# the step was green on main at 3ad4c28 and is to be switched on by default
-# once it has passed on the current main. Exits non-zero on any failure.
+# readers). AUTONOVI_SKIP_SANITIZE=1 leaves the sanitizer step out (a quick
+# local run). Exits non-zero on any failure.
 # Extra arguments go to ctest (e.g. -R bridge).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -14,8 +13,8 @@ build_project
 cd "$BUILD_DIR"
 ctest --output-on-failure -j "$JOBS" --timeout 900 "$@"
 echo "test: build and tests took $(( $(date +%s) - start )) s"
-if [ "${AUTONOVI_SKIP_SANITIZE:-1}" = 1 ]; then
-  echo "test: sanitizer step skipped (AUTONOVI_SKIP_SANITIZE=0 runs it)"
+if [ "${AUTONOVI_SKIP_SANITIZE:-0}" = 1 ]; then
+  echo "test: sanitizer step skipped (AUTONOVI_SKIP_SANITIZE=1)"
   exit 0
 fi
 "$ROOT/scripts/sanitize.sh"
