@@ -57,14 +57,16 @@ def linear_fit(x, y):
 
 
 def find_run_dir(row, csv_dir):
-    cands = [row.get("run_dir", ""), os.path.join(csv_dir, row.get("run_dir", "")),
-             os.path.join(csv_dir, "runs", row.get("run_id", ""))]
+    cands = [row.get(SWEEP_RUN_DIR, ""), os.path.join(csv_dir, row.get(SWEEP_RUN_DIR, "")),
+             os.path.join(csv_dir, "runs", row.get(SWEEP_RUN_ID, ""))]
     for c in cands:
         if c and os.path.isfile(os.path.join(c, "planner.csv")):
             return c
     return None
 
 
+SWEEP_STATE, SWEEP_RUN_DIR, SWEEP_RUN_ID, SWEEP_DENSITY, SWEEP_VEHICLE = run_dir_schema.columns(
+    "sweep.csv", "state", "run_dir", "run_id", "vehicles_per_km_lane", "vehicle")
 PLANNER_COLUMNS = run_dir_schema.columns("planner.csv", "neighbors", "candidates", "collision_checked",
                                          "costed", "collision_ms", "cost_ms", "total_ms")
 
@@ -88,7 +90,7 @@ def load(csv_path, keep_first=False):
                                           "collision_ms", "cost_ms", "total_ms", "density")}
     with open(csv_path, newline="") as f:
         for row in csv.DictReader(f):
-            if row.get("state") not in ("done", "skipped"):
+            if row.get(SWEEP_STATE) not in ("done", "skipped"):
                 continue
             d = find_run_dir(row, csv_dir)
             if d is None:
@@ -98,11 +100,11 @@ def load(csv_path, keep_first=False):
                 p = {k: v[1:] for k, v in p.items()}
             if len(p["total_ms"]) == 0:
                 continue
-            dens = float(row.get("vehicles_per_km_lane") or 0)
+            dens = float(row.get(SWEEP_DENSITY) or 0)
             for k in p:
                 updates[k].append(p[k])
             updates["density"].append(np.full(len(p["total_ms"]), dens))
-            runs.append({"density": dens, "vehicle": row.get("vehicle", ""),
+            runs.append({"density": dens, "vehicle": row.get(SWEEP_VEHICLE, ""),
                          "p50": float(np.percentile(p["total_ms"], 50)),
                          "p99": float(np.percentile(p["total_ms"], 99))})
     if not runs:
