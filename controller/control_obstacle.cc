@@ -193,6 +193,7 @@ void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoSh
   wid_ = ego.width_m + 2.0 * config.safety_margin_m;
   lateral_extra_m_ = 0.0;
   scale_.assign(static_cast<size_t>(prediction != nullptr ? prediction->num_neighbors() : 0), 1.0);
+  met_.assign(scale_.size(), 0);
   CachePairs();
 }
 
@@ -220,7 +221,10 @@ CollisionChecker::Pair CollisionChecker::PairFor(int n, double f) const {
   const double vm = vulnerable ? f * config_.vulnerable_margin_m : 0.0;
   // No following gap to a virtual obstruction (a stop line is a line, not a car).
   const bool obstruction = type == NeighborType::kObstruction;
-  const double m = f * config_.safety_margin_m, fm = obstruction ? 0.0 : f * config_.front_margin_m;
+  // The following gap is kept from what the ego follows, not from a vehicle it
+  // meets (heading against the ego's direction: CollisionConfig).
+  const bool met = n >= 0 && static_cast<size_t>(n) < met_.size() && met_[static_cast<size_t>(n)] != 0;
+  const double m = f * config_.safety_margin_m, fm = obstruction || met ? 0.0 : f * config_.front_margin_m;
   const double n_len = n >= 0 ? pred_->length_m(n) : 0.0, n_wid = n >= 0 ? pred_->width_m(n) : 0.0;
   return Pair{0.5 * (ego_.length_m + fm) + m, 0.5 * ego_.width_m + m + f * lateral_extra_m_, 0.5 * fm,
               0.5 * n_len + vm, 0.5 * n_wid + vm};
@@ -239,6 +243,11 @@ void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
   const double max_extra = std::max(0.0, config_.max_lateral_extra_m);
   lateral_extra_m_ = std::clamp(config_.lateral_margin_per_mps * std::fabs(x0.speed_mps),
                                 std::clamp(config_.min_lateral_extra_m, 0.0, max_extra), max_extra);
+  const double ec = std::cos(x0.heading_rad), es = std::sin(x0.heading_rad);
+  for (int n = 0; n < pred_->num_neighbors(); ++n) {
+    const PredictedPose& q0 = pred_->pose(n, 0);
+    met_[static_cast<size_t>(n)] = pred_->type(n) == NeighborType::kVehicle && ec * q0.cos_h + es * q0.sin_h < 0.0;
+  }
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     double& f = scale_[static_cast<size_t>(n)];
     f = 1.0;

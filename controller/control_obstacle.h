@@ -107,9 +107,15 @@ inline void SmallAngleCosSin(double a, double* c, double* s) {
 }
 
 // Margins of the collision check. The ego box is inflated by safety_margin_m
-// on every side and extended by front_margin_m ahead (a following gap that
-// also absorbs the lag of the PIDs behind the kinematic rollout); the box of a
-// (not for obstructions such as the planner's virtual stop line); the box of a
+// on every side and extended by front_margin_m ahead: a following gap that
+// also absorbs the lag of the PIDs behind the kinematic rollout when the ego
+// brakes behind what it follows. It is kept from what the ego can follow, not
+// from a vehicle it meets: a vehicle whose heading at the start is against
+// the ego's (more than 90 degrees apart, StartFrom), such as oncoming traffic
+// or a car waiting in the opposite lane, gets only the side margins (the ego
+// passing it in its own lane, a turn sweeping past it at a junction exit, is
+// no approach from behind), and a virtual obstruction such as the planner's
+// stop line gets none (a line is not a car). The box of a
 // pedestrian or cyclist is inflated by vulnerable_margin_m on every side (the
 // clearance the ego must keep from them: issue 5 asks >= 1.5 m when passing a
 // cyclist, >= 2 m when stopping for a pedestrian).
@@ -195,6 +201,7 @@ class CollisionChecker {
   bool OverlapAt(const dynamics::KinematicState& s, int n, int i, double f) const;
   double len_ = 0.0, wid_ = 0.0;  // inflated ego box (full margins)
   std::vector<double> scale_;  // per neighbour margin scale (StartFrom)
+  std::vector<char> met_;      // per neighbour: a vehicle met, not followed (StartFrom)
   double lateral_extra_m_ = 0.0;  // speed-dependent side margin (StartFrom)
   mutable EgoSweep sweep_;  // scratch (a checker is not shared between threads)
 };

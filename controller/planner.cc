@@ -120,11 +120,15 @@ bool Planner::Perceive(const WorldSnapshot& snapshot, const dynamics::KinematicS
     // from a standstill (traffic_rules.h, LeastRoomToLeaveWrongLane): the
     // lane change that would release the wrong-lane stop can no longer
     // happen, so the ego drives on through its own lane and re-routes.
+    // So does an ego that has stood at the wrong-lane stop for the rules'
+    // patience without finding a gap (traffic_rules.h, wrong_lane_patience_s).
     if (sit->route.wrong_lane && sit->route.maneuver && !sit->route.maneuver->connections.empty() &&
-        sit->route.distance_to_maneuver_m <
-            LeastRoomToLeaveWrongLane(config_.rules,
-                                      LanesToCross(map_, snapshot.ego.lane, sit->route.maneuver->connections.front())) &&
+        (sit->route.distance_to_maneuver_m <
+             LeastRoomToLeaveWrongLane(config_.rules,
+                                       LanesToCross(map_, snapshot.ego.lane, sit->route.maneuver->connections.front())) ||
+         WrongLaneWaitExhausted(config_.rules, state.rules, snapshot.time_s)) &&
         CommitToLane(router_, snapshot.ego, state.route)) {
+      state.rules.wrong_lane_standing_since_s = -1.0;
       sit->route = UpdateRoute(router_, snapshot.ego, state.route);
     }
     // Inside the junction SUMO may map the ego onto another connection's

@@ -51,6 +51,11 @@ int LanesToCross(const RoadMap& map, LaneId lane, ConnectionId connection) {
   return std::max(best, 0);
 }
 
+bool WrongLaneWaitExhausted(const TrafficRuleConfig& config, const TrafficRuleState& state, double now_s) {
+  return state.wrong_lane_standing_since_s >= 0.0 &&
+         now_s - state.wrong_lane_standing_since_s >= config.wrong_lane_patience_s - 1e-9;
+}
+
 double LeastRoomToLeaveWrongLane(const TrafficRuleConfig& config, int lanes_to_cross) {
   return config.wrong_lane_min_room_m + std::max(0, lanes_to_cross - 1) * config.wrong_lane_merge_room_m;
 }
@@ -111,6 +116,7 @@ struct Ctx {
   TrafficRuleState& state;
   TrafficRuleResult& out;
   RuleReason note = RuleReason::kNoRule;  // what the rules saw when nothing stops the ego (log)
+  bool standing_at_wrong_lane = false;    // this update (TrafficRuleState::wrong_lane_standing_since_s)
 
   double tau() const { return in.grid.horizon_s; }
   bool any_stop() const { return !out.stops.empty(); }
@@ -209,7 +215,18 @@ std::vector<FoePath> FoesOf(const RoadMap& map, ConnectionId c) {
   return HasJunctionLogic(map, c) ? YieldFoes(map, c) : FindFoePaths(map, c);
 }
 
+// Front past the line: the ego is in the junction, where no stop point is
+// left to stop at; it clears the junction (the collision check still avoids
+// the foes). Standing there would block the foes and the followers, who do
+// not expect a stop inside a junction. Holds for every junction rule (yield,
+// stop sign, all-way stop), also when the rule's memory was lost to a
+// junction change of one update (SUMO matching the ego to another lane).
+void GoOncePastTheLine(Ctx& c, const Approach& a) {
+  if (a.distance_m <= 0.0) c.state.go = true;
+}
+
 void StopSignRule(Ctx& c, const Approach& a) {
+  GoOncePastTheLine(c, a);
   // The traffic the planner must see a gap in (GapAccepted).
   const std::vector<FoePath> foes = FoesOf(c.map, a.connection);
   if (!foes.empty()) FillYield(c, a, foes);
@@ -264,6 +281,7 @@ bool UpdateQueue(Ctx& c, JunctionId j) {
 
 void AllWayRule(Ctx& c, const Approach& a) {
   const bool moving_inside = UpdateQueue(c, a.junction);
+  GoOncePastTheLine(c, a);
   if (c.state.go) {
     c.note = RuleReason::kAllWayStop;
     c.out.queue_position = 0;
@@ -306,11 +324,8 @@ void YieldRule(Ctx& c, const Approach& a) {
   YieldRequest& y = c.out.yield;
   const double d = a.distance_m - c.cfg.stop_margin_m;
   const bool cannot_stop = RequiredDecel(c.snap.ego.speed_mps, d) > c.cfg.comfortable_decel_mps2 || d <= 0.5;
-  // Front past the line: the ego is in the junction, where no stop point is
-  // left to stop at; it clears the junction (the collision check still
-  // avoids the foes). Standing there would block the very foes it yields to,
-  // and the followers, who do not expect a stop inside a junction.
-  if ((c.in.path_clear && cannot_stop) || a.distance_m <= 0.0) c.state.go = true;
+  GoOncePastTheLine(c, a);
+  if (c.in.path_clear && cannot_stop) c.state.go = true;
   y.committed = c.state.go;
   if (c.state.go || c.in.path_clear) {
     if (!c.any_stop()) c.note = RuleReason::kYield;
@@ -329,7 +344,9 @@ void JunctionRule(Ctx& c, const Approach& a) {
     const std::string tls = c.state.yellow_tls;
     const int link = c.state.yellow_link;
     const bool ystop = c.state.yellow_stop;
+    const double wrong_lane_since = c.state.wrong_lane_standing_since_s;
     c.state = TrafficRuleState{};
+    c.state.wrong_lane_standing_since_s = wrong_lane_since;
     c.state.junction = a.junction;
     c.state.yellow_tls = tls;
     c.state.yellow_link = link;
@@ -394,6 +411,15 @@ StopPoint& WrongLaneStop(Ctx& c, LaneId lane, double front_s, double distance_m)
   return p;
 }
 
+// The patience clock (WrongLaneWaitExhausted) runs while the ego stands at
+// the wrong-lane stop point itself (within stop_zone_m of it), not while it
+// stands in a queue short of it.
+void NoteStandingAtWrongLane(Ctx& c, const StopPoint& p) {
+  if (c.snap.ego.speed_mps >= c.cfg.stopped_speed_mps || p.distance_m > c.cfg.stop_zone_m) return;
+  if (c.state.wrong_lane_standing_since_s < 0.0) c.state.wrong_lane_standing_since_s = c.snap.time_s;
+  c.standing_at_wrong_lane = true;
+}
+
 void WrongLaneRule(Ctx& c) {
   const LaneId lane = c.snap.ego.lane;
   if (!c.cfg.wrong_lane_rule || !OnWrongLane(c.map, lane, c.in.connection)) return;
@@ -403,11 +429,14 @@ void WrongLaneRule(Ctx& c) {
   const int n = std::max(1, LanesToCross(c.map, lane, c.in.connection));
   const double later = (n - 1) * c.cfg.wrong_lane_merge_room_m;
   const double hold = to_end - c.cfg.wrong_lane_merge_room_m - later;  // to the hold point
-  if (hold - c.cfg.stop_margin_m > c.cfg.wrong_lane_activation_m) return;
+  const double v = c.snap.ego.speed_mps;
+  const double activation = std::max(c.cfg.wrong_lane_activation_m,
+                                     v * v / (2.0 * std::max(0.1, c.cfg.wrong_lane_activation_decel_mps2)));
+  if (hold - c.cfg.stop_margin_m > activation) return;
   // Another stop (red, stop sign) active, or short of the hold point: stop there.
   if (c.any_stop() || hold - c.cfg.stop_margin_m > c.cfg.stop_zone_m) {
     // Past it: the lane end.
-    WrongLaneStop(c, lane, front_s, hold - c.cfg.stop_margin_m < 0.0 ? to_end : hold);
+    NoteStandingAtWrongLane(c, WrongLaneStop(c, lane, front_s, hold - c.cfg.stop_margin_m < 0.0 ? to_end : hold));
     return;
   }
   // At or past the hold point with no other stop: creep on, merging when a gap
@@ -417,6 +446,7 @@ void WrongLaneRule(Ctx& c) {
   const double creep_to = to_end - c.cfg.wrong_lane_min_room_m - later;
   StopPoint& p = WrongLaneStop(c, lane, front_s, std::max(creep_to, c.cfg.stop_margin_m));
   p.speed_cap_mps = std::min(p.speed_cap_mps, c.cfg.wrong_lane_creep_speed_mps);
+  NoteStandingAtWrongLane(c, p);
 }
 
 void CheckInputs(const TrafficRuleConfig& cfg, const WorldSnapshot& snap) {
@@ -441,6 +471,7 @@ TrafficRuleResult ApplyTrafficRules(const RoadMap& map, const TrafficRuleConfig&
   const Approach a = FindApproach(map, snapshot, inputs);
   JunctionRule(c, a);
   WrongLaneRule(c);
+  if (!c.standing_at_wrong_lane) state.wrong_lane_standing_since_s = -1.0;
   // The rules' own binding stop, for callers that look at the rules alone.
   const StopPoint* b = Arbitrate(out.stops);
   out.reason = b != nullptr ? b->reason : c.note;

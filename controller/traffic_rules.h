@@ -106,8 +106,13 @@ struct TrafficRuleConfig {
   // change takes about 3-4 car lengths at low speed)...
   double wrong_lane_merge_room_m = 20.0;
   // ...once that point is this close: a normal stop from 50 km/h at 2 m/s^2
-  // (48 m) with margin.
+  // (48 m) with margin; faster, the normal stopping distance
+  // v^2 / (2 wrong_lane_activation_decel_mps2) (at 30 m/s on an acceleration
+  // lane: 225 m), so the merge is sought while there is road to find a gap
+  // and to slow down for none (pinned by traffic_rules_test
+  // WrongLaneActivatesAtTheNormalStoppingDistance).
   double wrong_lane_activation_m = 60.0;
+  double wrong_lane_activation_decel_mps2 = 2.0;
   // Past the hold point: creep on at a walking-to-cycling pace so gaps in a
   // queue beside it come by...
   double wrong_lane_creep_speed_mps = 3.0;
@@ -116,6 +121,14 @@ struct TrafficRuleConfig {
   // turning radius, w a lane width; pinned by traffic_rules_test
   // WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge).
   double wrong_lane_min_room_m = 8.0;
+  // Standing at the wrong-lane stop this long without a merge: the traffic
+  // beside it is a queue or a stream too dense to merge into from a
+  // standstill, and does not make room (nothing in the simulation yields to
+  // a lane change wish). The ego then takes the way its own lane leads and
+  // re-routes (WrongLaneWaitExhausted, route.h CommitToLane) instead of
+  // standing for ever (pinned by traffic_rules_test
+  // WrongLaneWaitEndsAfterPatience).
+  double wrong_lane_patience_s = 10.0;
 };
 
 // A vehicle stopped at an all-way stop approach.
@@ -137,7 +150,14 @@ struct TrafficRuleState {
   std::string yellow_tls;
   int yellow_link = -1;
   bool yellow_stop = false;
+  // Since when the ego stands at a wrong-lane stop (< 0: it does not).
+  double wrong_lane_standing_since_s = -1.0;
 };
+
+// The ego has stood at a wrong-lane stop for wrong_lane_patience_s by `now_s`
+// (TrafficRuleState::wrong_lane_standing_since_s, updated by
+// ApplyTrafficRules).
+bool WrongLaneWaitExhausted(const TrafficRuleConfig& config, const TrafficRuleState& state, double now_s);
 
 // Inputs from the planner.
 struct TrafficRuleInputs {

@@ -10,6 +10,7 @@ add_library(autonovi_experiments
   demand.cc
   sweep.cc
   runner.cc
+  plan_trace.cc
   sumocfg.cc
   outcome.cc
   process_pool.cc

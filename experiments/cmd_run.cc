@@ -39,6 +39,7 @@ struct RunArgs {
   int control_substeps = 5;
   std::optional<int> candidates;  // default: the planner's
   bool full_evaluation = false;
+  std::string plan_trace;  // FROM:TO
   bool force = false;
 };
 
@@ -62,6 +63,13 @@ void ValidateArgs(const RunArgs& a) {
   RequireOneOf("--backend", a.backend, {"libsumo", "libtraci"});
   RequireAtLeast("--control-substeps", a.control_substeps, 1);
   if (a.candidates) RequireAtLeast("--candidates", *a.candidates, 1);
+  if (!a.plan_trace.empty()) {
+    try {
+      ParsePlanTraceWindow("--plan-trace", a.plan_trace);
+    } catch (const std::invalid_argument& e) {
+      throw BadArgument("--plan-trace", a.plan_trace, "expected FROM:TO in seconds with 0 <= FROM <= TO");
+    }
+  }
   if (a.end_s) RequirePositive("--end", *a.end_s);
   if (a.depart_s) RequireNonNegative("--depart", *a.depart_s);
   if (a.depart_s && a.end_s && !(*a.end_s > *a.depart_s)) {
@@ -157,6 +165,7 @@ int Run(const RunArgs& a) {
   o.control_substeps = a.control_substeps;
   o.candidates = a.candidates.value_or(0);
   o.full_evaluation = a.full_evaluation;
+  if (!a.plan_trace.empty()) o.plan_trace = ParsePlanTraceWindow("--plan-trace", a.plan_trace);
   if (a.end_s) o.end_time_s = *a.end_s;
   o.ssm = !a.no_ssm;
   o.fcd = !a.no_fcd;
@@ -210,6 +219,10 @@ const CommandRegistrar kRegistrar(
       app.add_flag("--full-evaluation", a->full_evaluation,
                    "Check and cost every candidate each update (no branch and bound; same choice, "
                    "the paper's per-update work for timing)");
+      app.add_option("--plan-trace", a->plan_trace,
+                     "Write the planner's full trace (stops, guide, every candidate's fate and cost, "
+                     "predictions) of the updates in FROM:TO seconds to plan_trace.jsonl "
+                     "(scripts/plan_trace.py prints it)");
       app.add_option("--control-substeps", a->control_substeps, "PID/physics updates per SUMO step")
           ->capture_default_str();
       return [a] { return Run(*a); };

@@ -374,6 +374,8 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
   PlannerCsvWriter planner_csv((fs::path(cx.opt.out_dir) / "planner.csv").string());
   PlanOverlayWriter overlay_csv((fs::path(cx.opt.out_dir) / "plan_overlay.csv").string());
 
+  PlanTraceWriter plan_trace;
+  if (cx.opt.plan_trace.active()) plan_trace.Open((fs::path(cx.opt.out_dir) / "plan_trace.jsonl").string());
   PlanResult plan;
   std::vector<EdgeId> sumo_route = route->edges;
   const double dt = cx.sc.step_length_s;
@@ -383,8 +385,10 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
   while (s.time_s() < end_time_s - 1e-9) {
     const WorldSnapshot& w = s.Sense();
     const auto t0 = Clock::now();
-    planner.Plan(w, physics.Kinematic(), state, cx.opt.trace_planner, &plan);
+    const bool traced = cx.opt.plan_trace.contains(w.time_s);
+    planner.Plan(w, physics.Kinematic(), state, cx.opt.trace_planner || traced, &plan);
     const double planner_ms = MsSince(t0);
+    if (traced) plan_trace.Write(cx.map, w.time_s, physics.Kinematic(), plan);
     if (prof != nullptr) prof->Add(bridge::StepPart::kPlanner, planner_ms / 1000.0);
     {
       bridge::ScopedStepPart timed(prof, bridge::StepPart::kOutputs);

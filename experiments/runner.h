@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "experiments/metrics.h"
+#include "experiments/plan_trace.h"
 #include "experiments/scenario.h"
 
 namespace autonovi::experiments {
@@ -41,6 +42,8 @@ struct RunOptions {
   std::string backend = "libsumo";
   std::optional<double> end_time_s;  // overrides the scenario's
   bool trace_planner = false;    // keep the full planner trace of the last update
+  // Updates inside this window are traced in full and written to plan_trace.jsonl.
+  PlanTraceWindow plan_trace;
   // A progress line on stderr, rewritten at most once a second (sim time,
   // distance to the goal, real-time factor); the caller sets it when stderr
   // is a terminal. `quiet` overrides it.

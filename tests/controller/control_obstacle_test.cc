@@ -101,6 +101,49 @@ TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
   EXPECT_TRUE(ck.Check(tr.data(), 31).collides());
 }
 
+
+// The following gap (front_margin_m) is kept from what the ego follows, not
+// from a vehicle it meets. The ego creeps at 0.5 m/s heading 0.5 rad left of
+// +x, towards the front corner of a car standing diagonally ahead with its
+// box 1.8 m wide along x: standing in the ego's direction (heading 0) the
+// car is followed and the 1 m gap ahead reaches it within the 3 s; standing
+// against it (heading pi, a car waiting in the opposite lane at a junction
+// exit) it is met, and only the side margins apply, which it clears.
+TEST(CollisionChecker, FollowingGapOnlyTowardsVehiclesTheEgoFollows) {
+  const RoadMap map;
+  CollisionConfig cfg;
+  cfg.safety_margin_m = 0.25;
+  cfg.front_margin_m = 1.0;
+  cfg.min_lateral_extra_m = 0.3;
+  cfg.max_lateral_extra_m = 0.75;
+  std::vector<dynamics::KinematicState> tr(31);
+  for (int i = 0; i <= 30; ++i) {
+    tr[i].x_m = 0.05 * i * std::cos(0.5);
+    tr[i].y_m = 0.05 * i * std::sin(0.5);
+    tr[i].heading_rad = 0.5;
+    tr[i].speed_mps = 0.5;
+  }
+  auto collides = [&](double car_heading, double front_margin_m) {
+    std::vector<Neighbor> nbs(1);
+    nbs[0].id = "car";
+    nbs[0].type = NeighborType::kVehicle;
+    nbs[0].box = OrientedBox{Vec2(5.5, 3.5), car_heading, 5.0, 1.8};
+    NeighborPrediction pred;
+    pred.Predict(map, nbs, 0.1, 30);
+    CollisionChecker ck;
+    CollisionConfig c = cfg;
+    c.front_margin_m = front_margin_m;
+    ck.Prepare(&pred, EgoShape{4.0, 1.9, 0.0}, c);
+    ck.StartFrom(tr[0]);
+    EXPECT_DOUBLE_EQ(ck.margin_scale(0), 1.0);  // free at the start with full margins
+    return ck.Check(tr.data(), 31).collides();
+  };
+  EXPECT_TRUE(collides(0.0, 1.0));     // followed: the gap ahead reaches it
+  EXPECT_FALSE(collides(0.0, 0.0));    // ...and it is the gap that does
+  EXPECT_FALSE(collides(kPi, 1.0));    // met: side margins only
+  EXPECT_TRUE(collides(kPi, 3.0) == collides(kPi, 0.0));  // the gap plays no part
+}
+
 }  // namespace
 }  // namespace autonovi
 

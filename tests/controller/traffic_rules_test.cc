@@ -185,6 +185,29 @@ TEST_F(Rules, StopSignFullStopThenGoWhenClear) {
   EXPECT_FALSE(r.has_yield);
 }
 
+// Front past the line, whatever the rule remembers (here: nothing, as after
+// a junction change of one update): no stop point is left inside the
+// junction, the ego clears it. For the stop sign and the all-way stop as for
+// the yield.
+TEST_F(Rules, NoStopPointOncePastTheLine) {
+  for (JunctionType type : {JunctionType::kPriorityStop, JunctionType::kAllwayStop}) {
+    UseMap(type);
+    state_ = TrafficRuleState{};
+    const double len = map_.lane_length(map_.FindLane("S_in_0"));
+    WorldSnapshot w = Snap("S_in_0", len - 0.5 * kEgoLength + 1.0, 2.0, 50.0);
+    AddJunction(w, "N_out_0", /*priority=*/false);
+    ASSERT_NEAR(w.junction->distance_m, -1.0, 1e-9);
+    const TrafficRuleResult r = Apply(w, false);
+    EXPECT_FALSE(r.must_stop) << ToString(type);
+    EXPECT_TRUE(state_.go) << ToString(type);
+    // Short of the line the same ego still stops (the rule is not off).
+    state_ = TrafficRuleState{};
+    WorldSnapshot before = Snap("S_in_0", len - 0.5 * kEgoLength - 20.0, 8.0, 60.0);
+    AddJunction(before, "N_out_0", false);
+    EXPECT_TRUE(Apply(before, false).must_stop) << ToString(type);
+  }
+}
+
 TEST_F(Rules, AllWayStopQueueByArrivalOrder) {
   UseMap(JunctionType::kAllwayStop);
   auto ego_at = [&](double s, double v, double t) {
@@ -424,6 +447,58 @@ TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge) {
   cfg_.wrong_lane_rule = false;
   EXPECT_FALSE(apply(Snap("W_in_1", 50.0, 13.0, 5.0)).must_stop);
   EXPECT_STREQ(ToString(RuleReason::kWrongLane), "wrong_lane");
+}
+
+// The wrong-lane stop activates at the normal stopping distance from the
+// ego's speed when that exceeds wrong_lane_activation_m: at 25 m/s on a
+// 300 m approach the hold point 120 m ahead binds (625 / 4 = 156 m), at
+// 10 m/s it does not yet (25 m < 60 m).
+TEST_F(Rules, WrongLaneActivatesAtTheNormalStoppingDistance) {
+  map_ = testing::MakeFourWay(JunctionType::kPriority, 2, 300.0);
+  TrafficRuleInputs in;
+  in.connection = map_.FindConnection(map_.FindLane("W_in_0"), map_.FindLane("S_out_0"));
+  auto apply = [&](const WorldSnapshot& w) { return ApplyTrafficRules(map_, cfg_, w, in, state_); };
+  const double len = map_.lane_length(map_.FindLane("W_in_1"));
+  // Hold point 120 m ahead of the front.
+  const double s = len - cfg_.wrong_lane_merge_room_m - 0.5 * kEgoLength - 120.0 - cfg_.stop_margin_m;
+  ASSERT_GT(120.0, cfg_.wrong_lane_activation_m);
+  ASSERT_LT(120.0, 25.0 * 25.0 / (2.0 * cfg_.wrong_lane_activation_decel_mps2));
+  TrafficRuleResult fast = apply(Snap("W_in_1", s, 25.0, 1.0));
+  EXPECT_TRUE(fast.must_stop);
+  EXPECT_EQ(fast.reason, RuleReason::kWrongLane);
+  EXPECT_NEAR(fast.stop_distance_m, 120.0, 1e-6);
+  EXPECT_FALSE(apply(Snap("W_in_1", s, 10.0, 2.0)).must_stop);
+}
+
+// Standing at the wrong-lane stop point starts the patience clock; it is
+// exhausted after wrong_lane_patience_s, restarts when the ego moves, and
+// does not run while the ego stands in a queue short of the point.
+TEST_F(Rules, WrongLaneWaitEndsAfterPatience) {
+  UseMap(JunctionType::kPriority);
+  TrafficRuleInputs in;
+  in.connection = map_.FindConnection(map_.FindLane("W_in_0"), map_.FindLane("S_out_0"));
+  auto apply = [&](const WorldSnapshot& w) { return ApplyTrafficRules(map_, cfg_, w, in, state_); };
+  const double line_s = map_.StopLineS(map_.FindLane("W_in_1"));
+  // Front at the creep's end: wrong_lane_min_room_m + stop margin before the line.
+  const double at_stop = line_s - cfg_.wrong_lane_min_room_m - cfg_.stop_margin_m - 0.5 * kEgoLength;
+  const double p = cfg_.wrong_lane_patience_s;
+  apply(Snap("W_in_1", at_stop, 0.0, 100.0));
+  EXPECT_FALSE(WrongLaneWaitExhausted(cfg_, state_, 100.0));
+  apply(Snap("W_in_1", at_stop, 0.0, 100.0 + 0.5 * p));
+  EXPECT_FALSE(WrongLaneWaitExhausted(cfg_, state_, 100.0 + 0.5 * p));
+  apply(Snap("W_in_1", at_stop, 0.0, 100.0 + p));
+  EXPECT_TRUE(WrongLaneWaitExhausted(cfg_, state_, 100.0 + p));
+  // Moving: the clock stops and starts afresh.
+  apply(Snap("W_in_1", at_stop, 1.0, 100.0 + p + 1.0));
+  EXPECT_FALSE(WrongLaneWaitExhausted(cfg_, state_, 100.0 + p + 1.0));
+  apply(Snap("W_in_1", at_stop, 0.0, 200.0));
+  EXPECT_FALSE(WrongLaneWaitExhausted(cfg_, state_, 200.0 + 0.5 * p));
+  // Standing in a queue 30 m short of the hold point: no clock.
+  TrafficRuleState queue;
+  const double short_s = line_s - cfg_.wrong_lane_merge_room_m - cfg_.stop_margin_m - 0.5 * kEgoLength - 30.0;
+  ApplyTrafficRules(map_, cfg_, Snap("W_in_1", short_s, 0.0, 300.0), in, queue);
+  ApplyTrafficRules(map_, cfg_, Snap("W_in_1", short_s, 0.0, 300.0 + 2.0 * p), in, queue);
+  EXPECT_FALSE(WrongLaneWaitExhausted(cfg_, queue, 300.0 + 2.0 * p));
 }
 
 // Two lanes to cross (a left turn from lane 2, the ego on lane 0): each lane
