@@ -1,13 +1,14 @@
 # SUMO adapter: everything SUMO-specific is translated here into project types.
 # Only libsumo_backend.cc and libtraci_backend.cc include SUMO headers; the
 # public headers (net_reader.h, session.h, perception.h, collision_audit.h,
-# run_output.h, run_config.h, child_process.h) are SUMO-free.
+# run_output.h, run_config.h, session_files.h, child_process.h) are SUMO-free.
 add_library(autonovi_bridge
   net_reader.cc
   net_validate.cc
   perception.cc
   collision_audit.cc
   run_output.cc
+  session_files.cc
   run_config.cc
   step_profile.cc
   session.cc

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -86,6 +87,73 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
     }
   }
   return out;
+}
+
+size_t CsvTable::Col(const std::string& name) const {
+  for (size_t i = 0; i < header.size(); ++i) {
+    if (header[i] == name) return i;
+  }
+  throw std::runtime_error(fmt::format("{}:1: no column '{}'", path, name));
+}
+
+std::string CsvTable::Where(size_t row) const { return fmt::format("{}:{}", path, lines.at(row)); }
+
+double CsvTable::Number(size_t row, size_t col) const {
+  const std::string& cell = rows.at(row).at(col);
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(v)) {
+    throw std::runtime_error(fmt::format("{}: {} '{}' is not a number", Where(row), header.at(col), cell));
+  }
+  return v;
+}
+
+bool CsvTable::Flag(size_t row, size_t col) const {
+  const std::string& cell = rows.at(row).at(col);
+  if (cell != "0" && cell != "1") {
+    throw std::runtime_error(fmt::format("{}: {} '{}' is not 0 or 1", Where(row), header.at(col), cell));
+  }
+  return cell == "1";
+}
+
+CsvTable ReadCsvTable(const std::string& path, std::vector<std::string>* warnings) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error(fmt::format("{}: missing or unreadable", path));
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  const std::string all = ss.str();
+  CsvTable t;
+  t.path = path;
+  size_t start = 0;
+  int line = 0;
+  bool have_header = false;
+  while (start < all.size()) {
+    const size_t nl = all.find('\n', start);
+    if (nl == std::string::npos) {
+      if (warnings != nullptr) {
+        warnings->push_back(fmt::format("{}: last line is incomplete (run killed while writing): ignored", path));
+      }
+      break;
+    }
+    ++line;
+    const std::string text = all.substr(start, nl - start);
+    start = nl + 1;
+    if (text.empty() || text == "\r") continue;
+    std::vector<std::string> fields = SplitCsvLine(text);
+    if (!have_header) {
+      t.header = std::move(fields);
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != t.header.size()) {
+      throw std::runtime_error(
+          fmt::format("{}:{}: {} fields, the header has {}", path, line, fields.size(), t.header.size()));
+    }
+    t.rows.push_back(std::move(fields));
+    t.lines.push_back(line);
+  }
+  if (!have_header) throw std::runtime_error(fmt::format("{}: empty file (no header)", path));
+  return t;
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {

@@ -44,22 +44,14 @@ class CsvWriter {
 // Raise it when a reader of an older directory would misread the new one.
 constexpr int kRunDirSchemaVersion = 1;
 
-// Columns of the CSV files the session writes (experiments/run_dir.h lists
-// every file; experiments/run_dir_schema.json repeats these for the scripts).
-// ego_log.csv: these, then SessionConfig::ego_log_extra_columns.
+// Columns of ego_log.csv as the session writes it: these, then
+// SessionConfig::ego_log_extra_columns. (collisions.csv and
+// sumo_collisions.csv: bridge/session_files.h; experiments/run_dir.h lists
+// every file; experiments/run_dir_schema.json repeats the columns for the
+// scripts.)
 inline const std::vector<std::string>& EgoLogBaseColumns() {
   static const std::vector<std::string> c = {"time_s",       "x_m",      "y_m",        "heading_rad", "speed_mps",
                                              "accel_mps2",   "steering_rad", "behavior", "planner_ms",  "lane"};
-  return c;
-}
-inline const std::vector<std::string>& CollisionsCsvColumns() {
-  static const std::vector<std::string> c = {"time_s",        "other_id",        "other_type", "new_contact",
-                                             "ego_speed_mps", "other_speed_mps", "category"};
-  return c;
-}
-inline const std::vector<std::string>& SumoCollisionsCsvColumns() {
-  static const std::vector<std::string> c = {"time_s",      "collider", "victim", "collider_type", "victim_type",
-                                             "type",        "lane",     "pos_m",  "geometric_contact"};
   return c;
 }
 
@@ -73,6 +65,32 @@ void CheckRunDirSchemaVersion(const nlohmann::json& config, const std::string& p
 // commas and doubled quotes; a trailing comma is a last empty field; '\r' is
 // dropped). The one CSV splitter of the project's readers.
 std::vector<std::string> SplitCsvLine(const std::string& line);
+
+// A CSV file of a run directory, read whole: the header and every complete
+// row, each with as many fields as the header.
+struct CsvTable {
+  std::string path;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;  // the file's line (1-based) of each row
+
+  // Index of column `name`; throws std::runtime_error "<path>:1: no column '<name>'".
+  size_t Col(const std::string& name) const;
+  // "<path>:<line>" of row i, for errors.
+  std::string Where(size_t row) const;
+  // Cell (row, col) as a finite number; throws std::runtime_error
+  // "<path>:<line>: <column> '<cell>' is not a number".
+  double Number(size_t row, size_t col) const;
+  // Cell (row, col) as "0" or "1"; anything else throws as Number does.
+  bool Flag(size_t row, size_t col) const;
+};
+
+// Reads `path` split by SplitCsvLine. Empty lines are skipped. A last line
+// without '\n' (a run killed while writing it) is dropped, with a warning
+// added to `warnings` when given. Throws std::runtime_error naming the file
+// when it is missing or has no header, and naming the line when a row's
+// number of fields differs from the header's.
+CsvTable ReadCsvTable(const std::string& path, std::vector<std::string>* warnings = nullptr);
 
 // Writes `text` to `path` via `path`.tmp and rename(2), so a reader (or a run
 // killed meanwhile) sees either the old or the new complete file, never a

@@ -277,14 +277,8 @@ void Session::Impl::ReadAndAudit() {
 }
 
 void Session::Impl::WriteStepRows() {
-  for (const AuditHit& h : hits) {
-    audit_log.Row({CsvNumber(h.time_s, 3), h.other_id, ToString(h.other_type), h.new_contact ? "1" : "0",
-                   CsvNumber(h.ego_speed_mps, 3), CsvNumber(h.other_speed_mps, 3), ToString(h.category)});
-  }
-  for (const SumoCollision& c : collisions) {
-    sumo_log.Row({CsvNumber(c.time_s, 3), c.collider, c.victim, c.collider_type, c.victim_type, c.type,
-                  c.lane, CsvNumber(c.pos_m, 3), c.geometric_contact ? "1" : "0"});
-  }
+  for (const AuditHit& h : hits) audit_log.Row(CollisionsCsvCells(h));
+  for (const SumoCollision& c : collisions) sumo_log.Row(SumoCollisionsCsvCells(c));
 }
 
 void Session::Impl::CloseOutputs() {
@@ -562,12 +556,9 @@ void Session::Close() {
   m.closed = true;
   if (m.sumo) m.sumo->Close();
   m.CloseOutputs();
-  nlohmann::json summary = {{"steps", m.steps},
-                            {"end_time_s", m.raw.time_s},
-                            {"api_calls", m.sumo ? m.sumo->api_calls() : 0},
-                            {"audit_contacts", m.audit.contacts()},
-                            {"sumo_collisions", m.sumo_collision_count}};
-  WriteJsonFile(m.Run("summary.json").string(), RoundByUnit(summary));
+  WriteSessionSummary(m.Run("summary.json").string(),
+                      SessionSummary{m.steps, m.raw.time_s, m.sumo ? m.sumo->api_calls() : 0, m.audit.contacts(),
+                                     m.sumo_collision_count});
 }
 
 double Session::time_s() const { return impl_->raw.time_s; }

@@ -46,6 +46,8 @@
 //                        ego_speed_mps,other_speed_mps,category (bridge/collision_audit.h)
 //   sumo_collisions.csv  SUMO's own collision list (Simulation::getCollisions) per step,
 //                        geometric_contact 1/0: whether the audit sees that contact
+//   summary.json         steps, end time, API calls, contact counts (at Close)
+//                        (these three: rows, writers and readers in bridge/session_files.h)
 //   fcd.xml              SUMO's floating-car data, all actors incl. the ego
 //   collisions.xml       SUMO's collision output
 //   ssm.xml              SUMO's surrogate safety measures of the ego (if ssm_for_ego)
@@ -71,6 +73,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bridge/collision_audit.h"
+#include "bridge/session_files.h"  // SumoCollision
 #include "bridge/step_profile.h"
 #include "controller/road_map.h"
 #include "controller/world_snapshot.h"
@@ -177,16 +180,6 @@ struct EgoLogRow {
   std::string behavior;
   double planner_ms = 0.0;
   std::vector<std::string> extra;  // one value per SessionConfig::ego_log_extra_columns
-};
-
-// SUMO's own collision report (Simulation::getCollisions).
-struct SumoCollision {
-  double time_s = 0.0;
-  std::string collider, victim, collider_type, victim_type, type, lane;
-  double pos_m = 0.0;
-  // The geometric audit sees the ego touching the other party this step
-  // (false: SUMO's along-lane check only, e.g. an actor standing off its lane).
-  bool geometric_contact = false;
 };
 
 class Session {

@@ -16,6 +16,7 @@
 #include <tinyxml2.h>
 
 #include "bridge/run_config.h"
+#include "bridge/session_files.h"
 
 namespace autonovi::experiments {
 
@@ -463,27 +464,11 @@ void PlannerCsvWriter::Write(const PlannerRow& r) {
 }
 
 std::vector<PlannerRow> ReadPlannerCsv(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error(fmt::format("{}: missing", path));
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  std::vector<std::string> lines;
-  std::stringstream ss(text);
-  for (std::string l; std::getline(ss, l);) lines.push_back(l);
-  if (!text.empty() && text.back() != '\n' && !lines.empty()) lines.pop_back();  // incomplete last row
-  if (lines.empty()) throw std::runtime_error(fmt::format("{}: empty (no header)", path));
-  const auto header = bridge::SplitCsvLine(lines[0]);
+  const bridge::CsvTable t = bridge::ReadCsvTable(path);
   std::vector<size_t> col;
-  for (const std::string& need : PlannerColumns()) {
-    const auto it = std::find(header.begin(), header.end(), need);
-    if (it == header.end()) throw std::runtime_error(fmt::format("{}:1: no column '{}'", path, need));
-    col.push_back(static_cast<size_t>(it - header.begin()));
-  }
+  for (const std::string& need : PlannerColumns()) col.push_back(t.Col(need));
   std::vector<PlannerRow> rows;
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const auto c = bridge::SplitCsvLine(lines[i]);
-    if (c.size() != header.size()) {
-      throw std::runtime_error(fmt::format("{}:{}: {} fields, header has {}", path, i + 1, c.size(), header.size()));
-    }
+  for (const std::vector<std::string>& c : t.rows) {
     size_t k = 0;
     const auto num = [&] { return std::strtod(c[col[k++]].c_str(), nullptr); };
     const auto count = [&] {  // a count; anything else (never written) reads as 0
@@ -496,8 +481,8 @@ std::vector<PlannerRow> ReadPlannerCsv(const std::string& path) {
     for (int* n : {&m.neighbors, &m.candidates, &m.feasible, &m.collision_checked, &m.collision_free, &m.costed}) {
       *n = count();
     }
-    for (double* t : {&m.guide_ms, &m.prediction_ms, &m.sampling_ms, &m.collision_ms, &m.cost_ms, &m.total_ms}) {
-      *t = num();
+    for (double* ms : {&m.guide_ms, &m.prediction_ms, &m.sampling_ms, &m.collision_ms, &m.cost_ms, &m.total_ms}) {
+      *ms = num();
     }
     r.behavior = c[col[k++]];
     r.target_speed_mps = num();

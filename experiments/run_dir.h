@@ -7,9 +7,9 @@
 // (tests/experiments/run_dir_test.cc), and so is the column schema the Python
 // plots read (experiments/run_dir_schema.json).
 //
-// Each file has one writer and at most one reader in the program (a file
-// without one is read by people, and by tests, which split its lines with
-// bridge::SplitCsvLine):
+// Each file the project writes has one writer and one reader (a file the
+// program does not consume itself is read through its reader by the tests,
+// or by the plotting scripts):
 //   config.json          bridge::RunConfigToJson (session) / ReadRunConfig
 //   status.json          WriteRunStatus (runner) / ReadRunStatus
 //   metrics.json         WriteMetricsJson (runner) / ReadMetricsJson
@@ -17,8 +17,10 @@
 //   planner.csv          PlannerCsvWriter / ReadPlannerCsv
 //   plan_overlay.csv     PlanOverlayWriter / ReadPlanOverlay
 //   trace.csv            WriteTraceCsv (experiments/metrics.h) / scripts/plot_runs.py
-//   collisions.csv, sumo_collisions.csv, summary.json
-//                        Session (bridge/session.cc) / none
+//   collisions.csv       CollisionsCsvCells (session) / ReadCollisionsCsv
+//   sumo_collisions.csv  SumoCollisionsCsvCells (session) / ReadSumoCollisionsCsv
+//   summary.json         WriteSessionSummary (session) / ReadSessionSummary
+//                        (these three in bridge/session_files.h; the tests read them)
 //   sweep_run.json       WriteSweepRun / ReadSweepRun (experiments/sweep.h)
 //   exit.json, task_exit.json
 //                        WriteTaskExit / ReadTaskExit (experiments/executor.h)

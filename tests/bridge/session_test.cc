@@ -20,6 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bridge/net_reader.h"
+#include "bridge/run_output.h"
+#include "bridge/session_files.h"
 
 namespace autonovi::bridge {
 namespace {
@@ -62,19 +64,6 @@ EgoSpec EgoOn(const RoadMap& map, const std::string& lane, double s, std::vector
   e.heading_rad = map.HeadingOnLane(l, s);
   e.speed_mps = speed;
   return e;
-}
-
-std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    if (!line.empty() && line.back() == ',') f.push_back("");
-    rows.push_back(f);
-  }
-  return rows;
 }
 
 const Neighbor* Find(const WorldSnapshot& w, const std::string& id) {
@@ -277,12 +266,24 @@ TEST_P(SessionBackends, AuditReportsDrivingIntoAStoppedVehicle) {
   // Contact when front (centre + 1.9) reaches the rear at 115.5: centre 113.6.
   EXPECT_NEAR(first_hit_s, 113.6, 0.5);
   EXPECT_EQ(s.audit_contacts(), 1);
+  const long steps = s.steps(), calls = s.api_calls();
+  const double end_s = s.time_s();
   s.Close();
-  const auto rows = ReadCsv(cfg.run_dir + "/collisions.csv");
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0][1], "other_id");
-  EXPECT_EQ(rows[1][1], "stopped");
-  EXPECT_EQ(rows[1][2], "vehicle");
+  const std::vector<AuditHit> rows = ReadCollisionsCsv(cfg.run_dir + "/collisions.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].other_id, "stopped");
+  EXPECT_EQ(rows[0].other_type, NeighborType::kVehicle);
+  EXPECT_TRUE(rows[0].new_contact);
+  EXPECT_NEAR(rows[0].ego_speed_mps, 10.0, 1e-3);
+  // summary.json holds the session's own counts, and as many SUMO collisions
+  // as sumo_collisions.csv has rows.
+  const SessionSummary sum = ReadSessionSummary(cfg.run_dir + "/summary.json");
+  EXPECT_EQ(sum.steps, steps);
+  EXPECT_EQ(sum.api_calls, calls);
+  EXPECT_NEAR(sum.end_time_s, end_s, 1e-9);
+  EXPECT_EQ(sum.audit_contacts, 1);
+  const std::vector<SumoCollision> sumo = ReadSumoCollisionsCsv(cfg.run_dir + "/sumo_collisions.csv");
+  EXPECT_EQ(sum.sumo_collisions, static_cast<long>(sumo.size()));
 }
 
 TEST_P(SessionBackends, AuditIsQuietOnAClearRoad) {
@@ -299,7 +300,9 @@ TEST_P(SessionBackends, AuditIsQuietOnAClearRoad) {
   }
   EXPECT_EQ(s.audit_contacts(), 0);
   s.Close();
-  EXPECT_EQ(ReadCsv(cfg.run_dir + "/collisions.csv").size(), 1u);  // header only
+  EXPECT_TRUE(ReadCollisionsCsv(cfg.run_dir + "/collisions.csv").empty());
+  EXPECT_TRUE(ReadSumoCollisionsCsv(cfg.run_dir + "/sumo_collisions.csv").empty());
+  EXPECT_EQ(ReadSessionSummary(cfg.run_dir + "/summary.json").audit_contacts, 0);
 }
 
 // The number of SUMO API calls per step does not depend on how many actors
@@ -432,20 +435,21 @@ TEST(SessionLibtraci, ServerKilledMidRunGivesClearErrorAndReadableOutputs) {
     EXPECT_THAT(e.what(), HasSubstr("killed by signal 9"));
   }
   EXPECT_THROW(s.Step(), std::logic_error);
-  const auto rows = ReadCsv(cfg.run_dir + "/ego_log.csv");
-  ASSERT_EQ(rows.size(), 21u);
-  EXPECT_EQ(rows[0][0], "time_s");
-  for (size_t i = 1; i < rows.size(); ++i) {
-    EXPECT_NEAR(std::stod(rows[i][0]), 0.05 * static_cast<double>(i + 1), 1e-6);
-    EXPECT_EQ(rows[i][7], "scripted");
-    EXPECT_EQ(rows[i][9], "W_C_1");
-    EXPECT_EQ(rows[i].back(), "b\"");  // the quoted field "a,b" survives the split as two halves
+  const CsvTable log = ReadCsvTable(cfg.run_dir + "/ego_log.csv");
+  ASSERT_EQ(log.rows.size(), 20u);
+  EXPECT_EQ(log.header.front(), "time_s");
+  EXPECT_EQ(log.header.back(), "note");
+  for (size_t i = 0; i < log.rows.size(); ++i) {
+    EXPECT_NEAR(log.Number(i, log.Col("time_s")), 0.05 * static_cast<double>(i + 2), 1e-6);
+    EXPECT_EQ(log.rows[i][log.Col("behavior")], "scripted");
+    EXPECT_EQ(log.rows[i][log.Col("lane")], "W_C_1");
+    EXPECT_EQ(log.rows[i].back(), "a,b");  // quoted on write, one field on read
   }
   std::ifstream cj(cfg.run_dir + "/config.json");
   const nlohmann::json j = nlohmann::json::parse(cj);
   EXPECT_EQ(j["session"]["backend"], "libtraci");
   EXPECT_EQ(j["ego"]["route"][1], "C_E");
-  EXPECT_EQ(ReadCsv(cfg.run_dir + "/collisions.csv").size(), 1u);
+  EXPECT_TRUE(ReadCollisionsCsv(cfg.run_dir + "/collisions.csv").empty());
 }
 
 }  // namespace

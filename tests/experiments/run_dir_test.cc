@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bridge/run_config.h"
+#include "bridge/session_files.h"
 #include "dynamics/vehicle_params.h"
 #include "experiments/executor.h"
 #include "experiments/replay.h"
@@ -264,6 +265,115 @@ TEST(PlannerCsv, WriterAndReaderAgree) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(p + ":1: no column 'candidates'"), std::string::npos) << e.what();
   }
+}
+
+// The error `f` throws (a test failure when it throws none).
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
+TEST(CollisionsCsv, WriterAndReaderAgreeBadRowsNameFileAndLine) {
+  const fs::path dir = fs::path(AUTONOVI_TEST_TMP_DIR) / "run_dir_test_collisions";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string p = (dir / "collisions.csv").string();
+  bridge::AuditHit a;
+  a.time_s = 12.35;
+  a.other_id = "bike,1";  // quoted on write
+  a.other_type = NeighborType::kCyclist;
+  a.new_contact = false;
+  a.ego_speed_mps = 8.25;
+  a.other_speed_mps = 4.5;
+  a.category = bridge::CollisionCategory::kEgoAtFault;
+  {
+    bridge::CsvWriter w;
+    w.Open(p, bridge::CollisionsCsvColumns());
+    w.Row(bridge::CollisionsCsvCells(a));
+  }
+  const std::vector<bridge::AuditHit> rows = bridge::ReadCollisionsCsv(p);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(rows[0].time_s, 12.35);
+  EXPECT_EQ(rows[0].other_id, "bike,1");
+  EXPECT_EQ(rows[0].other_type, NeighborType::kCyclist);
+  EXPECT_FALSE(rows[0].new_contact);
+  EXPECT_DOUBLE_EQ(rows[0].ego_speed_mps, 8.25);
+  EXPECT_DOUBLE_EQ(rows[0].other_speed_mps, 4.5);
+  EXPECT_EQ(rows[0].category, bridge::CollisionCategory::kEgoAtFault);
+  // A row cut by a killed run is dropped; a value the writer never writes
+  // names the file, line, column and the values it may hold.
+  std::ofstream(p, std::ios::app) << "12.4,car,vehicle";
+  EXPECT_EQ(bridge::ReadCollisionsCsv(p).size(), 1u);
+  std::ofstream(p, std::ios::trunc) << "time_s,other_id,other_type,new_contact,ego_speed_mps,other_speed_mps,category\n"
+                                    << "1.0,car,vehicle,1,2.0,3.0,rear_ended\n1.05,car,vehicle,1,2.0,3.0,crash\n";
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadCollisionsCsv(p); }),
+            p + ":3: category 'crash' is not one of ego_at_fault, rear_ended, at_insertion, other");
+  std::ofstream(p, std::ios::trunc) << "time_s,other_id\n";
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadCollisionsCsv(p); }), p + ":1: no column 'other_type'");
+  std::ofstream(p, std::ios::trunc) << "";
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadCollisionsCsv(p); }), p + ": empty file (no header)");
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadCollisionsCsv((dir / "none.csv").string()); }),
+            (dir / "none.csv").string() + ": missing or unreadable");
+}
+
+TEST(SumoCollisionsCsv, WriterAndReaderAgree) {
+  const fs::path dir = fs::path(AUTONOVI_TEST_TMP_DIR) / "run_dir_test_sumo_collisions";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string p = (dir / "sumo_collisions.csv").string();
+  const bridge::SumoCollision a{3.5, "ego", "ped0", "ego_type", "DEFAULT_PEDTYPE", "sharedLane", "W_C_1", 41.25, true};
+  {
+    bridge::CsvWriter w;
+    w.Open(p, bridge::SumoCollisionsCsvColumns());
+    w.Row(bridge::SumoCollisionsCsvCells(a));
+    w.Row(bridge::SumoCollisionsCsvCells(bridge::SumoCollision{}));
+  }
+  const std::vector<bridge::SumoCollision> rows = bridge::ReadSumoCollisionsCsv(p);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_DOUBLE_EQ(rows[0].time_s, 3.5);
+  EXPECT_EQ(rows[0].collider, "ego");
+  EXPECT_EQ(rows[0].victim, "ped0");
+  EXPECT_EQ(rows[0].collider_type, "ego_type");
+  EXPECT_EQ(rows[0].victim_type, "DEFAULT_PEDTYPE");
+  EXPECT_EQ(rows[0].type, "sharedLane");
+  EXPECT_EQ(rows[0].lane, "W_C_1");
+  EXPECT_DOUBLE_EQ(rows[0].pos_m, 41.25);
+  EXPECT_TRUE(rows[0].geometric_contact);
+  EXPECT_FALSE(rows[1].geometric_contact);
+  std::ofstream(p, std::ios::trunc) << "time_s,collider,victim,collider_type,victim_type,type,lane,pos_m,geometric_contact\n"
+                                    << "3.5,ego,ped0,a,b,c,d,x,1\n";
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadSumoCollisionsCsv(p); }), p + ":2: pos_m 'x' is not a number");
+  std::ofstream(p, std::ios::trunc) << "time_s,collider,victim,collider_type,victim_type,type,lane,pos_m,geometric_contact\n"
+                                    << "3.5,ego,ped0,a,b,c,d,1.0\n";
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadSumoCollisionsCsv(p); }), p + ":2: 8 fields, the header has 9");
+}
+
+TEST(SessionSummaryFile, WrittenAndReadBackMissingOrBadKeyNamesFileAndKey) {
+  const fs::path dir = fs::path(AUTONOVI_TEST_TMP_DIR) / "run_dir_test_summary";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string p = (dir / "summary.json").string();
+  bridge::WriteSessionSummary(p, bridge::SessionSummary{600, 30.0500001, 3612, 2, 3});
+  const bridge::SessionSummary s = bridge::ReadSessionSummary(p);
+  EXPECT_EQ(s.steps, 600);
+  EXPECT_DOUBLE_EQ(s.end_time_s, 30.05);  // rounded to 1 ms (bridge::RoundByUnit)
+  EXPECT_EQ(s.api_calls, 3612);
+  EXPECT_EQ(s.audit_contacts, 2);
+  EXPECT_EQ(s.sumo_collisions, 3);
+  nlohmann::json j = nlohmann::json::parse(Slurp(p));
+  j.erase("api_calls");
+  bridge::WriteJsonFile(p, j);
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadSessionSummary(p); }), p + ": api_calls: missing");
+  j["api_calls"] = -1;
+  bridge::WriteJsonFile(p, j);
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadSessionSummary(p); }), p + ": api_calls: expected a non-negative integer, got -1");
+  std::ofstream(p, std::ios::trunc) << "{\"steps\": 6";
+  EXPECT_EQ(ErrorOf([&] { bridge::ReadSessionSummary(p); }), p + ": not valid JSON (truncated?)");
 }
 
 TEST(EgoLog, ExtraCellsMatchTheColumns) {

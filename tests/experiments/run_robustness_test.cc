@@ -28,6 +28,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bridge/session_files.h"
 #include "csv_table.h"
 #include "experiments/cli_registry.h"
 #include "experiments/runner.h"
@@ -98,8 +99,9 @@ void ExpectInsertedWithoutContact(const std::string& driver) {
   const double gap0 = trace.Num(0, trace.Col("gap_vehicle_m"));
   if (!std::isnan(gap0)) EXPECT_GT(gap0, 0.0) << "touching at the departure instant";
   // The audit's categories are written per contact.
-  const test_support::Csv audit = test_support::ReadCsv(dir / "run" / "collisions.csv");
-  for (size_t i = 0; i < audit.rows.size(); ++i) EXPECT_NE(audit.Str(i, audit.Col("category")), "at_insertion");
+  for (const bridge::AuditHit& h : bridge::ReadCollisionsCsv((dir / "run" / "collisions.csv").string())) {
+    EXPECT_NE(h.category, bridge::CollisionCategory::kAtInsertion) << h.other_id << " at t=" << h.time_s;
+  }
 }
 
 TEST(Insertion, OntoABusyLaneNeverOverlapsAutonovi) { ExpectInsertedWithoutContact("autonovi"); }
