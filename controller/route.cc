@@ -5,6 +5,7 @@
 #include <limits>
 #include <queue>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -15,6 +16,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kStartParent = -2;  // parent marker of the edges reached from the start
 
 bool Finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+// The search's cost: (turnarounds, travel time), compared lexicographically
+// (route.h: turnarounds are a last resort).
+struct Cost {
+  int turnarounds = 0;
+  double time_s = 0.0;
+};
+bool Less(const Cost& a, const Cost& b) {
+  return a.turnarounds != b.turnarounds ? a.turnarounds < b.turnarounds : a.time_s < b.time_s;
+}
 
 template <typename T>
 bool Contains(const std::vector<T>& v, const T& x) {
@@ -94,13 +105,13 @@ Router::Router(const RoadMap& map, RouteConfig config) : map_(map), config_(std:
           const Vec2 b = map_.PointOnLane(con.to_lane, 0.0);
           via_s += (b - a).norm() / std::max(to.speed_limit_mps, config_.min_speed_limit_mps);
         }
-        const double cost = via_s + EdgeTime(to.edge);
+        const Arc arc{to.edge, via_s + EdgeTime(to.edge), TurnaroundsOf(con)};
         auto& arcs = arcs_[e];
         auto it = std::find_if(arcs.begin(), arcs.end(), [&](const Arc& a) { return a.to == to.edge; });
         if (it == arcs.end()) {
-          arcs.push_back(Arc{to.edge, cost});
-        } else {
-          it->cost_s = std::min(it->cost_s, cost);
+          arcs.push_back(arc);
+        } else if (Less({arc.turnarounds, arc.cost_s}, {it->turnarounds, it->cost_s})) {
+          *it = arc;
         }
       }
     }
@@ -114,6 +125,10 @@ bool Router::EdgeUsable(EdgeId e) const {
     if (map_.lane(l).Allows(config_.vclass)) return true;
   }
   return false;
+}
+
+int Router::TurnaroundsOf(const Connection& con) {
+  return con.dir == TurnDirection::kTurnaround ? 1 : 0;
 }
 
 double Router::LaneTime(LaneId lane) const {
@@ -285,7 +300,7 @@ std::optional<RoutePlan> Router::PlanThroughLane(const LanePosition& start, cons
   const Lane& sl = map_.lane(start.lane);
   if (sl.internal) return std::nullopt;
   std::optional<RoutePlan> best;
-  double best_cost = kInf;
+  Cost best_cost{std::numeric_limits<int>::max(), kInf};
   for (ConnectionId c : sl.outgoing) {
     const Connection& con = map_.connection(c);
     const Lane& to = map_.lane(con.to_lane);
@@ -295,8 +310,8 @@ std::optional<RoutePlan> Router::PlanThroughLane(const LanePosition& start, cons
     if (!plan) continue;
     double via_s = 0.0;
     for (LaneId v : map_.ViaChain(c)) via_s += LaneTime(v);
-    const double cost = plan->travel_time_s + via_s;
-    if (cost < best_cost) {
+    const Cost cost{plan->turnarounds + TurnaroundsOf(con), plan->travel_time_s + via_s};
+    if (Less(cost, best_cost)) {
       best_cost = cost;
       best = std::move(plan);
     }
@@ -307,7 +322,9 @@ std::optional<RoutePlan> Router::PlanThroughLane(const LanePosition& start, cons
   best->edges.insert(best->edges.begin(), sl.edge);
   best->maneuvers.insert(best->maneuvers.begin(), MakeTransition(sl.edge, to_e));
   best->start = start;
-  best->travel_time_s = best_cost + LaneTime(start.lane) * rest_s / std::max(map_.lane_length(start.lane), 1e-9);
+  best->turnarounds = best_cost.turnarounds;
+  best->travel_time_s =
+      best_cost.time_s + LaneTime(start.lane) * rest_s / std::max(map_.lane_length(start.lane), 1e-9);
   for (LaneId v : map_.ViaChain(best->maneuvers.front().connections.front())) best->length_m += map_.lane_length(v);
   best->length_m += rest_s;
   return best;
@@ -329,44 +346,41 @@ std::optional<RoutePlan> Router::Search(EdgeId start_edge, double start_s_m, con
     plan.travel_time_s = start_len > 0.0 ? EdgeTime(start_edge) * plan.length_m / start_len : 0.0;
     return plan;
   }
+  // A* on the lexicographic cost (turnarounds, time). The heuristic
+  // (0, distance / max speed) is consistent in that order too: an arc with a
+  // turnaround raises the first key, one without satisfies the time-only
+  // consistency, so the first expansion of an edge is optimal.
   const size_t n = map_.edges().size();
-  std::vector<double> g(n, kInf);
+  std::vector<Cost> g(n, Cost{std::numeric_limits<int>::max(), kInf});
   std::vector<int> parent(n, kNone);
   std::vector<char> closed(n, 0);
   const Vec2 goal_point = EdgeStartPoint(goal_edge);
   auto h = [&](EdgeId e) {
     return e == goal_edge ? 0.0 : (EdgeEndPoint(e) - goal_point).norm() / max_speed_mps_;
   };
-  using Item = std::pair<double, EdgeId>;  // (f = g + h, edge)
+  using Item = std::tuple<int, double, EdgeId>;  // (turnarounds, f = g + h, edge)
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  const double g0 = EdgeTime(start_edge) * (1.0 - start_frac);
-  for (const Arc& a : arcs_[static_cast<size_t>(start_edge)]) {
-    const double ga = g0 + a.cost_s;
-    if (ga < g[static_cast<size_t>(a.to)]) {
-      g[static_cast<size_t>(a.to)] = ga;
-      parent[static_cast<size_t>(a.to)] = kStartParent;
-      open.push({ga + h(a.to), a.to});
-    }
-  }
+  auto relax = [&](const Cost& from, const Arc& a, int parent_id) {
+    const auto ti = static_cast<size_t>(a.to);
+    const Cost ga{from.turnarounds + a.turnarounds, from.time_s + a.cost_s};
+    if (closed[ti] || !Less(ga, g[ti])) return;
+    g[ti] = ga;
+    parent[ti] = parent_id;
+    open.push({ga.turnarounds, ga.time_s + h(a.to), a.to});
+  };
+  const Cost g0{0, EdgeTime(start_edge) * (1.0 - start_frac)};
+  for (const Arc& a : arcs_[static_cast<size_t>(start_edge)]) relax(g0, a, kStartParent);
   while (!open.empty()) {
-    const EdgeId e = open.top().second;
+    const EdgeId e = std::get<2>(open.top());
     open.pop();
     const auto ei = static_cast<size_t>(e);
     if (closed[ei]) continue;
     closed[ei] = 1;
     if (e == goal_edge) break;
-    for (const Arc& a : arcs_[ei]) {
-      const auto ti = static_cast<size_t>(a.to);
-      const double ga = g[ei] + a.cost_s;
-      if (!closed[ti] && ga < g[ti]) {
-        g[ti] = ga;
-        parent[ti] = e;
-        open.push({ga + h(a.to), a.to});
-      }
-    }
+    for (const Arc& a : arcs_[ei]) relax(g[ei], a, e);
   }
   const auto gi = static_cast<size_t>(goal_edge);
-  if (!std::isfinite(g[gi])) return std::nullopt;
+  if (!std::isfinite(g[gi].time_s)) return std::nullopt;
   std::vector<EdgeId> rev;
   for (int e = goal_edge; e != kStartParent; e = parent[static_cast<size_t>(e)]) {
     rev.push_back(e);
@@ -376,7 +390,8 @@ std::optional<RoutePlan> Router::Search(EdgeId start_edge, double start_s_m, con
   plan.edges.assign(rev.rbegin(), rev.rend());
   const double goal_len = EdgeLength(goal_edge);
   const double goal_frac = goal_len > 0.0 ? std::clamp(goal_s_m / goal_len, 0.0, 1.0) : 1.0;
-  plan.travel_time_s = g[gi] - EdgeTime(goal_edge) * (1.0 - goal_frac);
+  plan.travel_time_s = g[gi].time_s - EdgeTime(goal_edge) * (1.0 - goal_frac);
+  plan.turnarounds = g[gi].turnarounds;
   plan.length_m = start_len * (1.0 - start_frac);
   for (size_t i = 0; i + 1 < plan.edges.size(); ++i) {
     plan.maneuvers.push_back(MakeTransition(plan.edges[i], plan.edges[i + 1]));

@@ -7,6 +7,27 @@
 // limit; the heuristic is straight-line distance / the largest speed limit in
 // the map, which never over-estimates the remaining time (admissible).
 //
+// Turnarounds are a last resort. The search is lexicographic in (number of
+// turnaround maneuvers, travel time): a route with fewer turnarounds always
+// wins, travel time decides among routes with as many. So a turnaround
+// (SUMO dir "t") is taken only where no route without one exists (a dead end,
+// a missed turn with no way around the block), and then as few as possible.
+// Physical reason: netconvert builds a turnaround as an internal lane from a
+// lane to its neighbour in the opposite direction, 3.2 m apart, i.e. a path of
+// radius ~1.6 m. A car's tightest circle is its rear-axle turning radius
+// wheelbase / tan(max_steer) plus half its width for its outer side: 2.3 m
+// (hatchback), 2.3 m (sports), 3.0 m (SUV), all beyond that radius, and the
+// outer front corner sweeps further still. The driving stages follow lane
+// centre lines within the car's steering limit, so such a turn cannot be
+// driven in one sweep. The rule holds for every vehicle without knowing it:
+// the router sees only RouteConfig (vehicle class, no geometry), and the
+// turnarounds netconvert builds are tighter than any of the three vehicles
+// can turn, so counting each dir "t" connection is exact for them.
+// The same order applies to every search: the first plan, the re-plan after a
+// missed turn (UpdateRoute) and the re-plan through a committed lane
+// (PlanThroughLane / CommitToLane). A turnaround the ego is already driving
+// (start on its internal lane) is not counted: it is no longer a choice.
+//
 // The plan is a list of road-transition maneuvers, one per change of road:
 // valid source lanes, valid destination lanes, the position p_m where the
 // maneuver begins (the stop line = end of the source lanes), and the implied
@@ -85,6 +106,9 @@ struct RoutePlan {
   double goal_s_m = 0.0;                    // arc length on the goal edge where the route ends
   LaneId goal_lane = kNone;                 // the snapped lane for kLane / kPoint goals
   double travel_time_s = 0.0;               // A* cost: free-flow time at the speed limits
+  // Turnaround maneuvers ahead (the search's first key, see the header): the
+  // connections with dir "t" the route takes after the start.
+  int turnarounds = 0;
   double length_m = 0.0;                    // along lane centre lines, start to goal
 
   // Index of edge e in `edges`, -1 if absent.
@@ -117,8 +141,8 @@ class Router {
   // (nullopt if the ego is not within snap_distance_m of a usable lane).
   std::optional<RoutePlan> Plan(const EgoObservation& ego, const RouteGoal& goal) const;
   // Same as Plan from a normal lane, but the route leaves the start edge
-  // through one of `start.lane`'s own connections (the fastest of them to the
-  // goal): the plan for a vehicle that can no longer change lanes before the
+  // through one of `start.lane`'s own connections (the best of them to the
+  // goal in the order (turnarounds, travel time), the connection included): the plan for a vehicle that can no longer change lanes before the
   // junction (CommitToLane). nullopt when none of them leads to the goal, or
   // `start.lane` is internal.
   std::optional<RoutePlan> PlanThroughLane(const LanePosition& start, const RouteGoal& goal) const;
@@ -143,6 +167,9 @@ class Router {
   EdgeId RoutingEdge(LaneId lane) const;
   // Free-flow travel time of one lane (length / speed limit), seconds.
   double LaneTime(LaneId lane) const;
+  // 1 for a turnaround connection (dir t), else 0: its count in the search's
+  // first key.
+  static int TurnaroundsOf(const Connection& con);
   // Largest speed limit in the map (m/s), the heuristic's divisor.
   double max_speed_limit_mps() const { return max_speed_mps_; }
 
@@ -152,7 +179,8 @@ class Router {
  private:
   struct Arc {
     EdgeId to;
-    double cost_s;  // via lanes + the whole destination edge
+    double cost_s;        // via lanes + the whole destination edge
+    int turnarounds = 0;  // 1 when the arc's best connection is a turnaround (dir t)
   };
   bool EdgeUsable(EdgeId e) const;
   double EdgeTime(EdgeId e) const;

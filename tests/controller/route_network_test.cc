@@ -1,7 +1,8 @@
 // Property tests of the route and traffic-rule stages over every scenario
 // network in networks/ (read with bridge/net_reader, no simulation):
-//   * A* returns the same travel time as an independent Dijkstra over the
-//     same cost model, for seeded random start/goal edge pairs;
+//   * A* returns the same (turnarounds, travel time) as an independent
+//     Dijkstra over the same lexicographic cost model, for seeded random
+//     start/goal edge pairs;
 //   * every plan is connected, its maneuvers have source and destination
 //     lanes, and the lane sequence ahead follows real connections;
 //   * foe paths of every vehicle connection are computable and never include
@@ -51,14 +52,17 @@ double EdgeTime(const Router& r, EdgeId e) {
 }
 
 // Plain Dijkstra over edges with the documented cost: start from the start
-// edge's end, arc = internal lanes (or the straight gap) + whole destination
-// edge; the result is the time to the END of the goal edge.
-double Dijkstra(const Router& r, EdgeId start, EdgeId goal) {
+// edge's end, arc = (1 for a dir t connection, internal lanes (or the straight
+// gap) + whole destination edge), compared lexicographically (turnarounds
+// first); the result is (turnarounds, time to the END of the goal edge),
+// time -1 when unreachable.
+using Key = std::pair<int, double>;
+Key Dijkstra(const Router& r, EdgeId start, EdgeId goal) {
   const RoadMap& map = r.map();
-  std::vector<double> g(map.edges().size(), 1e18);
-  using Item = std::pair<double, EdgeId>;
+  std::vector<Key> g(map.edges().size(), Key{1 << 30, 1e18});
+  using Item = std::pair<Key, EdgeId>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  auto relax = [&](EdgeId from, double base) {
+  auto relax = [&](EdgeId from, Key base) {
     for (LaneId l : map.edge(from).lanes) {
       if (!map.lane(l).Allows("passenger")) continue;
       for (ConnectionId c : map.lane(l).outgoing) {
@@ -72,7 +76,8 @@ double Dijkstra(const Router& r, EdgeId start, EdgeId goal) {
           via += (map.PointOnLane(to, 0.0) - map.PointOnLane(l, map.lane_length(l))).norm() /
                  std::max(map.lane(to).speed_limit_mps, 1.0);
         }
-        const double cand = base + via + EdgeTime(r, te);
+        const Key cand{base.first + (map.connection(c).dir == TurnDirection::kTurnaround ? 1 : 0),
+                       base.second + via + EdgeTime(r, te)};
         if (cand < g[static_cast<size_t>(te)]) {
           g[static_cast<size_t>(te)] = cand;
           open.push({cand, te});
@@ -80,7 +85,7 @@ double Dijkstra(const Router& r, EdgeId start, EdgeId goal) {
       }
     }
   };
-  relax(start, 0.0);
+  relax(start, Key{0, 0.0});
   while (!open.empty()) {
     auto [d, e] = open.top();
     open.pop();
@@ -88,7 +93,7 @@ double Dijkstra(const Router& r, EdgeId start, EdgeId goal) {
     if (e == goal) return d;
     relax(e, d);
   }
-  return -1.0;
+  return Key{0, -1.0};
 }
 
 TEST(RouteNetworks, AStarMatchesDijkstraAndPlansAreConsistent) {
@@ -114,14 +119,18 @@ TEST(RouteNetworks, AStarMatchesDijkstraAndPlansAreConsistent) {
         if (map.lane(l).Allows("passenger")) sl = l;
       }
       const auto plan = router.Plan(LanePosition{sl, map.lane_length(sl)}, RouteGoal::AtEdge(g));
-      const double ref = Dijkstra(router, s, g);
+      const auto [ref_turnarounds, ref] = Dijkstra(router, s, g);
       if (ref < 0.0) {
         EXPECT_FALSE(plan) << map.edge(s).id << " -> " << map.edge(g).id;
         continue;
       }
       ASSERT_TRUE(plan) << map.edge(s).id << " -> " << map.edge(g).id;
       ++planned;
+      EXPECT_EQ(plan->turnarounds, ref_turnarounds);
       EXPECT_NEAR(plan->travel_time_s, ref, 1e-6 * std::max(1.0, ref));
+      int turnaround_maneuvers = 0;
+      for (const RoadTransition& m : plan->maneuvers) turnaround_maneuvers += m.kind == ManeuverKind::kTurnaround ? 1 : 0;
+      EXPECT_EQ(turnaround_maneuvers, plan->turnarounds);
       ASSERT_EQ(plan->maneuvers.size() + 1, plan->edges.size());
       for (const RoadTransition& m : plan->maneuvers) {
         EXPECT_FALSE(m.source_lanes.empty());

@@ -269,6 +269,122 @@ TEST(Route, CommitToLaneRoutesThroughTheLanesOwnConnection) {
   EXPECT_EQ(st2.plan->edges.size(), 2u);
 }
 
+// Turnarounds are a last resort (route.h): lexicographic in (turnarounds,
+// travel time). On the block, from "east" to "back", the turnaround at Q and
+// back along "west" is the shorter way; the loop Q -> R -> T -> P is taken.
+int TurnaroundManeuvers(const RoutePlan& plan) {
+  int n = 0;
+  for (const RoadTransition& m : plan.maneuvers) n += m.kind == ManeuverKind::kTurnaround ? 1 : 0;
+  return n;
+}
+
+std::vector<EdgeId> Edges(const RoadMap& map, const std::vector<std::string>& ids) {
+  std::vector<EdgeId> out;
+  for (const std::string& id : ids) out.push_back(map.FindEdge(id));
+  return out;
+}
+
+TEST(Route, TakesTheLoopAroundTheBlockOverAShorterTurnaround) {
+  const RoadMap map = testing::MakeBlock(/*loop=*/true);
+  const Router router(map);
+  const auto plan = router.Plan(LanePosition{map.FindLane("east_0"), 0.0}, RouteGoal::AtEdge(map.FindEdge("back")));
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->edges, Edges(map, {"east", "QR", "RT", "TP", "back"}));
+  EXPECT_EQ(plan->turnarounds, 0);
+  EXPECT_EQ(TurnaroundManeuvers(*plan), 0);
+  // The turnaround way: east, the U-turn at Q, west, straight at P, back. Its
+  // time, summed from the same lanes, is shorter than the loop by about 180 m
+  // of road (QR + RT + TP instead of west): a time-only search would take it.
+  const ConnectionId uturn = map.FindConnection(map.FindLane("east_0"), map.FindLane("west_0"));
+  const ConnectionId straight = map.FindConnection(map.FindLane("west_0"), map.FindLane("back_0"));
+  ASSERT_NE(uturn, kNone);
+  ASSERT_NE(straight, kNone);
+  double uturn_s = router.LaneTime(map.FindLane("east_0")) + router.LaneTime(map.FindLane("west_0")) +
+                   router.LaneTime(map.FindLane("back_0"));
+  for (ConnectionId c : {uturn, straight}) {
+    for (LaneId v : map.ViaChain(c)) uturn_s += router.LaneTime(v);
+  }
+  EXPECT_LT(uturn_s + 150.0 / 13.89, plan->travel_time_s);
+  // From "in" the turnaround at P would be shortest of all; the loop again.
+  const auto from_in = router.Plan(LanePosition{map.FindLane("in_0"), 10.0}, RouteGoal::AtEdge(map.FindEdge("back")));
+  ASSERT_TRUE(from_in);
+  EXPECT_EQ(from_in->edges, Edges(map, {"in", "east", "QR", "RT", "TP", "back"}));
+  EXPECT_EQ(from_in->turnarounds, 0);
+}
+
+TEST(Route, TurnaroundAtADeadEndWhenItIsTheOnlyWay) {
+  const RoadMap map = testing::MakeBlock(/*loop=*/false);
+  const Router router(map);
+  const auto plan = router.Plan(LanePosition{map.FindLane("east_0"), 0.0}, RouteGoal::AtEdge(map.FindEdge("back")));
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->edges, Edges(map, {"east", "west", "back"}));
+  EXPECT_EQ(plan->turnarounds, 1);
+  ASSERT_EQ(plan->maneuvers.size(), 2u);
+  EXPECT_EQ(plan->maneuvers[0].kind, ManeuverKind::kTurnaround);
+  EXPECT_EQ(plan->maneuvers[0].junction, map.FindJunction("Q"));
+  // As few as possible: from "in" one turnaround (at P), not two.
+  const auto from_in = router.Plan(LanePosition{map.FindLane("in_0"), 10.0}, RouteGoal::AtEdge(map.FindEdge("back")));
+  ASSERT_TRUE(from_in);
+  EXPECT_EQ(from_in->edges, Edges(map, {"in", "back"}));
+  EXPECT_EQ(from_in->turnarounds, 1);
+  // Driving the turnaround already (on its internal lane): no longer a choice, not counted.
+  const ConnectionId uturn = map.FindConnection(map.FindLane("east_0"), map.FindLane("west_0"));
+  ASSERT_NE(uturn, kNone);
+  const auto inside = router.Plan(LanePosition{map.connection(uturn).via_lane, 1.0}, RouteGoal::AtEdge(map.FindEdge("back")));
+  ASSERT_TRUE(inside);
+  EXPECT_EQ(inside->edges, Edges(map, {"east", "west", "back"}));
+  EXPECT_EQ(inside->turnarounds, 0);
+}
+
+// The re-plan after a missed turn follows the same order: planned straight
+// on at Q onto "far", the ego turned left onto "QR". The turnaround at R and
+// back to Q would be the shortest way to "far"; the re-plan goes round the block.
+TEST(Route, ReplanAfterAMissedTurnGoesRoundTheBlockNotThroughATurnaround) {
+  const RoadMap map = testing::MakeBlock(/*loop=*/true);
+  const Router router(map);
+  RouteTrackerState st;
+  ASSERT_TRUE(StartRoute(router, EgoOn(map, "in_0", 10.0), RouteGoal::AtEdge(map.FindEdge("far")), st));
+  EXPECT_EQ(st.plan->edges, Edges(map, {"in", "east", "far"}));
+  const RouteStatus s = UpdateRoute(router, EgoOn(map, "QR_0", 10.0), st);
+  EXPECT_TRUE(s.replanned);
+  EXPECT_EQ(st.replans, 1);
+  ASSERT_TRUE(st.plan);
+  EXPECT_EQ(st.plan->edges, Edges(map, {"QR", "RT", "TP", "east", "far"}));
+  EXPECT_EQ(st.plan->turnarounds, 0);
+  EXPECT_EQ(TurnaroundManeuvers(*st.plan), 0);
+  // The way through the turnaround at R would have been faster.
+  const auto via_rq = router.Plan(LanePosition{map.FindLane("RQ_0"), 0.0}, RouteGoal::AtEdge(map.FindEdge("far")));
+  ASSERT_TRUE(via_rq);
+  EXPECT_EQ(via_rq->turnarounds, 0);
+  const ConnectionId uturn = map.FindConnection(map.FindLane("QR_0"), map.FindLane("RQ_0"));
+  ASSERT_NE(uturn, kNone);
+  double uturn_s = via_rq->travel_time_s + router.LaneTime(map.FindLane("QR_0"));
+  for (LaneId v : map.ViaChain(uturn)) uturn_s += router.LaneTime(v);
+  EXPECT_LT(uturn_s, st.plan->travel_time_s);
+}
+
+// Committed to a lane (CommitToLane -> PlanThroughLane), the lane's own
+// connections are ranked the same way, the connection's own turnaround included:
+// "east_0" at Q can turn around onto "west" (shortest to "back") or turn left
+// onto "QR" (round the block).
+TEST(Route, CommitToLanePrefersTheLanesConnectionWithoutATurnaround) {
+  const RoadMap map = testing::MakeBlock(/*loop=*/true);
+  const Router router(map);
+  const auto plan = router.PlanThroughLane(LanePosition{map.FindLane("east_0"), 150.0},
+                                           RouteGoal::AtEdge(map.FindEdge("back")));
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->edges, Edges(map, {"east", "QR", "RT", "TP", "back"}));
+  EXPECT_EQ(plan->turnarounds, 0);
+  // Without the loop the lane's turnaround is the only way, and it is counted.
+  const RoadMap dead = testing::MakeBlock(/*loop=*/false);
+  const Router r2(dead);
+  const auto forced = r2.PlanThroughLane(LanePosition{dead.FindLane("east_0"), 150.0},
+                                         RouteGoal::AtEdge(dead.FindEdge("back")));
+  ASSERT_TRUE(forced);
+  EXPECT_EQ(forced->edges, Edges(dead, {"east", "west", "back"}));
+  EXPECT_EQ(forced->turnarounds, 1);
+}
+
 TEST(Route, PointGoalOnTheSameEdgeAheadAndBehind) {
   const RoadMap map = MakeFourWay(JunctionType::kTrafficLight, 2, 100.0, 13.89, true);
   const Router router(map);

@@ -246,6 +246,58 @@ RoadMap MakeFourWay(JunctionType type, int lanes, double arm_length_m, double sp
   return b.Build();
 }
 
+RoadMap MakeBlock(bool loop) {
+  const double half = 5.0;  // junction box half size
+  MapBuilder b;
+  const JunctionId w = b.AddJunction("W", Vec2(-100, 0), JunctionType::kDeadEnd);
+  const JunctionId p = b.AddJunction("P", Vec2(0, 0), JunctionType::kPriority);
+  const JunctionId q = b.AddJunction("Q", Vec2(200, 0), loop ? JunctionType::kPriority : JunctionType::kDeadEnd);
+  const JunctionId r = b.AddJunction("R", Vec2(200, 100), JunctionType::kPriority);
+  const JunctionId t = b.AddJunction("T", Vec2(0, 100), JunctionType::kPriority);
+  const JunctionId x = b.AddJunction("X", Vec2(300, 0), JunctionType::kDeadEnd);
+  const RoadMap& m = b.map();
+  // Along the axis from junction a to junction b, lane centre 1.6 m right of
+  // it (curb 3.2 m right); shortened by the box half size at inner junctions.
+  auto road = [&](const std::string& id, JunctionId a, JunctionId bj) {
+    const Vec2 pa = m.junction(a).position, pb = m.junction(bj).position;
+    const Vec2 d = (pb - pa).normalized();
+    const Vec2 right(d.y(), -d.x());
+    const double ta = m.junction(a).type == JunctionType::kDeadEnd ? 0.0 : half;
+    const double tb = m.junction(bj).type == JunctionType::kDeadEnd ? 0.0 : half;
+    b.AddRoad(id, a, bj, {pa + d * ta + right * 3.2, pb - d * tb + right * 3.2}, 1, 13.89);
+  };
+  road("in", w, p);
+  road("back", p, w);
+  road("east", p, q);
+  road("west", q, p);
+  if (loop) {
+    road("far", q, x);
+    road("QR", q, r);
+    road("RQ", r, q);
+    road("RT", r, t);
+    road("TP", t, p);
+  }
+  auto link = [&](const char* from, const char* to, TurnDirection dir) {
+    b.Connect(b.FindLane(from, 0), b.FindLane(to, 0), dir);
+  };
+  link("in", "east", TurnDirection::kStraight);
+  link("in", "back", TurnDirection::kTurnaround);
+  link("east", "west", TurnDirection::kTurnaround);
+  link("west", "back", TurnDirection::kStraight);
+  if (loop) {
+    link("east", "far", TurnDirection::kStraight);
+    link("east", "QR", TurnDirection::kLeft);
+    link("QR", "RQ", TurnDirection::kTurnaround);
+    link("QR", "RT", TurnDirection::kLeft);
+    link("RQ", "far", TurnDirection::kLeft);
+    link("RQ", "west", TurnDirection::kRight);
+    link("RT", "TP", TurnDirection::kLeft);
+    link("TP", "back", TurnDirection::kRight);
+    link("TP", "east", TurnDirection::kLeft);
+  }
+  return b.Build();
+}
+
 void AddJunctionLogic(RoadMap* map, const std::string& junction_id,
                       const std::function<bool(ConnectionId, ConnectionId)>& yields) {
   const JunctionId j = map->FindJunction(junction_id);

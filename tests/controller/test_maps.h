@@ -70,6 +70,22 @@ RoadMap MakeStraightRoad(int lanes = 3, double length_m = 200.0, double speed_li
 RoadMap MakeFourWay(JunctionType type, int lanes = 2, double arm_length_m = 100.0,
                     double speed_limit_mps = 13.89, bool turnarounds = false);
 
+// A block with two-way streets, for routing around a turnaround. Junctions
+// P (0, 0) and Q (200, 0) on a two-way street ("east" P -> Q, "west" Q -> P),
+// an approach from the dead end W (-100, 0) ("in" W -> P, "back" P -> W).
+// With `loop`, a street north from Q to R (200, 100) ("QR", and "RQ" back),
+// a one-way street R -> T (0, 100) -> P ("RT", "TP") closing the block, and
+// "far" Q -> X (300, 0), a dead end. Without it, Q is a dead end.
+// One lane per edge, 13.89 m/s, junction boxes 10 m; each two-way pair lies
+// 3.2 m apart (lane centres 1.6 m each side of the axis), as netconvert builds
+// them. Connections (all one per pair of edges):
+//   in -> east (s), in -> back (t: the turnaround at P);
+//   east -> west (t: the turnaround at Q), west -> back (s);
+//   with `loop`: east -> far (s), east -> QR (l), QR -> RQ (t: at R),
+//   QR -> RT (l), RQ -> far (l), RQ -> west (r), RT -> TP (l),
+//   TP -> back (r), TP -> east (l).
+RoadMap MakeBlock(bool loop);
+
 // Gives junction `junction_id` of `map` a logic in SUMO's form: link i is the
 // connection through its internal lane i; two links are foes when their paths
 // cross or merge (FindFoePaths), and link i yields to foe link j when
