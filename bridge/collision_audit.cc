@@ -1,5 +1,6 @@
 #include "bridge/collision_audit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -33,6 +34,10 @@ double Overlap(const OrientedBox& a, const OrientedBox& b, const Vec2& ax) {
 
 }  // namespace
 
+bool ContactAtInsertion(const EnteredThisStep& entered, const std::string& other_id) {
+  return entered.ego || std::find(entered.ids.begin(), entered.ids.end(), other_id) != entered.ids.end();
+}
+
 CollisionCategory ClassifyContact(const OrientedBox& ego, const Vec2& ego_velocity, const OrientedBox& other,
                                   const Vec2& other_velocity, bool at_insertion, double road_heading_rad) {
   if (at_insertion) return CollisionCategory::kAtInsertion;
@@ -56,7 +61,8 @@ CollisionCategory ClassifyContact(const OrientedBox& ego, const Vec2& ego_veloci
 }
 
 std::vector<AuditHit> CollisionAudit::Check(double time_s, const OrientedBox& ego, double ego_speed_mps,
-                                            const std::vector<Neighbor>& neighbors, bool at_insertion,
+                                            const std::vector<Neighbor>& neighbors,
+                                            const EnteredThisStep& entered,
                                             std::optional<double> road_heading_rad) {
   std::vector<AuditHit> hits;
   std::unordered_map<std::string, CollisionCategory> now;
@@ -71,8 +77,9 @@ std::vector<AuditHit> CollisionAudit::Check(double time_s, const OrientedBox& eg
     h.new_contact = it == in_contact_.end();
     h.ego_speed_mps = ego_speed_mps;
     h.other_speed_mps = n.speed_mps;
-    h.category = h.new_contact ? ClassifyContact(ego, ego_v, n.box, n.velocity, at_insertion,
-                                                       road_heading_rad.value_or(ego.heading_rad)) : it->second;
+    h.category = h.new_contact ? ClassifyContact(ego, ego_v, n.box, n.velocity, ContactAtInsertion(entered, n.id),
+                                                 road_heading_rad.value_or(ego.heading_rad))
+                               : it->second;
     if (h.new_contact) ++contacts_;
     now.emplace(n.id, h.category);
     hits.push_back(std::move(h));

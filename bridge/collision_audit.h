@@ -12,7 +12,14 @@
 // translation, restricted to the ego's axes); n is the road direction (front
 // and rear faces) or its normal (sides), pointing from the ego to the other;
 // each party's closing speed along n is c_ego = v_ego . n, c_other = -v_other . n.
-//   at_insertion  the contact exists at the ego's first step in the simulation;
+//   at_insertion  the contact exists at the step in which either party entered
+//                 the simulation: the ego's first step, or the step SUMO
+//                 inserted the other (its departed lists, Session::entered_ids).
+//                 No driving avoids an actor that appears inside it: SUMO's
+//                 insertion check (MSLane::isInsertionSuccess) looks along the
+//                 lane only, so it inserts a car at the start of a lane that the
+//                 ego's body covers while the ego, turned off that lane, is
+//                 behind the new car's lane position;
 //   rear_ended    the ego's rear face is struck while the ego is stopped or
 //                 closes slower than the other (c_ego <= c_other);
 //   ego_at_fault  the ego is moving and c_ego > c_other (a standing other is
@@ -36,7 +43,18 @@ enum class CollisionCategory { kEgoAtFault, kRearEnded, kAtInsertion, kOther };
 // "ego_at_fault", "rear_ended", "at_insertion", "other".
 const char* ToString(CollisionCategory c);
 
+// Who entered the simulation in the step being audited: the ego itself, or the
+// actors with these ids.
+struct EnteredThisStep {
+  bool ego = false;
+  std::vector<std::string> ids;
+};
+// The at_insertion rule, the one place it is decided (the audit and
+// experiments/metrics both ask it): the ego or `other_id` entered this step.
+bool ContactAtInsertion(const EnteredThisStep& entered, const std::string& other_id);
+
 // Category of a contact between the ego (box, velocity) and another actor.
+// at_insertion: ContactAtInsertion for this pair.
 // road_heading_rad: the direction of the ego's lane at its position (the
 // ego's heading when it is off any lane).
 CollisionCategory ClassifyContact(const OrientedBox& ego, const Vec2& ego_velocity, const OrientedBox& other,
@@ -55,9 +73,9 @@ struct AuditHit {
 class CollisionAudit {
  public:
   // Every neighbour whose box overlaps `ego` at time_s.
-  // `at_insertion`: this is the ego's first step in the simulation.
+  // `entered`: who entered the simulation this step (ContactAtInsertion).
   std::vector<AuditHit> Check(double time_s, const OrientedBox& ego, double ego_speed_mps,
-                              const std::vector<Neighbor>& neighbors, bool at_insertion = false,
+                              const std::vector<Neighbor>& neighbors, const EnteredThisStep& entered = {},
                               std::optional<double> road_heading_rad = std::nullopt);
   // Number of distinct contacts so far (a contact lasting several steps counts once).
   long contacts() const { return contacts_; }

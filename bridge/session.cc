@@ -130,6 +130,7 @@ struct Session::Impl {
   RawStep raw;
   WorldSnapshot snapshot;
   std::vector<AuditHit> hits;
+  std::vector<std::string> entered;  // entered_ids()
   std::vector<SumoCollision> collisions;
   long steps = 0;
   long sumo_collision_count = 0;
@@ -145,6 +146,7 @@ struct Session::Impl {
   void Open();
   void ApplyEgoPose();
   void ReadAndAudit();
+  void ReadEntered(const OrientedBox& ego_box);
   void SyncRoute();
   void WriteStepRows();
   void Fail();  // after a fatal error: close everything, keep outputs
@@ -235,6 +237,22 @@ void Session::Impl::SyncRoute() {
   }
 }
 
+// SUMO's departed lists cost two calls; they only matter to a contact, so
+// they are read on the steps where some actor touches the ego, as the audit
+// places it (`ego_box`) or as SUMO reports it (the snapshot, which the
+// metrics test), and then hold every actor in contact that entered this step.
+void Session::Impl::ReadEntered(const OrientedBox& ego_box) {
+  entered.clear();
+  bool touching = false;
+  for (const Neighbor& n : snapshot.neighbors) {
+    touching = touching || BoxesOverlap(ego_box, n.box) || BoxesOverlap(snapshot.ego.box, n.box);
+  }
+  if (!touching) return;
+  entered = sumo->DepartedIds();
+  const std::vector<std::string> persons = sumo->DepartedPersonIds();
+  entered.insert(entered.end(), persons.begin(), persons.end());
+}
+
 void Session::Impl::ReadAndAudit() {
   sumo->ReadStep(has_ego ? ego.id : std::string(), &raw);
   if (has_ego && !raw.ego.present) {
@@ -243,6 +261,7 @@ void Session::Impl::ReadAndAudit() {
   }
   snapshot = perception->Build(raw, cfg.step_s, ego.vehicle.length_m, ego.vehicle.width_m, route);
   hits.clear();
+  entered.clear();
   if (has_ego && !ego.sumo_driven) {
     // SUMO derives the remote-controlled ego's speed from the placement
     // displacement; the project's dynamics own the true speed and accel.
@@ -260,7 +279,9 @@ void Session::Impl::ReadAndAudit() {
     if (snapshot.ego.lane != kNone) {
       road = map->HeadingOnLane(snapshot.ego.lane, map->Project(snapshot.ego.lane, pose.center).s_m);
     }
-    hits = audit.Check(raw.time_s, box, pose.speed_mps, snapshot.neighbors, first_ego_step, road);
+    ReadEntered(box);
+    hits = audit.Check(raw.time_s, box, pose.speed_mps, snapshot.neighbors, EnteredThisStep{first_ego_step, entered},
+                       road);
     first_ego_step = false;
     SyncRoute();
   }
@@ -575,6 +596,7 @@ long Session::steps() const { return impl_->steps; }
 long Session::api_calls() const { return impl_->sumo ? impl_->sumo->api_calls() : 0; }
 bool Session::has_ego() const { return impl_->has_ego; }
 const std::vector<AuditHit>& Session::audit_hits() const { return impl_->hits; }
+const std::vector<std::string>& Session::entered_ids() const { return impl_->entered; }
 const std::vector<SumoCollision>& Session::sumo_collisions() const { return impl_->collisions; }
 long Session::audit_contacts() const { return impl_->audit.contacts(); }
 const RoadMap& Session::road_map() const { return *impl_->map; }

@@ -141,6 +141,8 @@ class SumoBackend {
                           const std::string& depart_pos, const std::string& depart_speed) = 0;
   // Ids of the vehicles SUMO inserted in the last step.
   virtual std::vector<std::string> DepartedIds() = 0;
+  // Ids of the persons SUMO inserted in the last step.
+  virtual std::vector<std::string> DepartedPersonIds() = 0;
   virtual void AddPerson(const std::string& id, const std::vector<std::string>& edges,
                          double depart_pos_m, double arrival_pos_m, const std::string& type_id) = 0;
   virtual void SetSpeedMode(const std::string& id, int mode) = 0;

@@ -119,6 +119,9 @@ class SumoBackendBase : public SumoBackend {
   std::vector<std::string> DepartedIds() override {
     return Call([] { return Api::Simulation::getDepartedIDList(); });
   }
+  std::vector<std::string> DepartedPersonIds() override {
+    return Call([] { return Api::Simulation::getDepartedPersonIDList(); });
+  }
   void AddPerson(const std::string& id, const std::vector<std::string>& edges, double depart_pos_m,
                  double arrival_pos_m, const std::string& type_id) override {
     if (edges.empty()) throw SumoError(fmt::format("person '{}' has no edges", id));

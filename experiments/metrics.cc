@@ -219,6 +219,7 @@ void MetricsAccumulator::UpdateNeighbors(const StepSample& s, TraceRow& row) {
   if (normal_lane && s.road_heading_rad && Finite(*s.road_heading_rad)) {
     road_v = s.speed_mps * HeadingVector(*s.road_heading_rad);
   }
+  const bridge::EnteredThisStep entered{/*ego=*/!prev_, s.entered_ids};
   std::unordered_set<std::string> overlapping;
   for (const NeighborSample& n : s.neighbors) {
     const double gap = BoxDistance(s.ego_box, n.box);
@@ -243,7 +244,7 @@ void MetricsAccumulator::UpdateNeighbors(const StepSample& s, TraceRow& row) {
         ++m_.collisions;
         m_.collided_with.push_back(n.id);
         const bridge::CollisionCategory c =
-            bridge::ClassifyContact(s.ego_box, ego_v, n.box, n.velocity, /*at_insertion=*/!prev_,
+            bridge::ClassifyContact(s.ego_box, ego_v, n.box, n.velocity, bridge::ContactAtInsertion(entered, n.id),
                                     s.road_heading_rad.value_or(s.ego_box.heading_rad));
         switch (c) {
           case bridge::CollisionCategory::kEgoAtFault: ++m_.collisions_ego_at_fault; break;

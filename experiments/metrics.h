@@ -127,13 +127,16 @@ struct StepSample {
   std::optional<SignalSample> signal;
   std::optional<JunctionSample> junction;
   std::vector<std::string> sumo_collision_ids;  // SUMO's collisions involving the ego
+  // Actors that entered the simulation this step (bridge::Session::entered_ids):
+  // a contact with one of them is at_insertion.
+  std::vector<std::string> entered_ids;
   std::optional<double> planner_ms;             // this step's planner update time
   bool planner_emergency = false;               // the planner's emergency flag (AutonoVi)
 };
 
 // A sample from what perception reports (ego, neighbours, signal and junction
-// ahead); lane ids are the map's SUMO ids. The caller adds planner_ms and
-// sumo_collision_ids.
+// ahead); lane ids are the map's SUMO ids. The caller adds planner_ms,
+// sumo_collision_ids and entered_ids.
 StepSample SampleFromSnapshot(const WorldSnapshot& w, const RoadMap& map);
 
 struct RunInfo {
@@ -166,7 +169,8 @@ struct RunMetrics {
   int collisions = 0;
   // collisions by category (bridge/collision_audit.h ClassifyContact); the
   // category is decided at the contact's first step; "at_insertion" = the
-  // run's first sample. collisions_at_fault in metrics.json = ego_at_fault.
+  // run's first sample, or the other actor is in that step's entered_ids
+  // (bridge::ContactAtInsertion). collisions_at_fault in metrics.json = ego_at_fault.
   int collisions_ego_at_fault = 0, collisions_rear_ended = 0, collisions_at_insertion = 0,
       collisions_other = 0;
   std::vector<std::string> collision_categories;  // parallel to collided_with

@@ -100,9 +100,10 @@ std::vector<std::string> EdgeIds(const RoadMap& map, const RoutePlan& plan) {
   return ids;
 }
 
-StepSample MakeSample(const WorldSnapshot& w, const RoadMap& map,
-                      const std::vector<bridge::SumoCollision>& sumo_hits, const std::string& ego_id) {
-  StepSample s = SampleFromSnapshot(w, map);
+StepSample MakeSample(const bridge::Session& session, const RoadMap& map, const std::string& ego_id) {
+  StepSample s = SampleFromSnapshot(session.Sense(), map);
+  s.entered_ids = session.entered_ids();
+  const std::vector<bridge::SumoCollision>& sumo_hits = session.sumo_collisions();
   for (const auto& c : sumo_hits) {
     if (c.collider == ego_id) s.sumo_collision_ids.push_back(c.victim);
     if (c.victim == ego_id) s.sumo_collision_ids.push_back(c.collider);
@@ -422,7 +423,7 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
     s.LogEgo(row);
     {
       bridge::ScopedStepPart timed(prof, bridge::StepPart::kMetrics);
-      StepSample sample = MakeSample(s.Sense(), cx.map, s.sumo_collisions(), "ego");
+      StepSample sample = MakeSample(s, cx.map, "ego");
       sample.planner_ms = planner_ms;
       sample.planner_emergency = plan.emergency;
       cx.metrics.Add(sample);
@@ -480,7 +481,7 @@ void RunSumoDriver(RunContext& cx, double end_time_s) {
     s.LogEgo(row);
     {
       bridge::ScopedStepPart timed(prof, bridge::StepPart::kMetrics);
-      cx.metrics.Add(MakeSample(s.Sense(), cx.map, s.sumo_collisions(), "ego"));
+      cx.metrics.Add(MakeSample(s, cx.map, "ego"));
     }
     {
       bridge::ScopedStepPart timed(prof, bridge::StepPart::kCheckpoint);

@@ -76,5 +76,54 @@ TEST(CollisionAudit, TheCategoryIsKeptForTheWholeContact) {
   EXPECT_EQ(audit.contacts(), 1);
 }
 
+// The corpus case: the ego, turned 90 degrees off the exit lane (heading +y),
+// creeps at 0.5 m/s with its front over the start of that lane, where SUMO
+// inserts a car that drives off along the lane (+x) at 12.7 m/s. Its box
+// overlaps the ego's front in the step it appears.
+struct InsertedInsideTheEgo {
+  OrientedBox ego = Car(0.0, 0.0, M_PI / 2);
+  OrientedBox car = Car(1.5, 2.8);
+  double road_heading_rad = 0.0;  // the exit lane, which the ego is matched to
+  Neighbor Other(const OrientedBox& box) const {
+    Neighbor n;
+    n.id = "car404";
+    n.box = box;
+    n.speed_mps = 12.7;
+    n.velocity = V(12.7, 0.0);
+    return n;
+  }
+};
+
+TEST(CollisionAudit, AContactWithAnActorInsertedThisStepIsAtInsertion) {
+  const InsertedInsideTheEgo c;
+  ASSERT_TRUE(BoxesOverlap(c.ego, c.car));
+  CollisionAudit audit;
+  const auto hits = audit.Check(249.35, c.ego, 0.5, {c.Other(c.car)}, EnteredThisStep{false, {"car9", "car404"}},
+                                c.road_heading_rad);
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_TRUE(hits[0].new_contact);
+  EXPECT_EQ(hits[0].category, CollisionCategory::kAtInsertion);
+}
+
+TEST(CollisionAudit, TheSameContactWithAnActorNotInsertedThisStepIsTheEgos) {
+  // As when the car had been there the step before: only SUMO's departed
+  // list of this step decides, per actor (another car departed this step).
+  const InsertedInsideTheEgo c;
+  CollisionAudit audit;
+  const auto hits = audit.Check(249.35, c.ego, 0.5, {c.Other(c.car)}, EnteredThisStep{false, {"car9"}},
+                                c.road_heading_rad);
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_EQ(hits[0].category, CollisionCategory::kEgoAtFault);
+  EXPECT_EQ(audit.Check(249.35, c.ego, 0.5, {c.Other(c.car)}, {}, c.road_heading_rad)[0].category,
+            CollisionCategory::kEgoAtFault);
+}
+
+TEST(ContactAtInsertion, TheEgoOrTheOtherEnteredThisStep) {
+  EXPECT_TRUE(ContactAtInsertion(EnteredThisStep{true, {}}, "car1"));
+  EXPECT_TRUE(ContactAtInsertion(EnteredThisStep{false, {"car0", "car1"}}, "car1"));
+  EXPECT_FALSE(ContactAtInsertion(EnteredThisStep{false, {"car0"}}, "car1"));
+  EXPECT_FALSE(ContactAtInsertion(EnteredThisStep{}, "car1"));
+}
+
 }  // namespace
 }  // namespace autonovi::bridge

@@ -3,6 +3,8 @@
 #include "experiments/metrics.h"
 #include "experiments/run_dir.h"
 
+#include "bridge/session.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -514,6 +516,94 @@ TEST(MetricsTest, LongestStandstillAndCollisionCategories) {
   EXPECT_EQ(j["collisions_at_fault"], 0);
   EXPECT_EQ(j["collisions_by_category"]["rear_ended"], 1);
   EXPECT_EQ(j["collision_categories"][0], "rear_ended");
+}
+
+// metrics.json agrees with the audit (bridge::ContactAtInsertion): a car that
+// appears inside the creeping ego in the step SUMO inserts it is at_insertion;
+// the same contact with a car that did not enter this step is the ego's.
+TEST(MetricsTest, AContactWithACarInsertedThisStepIsAtInsertion) {
+  for (const bool inserted : {true, false}) {
+    auto acc = Acc();
+    for (int k = 0; k <= 2; ++k) {
+      const double t = k * kDt;
+      // The ego, turned across the exit lane (heading +y), creeps at 0.5 m/s.
+      StepSample s = Ego(t, 0.0, 0.5 * t, M_PI / 2, 0.5);
+      s.road_heading_rad = 0.0;  // matched to the exit lane (+x)
+      if (k == 2) {  // the car appears over the ego's front, driving off along the lane
+        s.neighbors.push_back({"car404", NeighborType::kVehicle, Box(1.5, 2.8), Vec2(12.7, 0.0)});
+        s.entered_ids = {"car9"};
+        if (inserted) s.entered_ids.push_back("car404");
+      }
+      acc.Add(s);
+    }
+    const RunMetrics m = acc.Result();
+    SCOPED_TRACE(inserted ? "inserted at the contact" : "in the simulation before");
+    EXPECT_EQ(m.collisions, 1);
+    EXPECT_EQ(m.collisions_at_insertion, inserted ? 1 : 0);
+    EXPECT_EQ(m.collisions_ego_at_fault, inserted ? 0 : 1);
+  }
+}
+
+// The same on the real SUMO (tests/experiments/data/insertion: two dead-end
+// roads side by side). The ego stands on "side", turned across it (heading
+// north) and creeping at 0.5 m/s, its body over the start of "exit"; SUMO's
+// along-lane insertion check sees no vehicle on "exit" and inserts a car there
+// at 12.7 m/s, inside the ego. collisions.csv and metrics.json call the
+// contact at_insertion, not the ego's fault.
+TEST(MetricsTest, ACarSumoInsertsInsideTheEgoIsAtInsertionOnTheRealSumo) {
+  bridge::SessionConfig cfg;
+  cfg.net_file = kTestData + "/insertion/insertion.net.xml";
+  cfg.seed = 7;
+  cfg.run_dir = (fs::temp_directory_path() / ("autonovi_insertion_" + std::to_string(::getpid()))).string();
+  fs::remove_all(cfg.run_dir);
+  bridge::Session s(cfg);
+  bridge::EgoSpec ego;
+  ego.route = {"side"};
+  ego.heading_rad = M_PI / 2;
+  // The front on side_0's centre line (y = 1.6), the body reaching over exit_0 (y = -1.6).
+  ego.center = Vec2(3.0, 1.6 - ego.vehicle.length_m / 2);
+  ego.speed_mps = 0.5;
+  ASSERT_TRUE(s.AddEgo(ego));
+  auto acc = Acc();
+  auto sample = [&] {
+    StepSample x = SampleFromSnapshot(s.Sense(), s.road_map());
+    x.entered_ids = s.entered_ids();
+    acc.Add(x);
+  };
+  sample();
+  bridge::TrafficVehicleSpec car;
+  car.id = "car";
+  car.route = {"exit"};
+  car.depart_pos_m = 5.0;  // front bumper: the box spans x 0.5..5, the ego's 2.15..3.85
+  car.depart_speed_mps = 12.7;
+  s.AddVehicle(car);
+  ego.center.y() += 0.5 * cfg.step_s;
+  s.SetEgoPose(bridge::EgoPose{ego.center, ego.heading_rad, 0.5, 0.0});
+  s.Step();
+  sample();
+  EXPECT_THAT(s.entered_ids(), ::testing::Contains("car"));
+  ASSERT_EQ(s.audit_hits().size(), 1u);
+  EXPECT_EQ(s.audit_hits()[0].other_id, "car");
+  EXPECT_EQ(s.audit_hits()[0].category, bridge::CollisionCategory::kAtInsertion);
+  // Without the departed list the contact would count against the ego.
+  const Neighbor* n = nullptr;
+  for (const Neighbor& x : s.Sense().neighbors) n = x.id == "car" ? &x : n;
+  ASSERT_NE(n, nullptr);
+  EXPECT_EQ(bridge::ClassifyContact(s.Sense().ego.box, 0.5 * HeadingVector(ego.heading_rad), n->box, n->velocity,
+                                    false, 0.0),
+            bridge::CollisionCategory::kEgoAtFault);
+  s.Close();
+  std::ifstream csv(cfg.run_dir + "/collisions.csv");
+  std::string header, row;
+  ASSERT_TRUE(std::getline(csv, header) && std::getline(csv, row));
+  EXPECT_THAT(row, ::testing::StartsWith("0.100,car,vehicle,1,"));
+  EXPECT_THAT(row, ::testing::EndsWith(",at_insertion"));
+  const RunMetrics m = acc.Result();
+  EXPECT_EQ(m.collisions, 1);
+  EXPECT_EQ(m.collisions_at_insertion, 1);
+  const nlohmann::json j = MetricsToJson(m);
+  EXPECT_EQ(j["collisions_at_fault"], 0);
+  fs::remove_all(cfg.run_dir);
 }
 
 }  // namespace
