@@ -4,6 +4,7 @@
 #include "experiments/run_dir.h"
 
 #include "bridge/session.h"
+#include "bridge/session_files.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -596,11 +597,11 @@ TEST(MetricsTest, ACarSumoInsertsInsideTheEgoIsAtInsertionOnTheRealSumo) {
                                     false, 0.0),
             bridge::CollisionCategory::kEgoAtFault);
   s.Close();
-  std::ifstream csv(cfg.run_dir + "/collisions.csv");
-  std::string header, row;
-  ASSERT_TRUE(std::getline(csv, header) && std::getline(csv, row));
-  EXPECT_THAT(row, ::testing::StartsWith("0.100,car,vehicle,1,"));
-  EXPECT_THAT(row, ::testing::EndsWith(",at_insertion"));
+  const std::vector<bridge::AuditHit> rows = bridge::ReadCollisionsCsv(cfg.run_dir + "/collisions.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].other_id, "car");
+  EXPECT_TRUE(rows[0].new_contact);
+  EXPECT_EQ(rows[0].category, bridge::CollisionCategory::kAtInsertion);
   const RunMetrics m = acc.Result();
   EXPECT_EQ(m.collisions, 1);
   EXPECT_EQ(m.collisions_at_insertion, 1);
