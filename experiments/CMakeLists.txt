@@ -3,6 +3,7 @@ add_library(autonovi_experiments
   cli_registry.cc
   run_dir.cc
   replay.cc
+  replay_overlay.cc
   scenario.cc
   events.cc
   comfort.cc

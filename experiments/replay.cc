@@ -18,6 +18,7 @@
 #include "bridge/child_process.h"
 #include "bridge/net_reader.h"
 #include "bridge/sumo_backend.h"
+#include "experiments/replay_overlay.h"
 
 namespace autonovi::experiments {
 
@@ -53,21 +54,12 @@ std::vector<std::string> GuiArgs(const RunRecording& rec, const ReplayOptions& o
 }
 
 const char* kView = "View #0";
-const char* kGuidePoly = "autonovi_guide";
-const char* kTrajPoly = "autonovi_trajectory";
-const char* kBehaviorPoi = "autonovi_behavior";
-
-std::vector<std::array<double, 2>> ToShape(const std::vector<Vec2>& pts) {
-  std::vector<std::array<double, 2>> v;
-  for (const Vec2& p : pts) v.push_back({p.x(), p.y()});
-  return v;
-}
 
 // Plays frames one by one; owns the mapping from recorded actors to SUMO's.
 class Player {
  public:
   Player(const RunRecording& rec, const ReplayOptions& o, SumoBackend& sumo)
-      : rec_(rec), o_(o), sumo_(sumo), map_(bridge::ReadNet(rec.net_file)) {
+      : rec_(rec), o_(o), sumo_(sumo), map_(bridge::ReadNet(rec.net_file)), overlay_(rec, sumo) {
     for (const auto& t : rec.vtypes) vtypes_[t.id] = t;
   }
 
@@ -89,7 +81,7 @@ class Player {
       }
       it = present_.erase(it);
     }
-    Overlay(f);
+    overlay_.Draw(f);
   }
 
   void TrackEgo() {
@@ -182,58 +174,6 @@ class Player {
     }
   }
 
-  const OverlayFrame* OverlayAt(double t) {
-    while (next_overlay_ < rec_.overlay.size() && rec_.overlay[next_overlay_].time_s <= t + 1e-6) ++next_overlay_;
-    return next_overlay_ == 0 ? nullptr : &rec_.overlay[next_overlay_ - 1];
-  }
-
-  std::string BehaviorAt(double t, const OverlayFrame* ov) {
-    if (ov != nullptr) return ov->behavior;
-    while (next_behavior_ < rec_.behaviors.size() && rec_.behaviors[next_behavior_].first <= t + 1e-6) ++next_behavior_;
-    return next_behavior_ == 0 ? "" : rec_.behaviors[next_behavior_ - 1].second;
-  }
-
-  void Shape(const char* id, const std::vector<Vec2>& pts, const std::array<int, 4>& rgba, double width, int layer,
-             bool* exists) {
-    if (pts.size() < 2) {
-      if (*exists) sumo_.RemovePolygon(id);
-      *exists = false;
-    } else if (*exists) {
-      sumo_.SetPolygonShape(id, ToShape(pts));
-    } else {
-      sumo_.AddPolygon(id, ToShape(pts), rgba, id, layer, width);
-      *exists = true;
-    }
-  }
-
-  void Overlay(const FcdFrame& f) {
-    const OverlayFrame* ov = OverlayAt(f.time_s);
-    Shape(kGuidePoly, ov ? ov->guide : std::vector<Vec2>{}, {0, 200, 255, 255}, 0.35, 100, &guide_);
-    Shape(kTrajPoly, ov ? ov->trajectory : std::vector<Vec2>{}, {0, 170, 0, 255}, 0.25, 101, &traj_);  // over the arc
-    const std::string behavior = BehaviorAt(f.time_s, ov);
-    const std::string label = ReplayLabel(behavior, f.time_s);
-    const FcdActor* ego = nullptr;
-    for (const auto& a : f.actors) {
-      if (a.id == rec_.ego_id) ego = &a;
-    }
-    if (ego == nullptr) return;
-    // The label sits 7 m to the ego's left (SUMO angle: clockwise from north).
-    const double h = kPi / 2 - ego->angle_deg * kPi / 180.0;
-    const double x = ego->x_m - 7.0 * std::sin(h), y = ego->y_m + 7.0 * std::cos(h);
-    if (!poi_) {
-      // Transparent marker: only its type (the label) is visible.
-      sumo_.AddPoi(kBehaviorPoi, x, y, {255, 140, 0, 0}, label, 110, 0.5, 0.5);
-      poi_ = true;
-    } else {
-      sumo_.SetPoiPosition(kBehaviorPoi, x, y);
-      sumo_.SetPoiType(kBehaviorPoi, label);
-    }
-    if (behavior != shown_behavior_) {
-      if (traj_) sumo_.SetPolygonType(kTrajPoly, behavior);
-      shown_behavior_ = behavior;
-    }
-  }
-
  public:
   // The network's extent (bounding box of its lanes), for the default zoom.
   std::pair<double, double> NetworkExtent() const {
@@ -248,7 +188,6 @@ class Player {
   }
 
  private:
-
   const RunRecording& rec_;
   const ReplayOptions& o_;
   SumoBackend& sumo_;
@@ -256,9 +195,8 @@ class Player {
   std::unordered_map<std::string, RecordedVType> vtypes_;
   std::map<std::string, FcdKind> present_;
   std::set<std::string> created_types_, routes_, warned_;
-  size_t next_overlay_ = 0, next_behavior_ = 0;
-  bool guide_ = false, traj_ = false, poi_ = false, tracking_ = false;
-  std::string shown_behavior_;
+  ReplayOverlay overlay_;
+  bool tracking_ = false;
 };
 
 }  // namespace
@@ -268,11 +206,6 @@ std::string ReplayFrameName(double time_s) { return fmt::format("frame_{:010.3f}
 double ReplayZoom(double network_width_m, double network_height_m, double span_m) {
   if (!(span_m > 0.0)) throw std::invalid_argument(fmt::format("ReplayZoom: span {} m is not positive", span_m));
   return std::max(100.0, 100.0 * std::max(network_width_m, network_height_m) / span_m);
-}
-
-std::string ReplayLabel(const std::string& behavior, double time_s) {
-  const std::string t = fmt::format("t = {:.2f} s", time_s);
-  return behavior.empty() ? t : behavior + "  " + t;
 }
 
 namespace {

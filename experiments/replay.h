@@ -12,13 +12,15 @@
 // guiding arc (cyan) and chosen trajectory (green) from plan_overlay.csv are
 // polygons updated each step, and the behavior state is a POI labelled with
 // the state name (shown as the POI type, which the generated GUI settings
-// display). The recording is read by experiments/run_dir.h.
+// display; experiments/replay_overlay.h). The recording is read by
+// experiments/run_dir.h.
 #pragma once
 
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "experiments/replay_overlay.h"  // ReplayLabel
 #include "experiments/run_dir.h"
 
 namespace autonovi::experiments {
@@ -64,10 +66,6 @@ std::string ReplayFrameName(double time_s);
 // Never below 100 (the whole network). Throws std::invalid_argument for
 // a span that is not positive.
 double ReplayZoom(double network_width_m, double network_height_m, double span_m);
-
-// The label shown beside the ego: its behavior state (if recorded) and the
-// sim time ("lane_follow  t = 12.35 s").
-std::string ReplayLabel(const std::string& behavior, double time_s);
 
 // 0-255 RGB of the ego in the replay (tests look for it in screenshots).
 constexpr int kReplayEgoRgb[3] = {255, 0, 255};
