@@ -246,7 +246,8 @@ void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
   const double ec = std::cos(x0.heading_rad), es = std::sin(x0.heading_rad);
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     const PredictedPose& q0 = pred_->pose(n, 0);
-    met_[static_cast<size_t>(n)] = pred_->type(n) == NeighborType::kVehicle && ec * q0.cos_h + es * q0.sin_h < 0.0;
+    met_[static_cast<size_t>(n)] = pred_->type(n) == NeighborType::kVehicle && ec * q0.cos_h + es * q0.sin_h < 0.0 &&
+                                   std::fabs(q0.speed_mps) < config_.met_standing_speed_mps;
   }
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     double& f = scale_[static_cast<size_t>(n)];

@@ -110,12 +110,15 @@ inline void SmallAngleCosSin(double a, double* c, double* s) {
 // on every side and extended by front_margin_m ahead: a following gap that
 // also absorbs the lag of the PIDs behind the kinematic rollout when the ego
 // brakes behind what it follows. It is kept from what the ego can follow, not
-// from a vehicle it meets: a vehicle whose heading at the start is against
-// the ego's (more than 90 degrees apart, StartFrom), such as oncoming traffic
-// or a car waiting in the opposite lane, gets only the side margins (the ego
-// passing it in its own lane, a turn sweeping past it at a junction exit, is
-// no approach from behind), and a virtual obstruction such as the planner's
-// stop line gets none (a line is not a car). The box of a
+// from a standing vehicle it meets: a vehicle standing (slower than
+// met_standing_speed_mps) with its heading at the start against the ego's
+// (more than 90 degrees apart, StartFrom), such as a car waiting in the
+// opposite lane at a junction exit, gets only the side margins (a turn
+// sweeping past it is no approach from behind, and it closes in on nobody).
+// Moving oncoming traffic keeps the gap: crossing in front of it, the closing
+// speed is its speed plus the ego's, and the PID lag counts as when braking.
+// A virtual obstruction such as the planner's stop line gets none (a line is
+// not a car). The box of a
 // pedestrian or cyclist is inflated by vulnerable_margin_m on every side (the
 // clearance the ego must keep from them: issue 5 asks >= 1.5 m when passing a
 // cyclist, >= 2 m when stopping for a pedestrian).
@@ -138,6 +141,9 @@ struct CollisionConfig {
   // a car stopped across the next lane at 0.3 m is no safe pass.
   double min_lateral_extra_m = 0.3;
   int first_sample = 1;              // sample 0 is shared by all candidates; not tested
+  // "Standing" for the following-gap rule above: slower than a walking pace
+  // (pinned by control_obstacle_test FollowingGapOnlyTowardsVehiclesTheEgoFollows).
+  double met_standing_speed_mps = 0.5;
 };
 
 // First collision of a trajectory, if any.

@@ -124,10 +124,13 @@ TEST(CollisionChecker, FollowingGapOnlyTowardsVehiclesTheEgoFollows) {
     tr[i].speed_mps = 0.5;
   }
   auto collides = [&](double car_heading, double front_margin_m) {
+    const double car_speed_mps = 0.0;
     std::vector<Neighbor> nbs(1);
     nbs[0].id = "car";
     nbs[0].type = NeighborType::kVehicle;
     nbs[0].box = OrientedBox{Vec2(5.5, 3.5), car_heading, 5.0, 1.8};
+    nbs[0].speed_mps = car_speed_mps;
+    nbs[0].velocity = car_speed_mps * HeadingVector(car_heading);
     NeighborPrediction pred;
     pred.Predict(map, nbs, 0.1, 30);
     CollisionChecker ck;
