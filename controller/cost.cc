@@ -76,18 +76,6 @@ void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, doub
     if (len > 1e-9) out->tangents[static_cast<size_t>(k)] = d / len;
   }
   out->ego_index = std::clamp(static_cast<int>((s0_m - start) / step_m), 0, n - 2);
-  out->num_paved = 0;
-  for (LaneId l : seq) {
-    const Edge& e = map.edge(map.lane(l).edge);
-    const JunctionId j = map.lane(l).internal ? e.from : e.to;
-    if (j == kNone || map.junction(j).shape.size() < 3) continue;
-    const std::vector<Vec2>* poly = &map.junction(j).shape;
-    bool known = false;
-    for (int k = 0; k < out->num_paved; ++k) known = known || out->paved[static_cast<size_t>(k)] == poly;
-    if (known) continue;
-    if (out->num_paved == LaneReference::kMaxPaved) break;
-    out->paved[static_cast<size_t>(out->num_paved++)] = poly;
-  }
   const LaneId cur = seq.front();
   const double w0 = map.lane(cur).width_m;
   const LaneId right = map.RightLane(cur, vclass), left = map.LeftLane(cur, vclass);
@@ -96,24 +84,6 @@ void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, doub
                        left != kNone ? 0.5 * map.lane(left).width_m : 0.5 * w0};
   out->offset_m = {right != kNone ? -(0.5 * w0 + out->half_width_m[0]) : 0.0, 0.0,
                    left != kNone ? 0.5 * w0 + out->half_width_m[2] : 0.0};
-}
-
-bool LaneReference::OnPavedJunction(const Vec2& p) const {
-  for (int k = 0; k < num_paved; ++k) {
-    const std::vector<Vec2>& poly = *paved[static_cast<size_t>(k)];
-    // Crossing number (the polygon may be concave).
-    bool inside = false;
-    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-      const Vec2& a = poly[i];
-      const Vec2& b = poly[j];
-      if ((a.y() > p.y()) != (b.y() > p.y()) &&
-          p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-        inside = !inside;
-      }
-    }
-    if (inside) return true;
-  }
-  return false;
 }
 
 namespace {
@@ -218,7 +188,7 @@ CostTerms EvaluateCostWithoutProximity(const CostContext& cx, const dynamics::Ki
     const int idx = lr.Locate(p, &hint, &lat);
     const double off = lat - lr.offset_m[static_cast<size_t>(idx + 1)];
     drift += off * off;
-    if ((lat > left_edge || lat < right_edge) && !lr.OnPavedJunction(p)) offroad += 1.0;
+    if (lat > left_edge || lat < right_edge) offroad += 1.0;
     accel += std::abs(s.speed_mps - traj[i - 1].speed_mps) * inv_dt;
     yawr += std::abs(WrapAngle(s.heading_rad - traj[i - 1].heading_rad)) * inv_dt;
     if (idx != lr.intended) {

@@ -30,11 +30,7 @@
 //   c_road  = w_offroad per sample whose footprint leaves the road (the outer edge
 //             of the outermost lane next to the current one, less road_edge_tolerance_m)
 //             -- not in the paper, whose lanes always had neighbours or curbs: without
-//             it the ego squeezes past obstacles on the shoulder. A sample whose centre
-//             lies inside the area of a junction on the lane reference (the junction's
-//             polygon, the paved area netconvert builds) is on the road: turning, the
-//             ego sweeps over pavement no single lane covers, and counting it as off
-//             the road made standing still the cheapest plan inside a junction.
+//             it the ego squeezes past obstacles on the shoulder.
 //
 // Lanes: the reference is the current lane's centre line, resampled every
 // resample_step_m, plus its left and right neighbours, assumed parallel at the
@@ -99,13 +95,6 @@ struct LaneReference {
   std::array<double, 3> offset_m{{0.0, 0.0, 0.0}};     // centre offset, left positive
   std::array<double, 3> half_width_m{{1.6, 1.6, 1.6}};
   std::array<bool, 3> wrong_lane{{false, false, false}};  // WrongLane per lateral index
-  // Junction areas along the reference (the first kMaxPaved junctions the
-  // lane sequence meets); their polygons are road for c_road. Pointers into
-  // the map (no allocation per update).
-  static constexpr int kMaxPaved = 4;
-  std::array<const std::vector<Vec2>*, kMaxPaved> paved{};
-  int num_paved = 0;
-  bool OnPavedJunction(const Vec2& p) const;
   int intended = 0;            // lateral index where LaneChanged is false
   bool has_maneuver = false;
   Vec2 maneuver_point = Vec2::Zero();  // p_m

@@ -257,7 +257,7 @@ double CostReference(const CostContext& cx, const KinematicState* traj, int ns) 
     const int idx = lr.Locate(p, &hint, &lat);
     const double off = lat - lr.offset_m[static_cast<size_t>(idx + 1)];
     total += w.vel * std::pow(cx.target_speed_mps - s.speed_mps, 2) + w.drift * off * off;
-    total += w.offroad * ((lat > left_edge || lat < right_edge) && !lr.OnPavedJunction(p));
+    total += w.offroad * (lat > left_edge || lat < right_edge);
     total += w.accel * std::abs(s.speed_mps - traj[i - 1].speed_mps) / cx.dt_s;
     total += w.yawr * std::abs(WrapAngle(s.heading_rad - traj[i - 1].heading_rad)) / cx.dt_s;
     total += w.lane * (idx != lr.intended);
