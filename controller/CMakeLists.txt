@@ -16,6 +16,7 @@ add_library(autonovi_controller
   stop_sources.cc
   world_model.cc
   selection.cc
+  stage_clock.cc
   planner.cc
   route.cc
   behavior.cc

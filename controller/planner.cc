@@ -1,7 +1,6 @@
 #include "controller/planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -13,11 +12,6 @@
 namespace autonovi {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
 
 void CheckEgo(const dynamics::KinematicState& ego) {
   if (!(std::isfinite(ego.x_m) && std::isfinite(ego.y_m) && std::isfinite(ego.heading_rad) &&
@@ -53,7 +47,8 @@ PlanResult Planner::Plan(const WorldSnapshot& snapshot, const dynamics::Kinemati
 
 void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
                    PlannerState& state, bool want_trace, PlanResult* out) {
-  const auto t0 = Clock::now();
+  const StageClock clock = config_.stage_clock;
+  const std::int64_t t0 = StageClockNs(clock);
   CheckEgo(ego);
   out->timing = PlanTiming{};
   out->has_trace = false;
@@ -63,7 +58,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   Situation sit;
   if (!Perceive(snapshot, ego, state, &sit)) {  // off every lane: nothing to follow, stop
     Emergency(ego, out);
-    out->timing.total_ms = Ms(t0, Clock::now());
+    out->timing.total_ms = StageMs(t0, StageClockNs(clock));
     return;
   }
   // 2. Stops: every source proposes, one binds.
@@ -76,37 +71,46 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   out->rule = stop != nullptr ? stop->reason : rules_.reason;
   out->has_stop = stop != nullptr;
   out->stop = stop != nullptr ? *stop : StopPoint{};
-  const auto t1 = Clock::now();
-  out->timing.route_rules_fsm_ms = Ms(t0, t1);
+  const std::int64_t t1 = StageClockNs(clock);
+  out->timing.route_rules_fsm_ms = StageMs(t0, t1);
   // 4. Guiding path.
   const bool changing = beh.state == BehaviorState::kChangeLaneLeft ||
                         beh.state == BehaviorState::kChangeLaneRight;
   const LaneId target = state.behavior.lane_change_target;
   const double cap = SpeedCap(stop, params);
   Guide(ego, sit, changing, target, cap, out);
-  const auto t2 = Clock::now();
-  out->timing.guide_ms = Ms(t1, t2);
+  const std::int64_t t2 = StageClockNs(clock);
+  out->timing.guide_ms = StageMs(t1, t2);
   // 5. World: virtual obstacles, prediction, control obstacles.
   const CostWeights weights = BuildWorld(ego, stop, params);
-  const auto t3 = Clock::now();
-  out->timing.prediction_ms = Ms(t2, t3);
+  const std::int64_t t3 = StageClockNs(clock);
+  out->timing.prediction_ms = StageMs(t2, t3);
   out->timing.neighbors = prediction_.num_neighbors();
   // 6. Sampling.
   const bool prune = config_.prune_candidates && !want_trace;
   Sample(ego, state, stop, params, cap, prune);
-  const auto t4 = Clock::now();
-  out->timing.sampling_ms = Ms(t3, t4);
+  const std::int64_t t4 = StageClockNs(clock);
+  out->timing.sampling_ms = StageMs(t3, t4);
   out->timing.candidates = candidates_.size();
   // 7. Selection.
+  // Pruned checks are timed on the wall clock (SelectionCounts::check_ms);
+  // on the CPU clock the selection's time is split in their proportion.
+  const bool split = prune && clock != StageClock::kWall;
+  const std::int64_t w4 = split ? StageClockNs(StageClock::kWall) : 0;
   PrepareCost(sit, changing, target, weights);
   const int chosen = Select(ego, stop, params, changing, prune, out);
   UpdatePathClear(snapshot, state);
-  out->timing.cost_ms = Ms(t4, Clock::now()) - out->timing.collision_ms;
+  const double selection_ms = StageMs(t4, StageClockNs(clock));
+  if (split) {
+    const double wall_ms = StageMs(w4, StageClockNs(StageClock::kWall));
+    if (wall_ms > 0.0) out->timing.collision_ms *= std::min(1.0, selection_ms / wall_ms);
+  }
+  out->timing.cost_ms = selection_ms - out->timing.collision_ms;
   // 8. Feedback: the command, and a lane change started by the choice.
   Commit(ego, chosen, state, out);
   StartLaneChange(sit, chosen, changing, params.allow_lane_change, state, out);
   if (want_trace) FillTrace(out);
-  out->timing.total_ms = Ms(t0, Clock::now());
+  out->timing.total_ms = StageMs(t0, StageClockNs(clock));
 }
 
 bool Planner::Perceive(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
@@ -310,6 +314,7 @@ int Planner::Select(const dynamics::KinematicState& ego, const StopPoint* stop,
   in.stop = stop;
   in.grid = config_.grid;
   in.prune = prune;
+  in.clock = config_.stage_clock;
   SelectionCounts counts;
   const int chosen = selector_.Select(in, config_.selection, &counts);
   out->timing.feasible = counts.feasible;

@@ -44,6 +44,7 @@
 #include "controller/route.h"
 #include "controller/sampling.h"
 #include "controller/selection.h"
+#include "controller/stage_clock.h"
 #include "controller/stop_point.h"
 #include "controller/stop_sources.h"
 #include "controller/tracking.h"
@@ -67,6 +68,9 @@ struct PlannerConfig {
   // Without a trace, select by branch and bound (selection.h): the same
   // choice, fewer checks and c_prox terms. A trace always evaluates every candidate.
   bool prune_candidates = true;
+  // The clock of PlanTiming's stage times (stage_clock.h): wall by default,
+  // the thread's CPU time for timing experiments.
+  StageClock stage_clock = StageClock::kWall;
   RouteConfig route;                // also the vehicle class and the lane sequence length
   TrackingConfig tracking;
   TrafficRuleConfig rules;
@@ -118,7 +122,14 @@ struct PredictedNeighborTrace {
   std::vector<PredictedPose> poses;  // at t_i = i * dt
 };
 
-// Counts and per-stage wall times (milliseconds) of one update.
+// Counts and per-stage times (milliseconds) of one update, on the clock of
+// PlannerConfig::stage_clock, read at the stage boundaries of Planner::Plan
+// (seven reads per update). The collision stage: with every candidate
+// checked (no pruning) it is one stage, timed as a whole. With pruning the
+// checks interleave with the cost evaluation: each is timed on the wall
+// clock (SelectionCounts::check_ms), and on the CPU clock collision_ms is the
+// selection's CPU time times the checks' share of its wall time. cost_ms is
+// the selection's time less collision_ms.
 struct PlanTiming {
   int neighbors = 0;            // predicted (including the virtual stop line)
   int candidates = 0;

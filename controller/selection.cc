@@ -1,7 +1,6 @@
 #include "controller/selection.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -10,11 +9,6 @@
 namespace autonovi {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double Ms(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
 
 constexpr char kStageDone = 3;
 constexpr int kTierBlocked = 6, kTierFollower = 3;  // tier = 6 blocked + 3 follower + merge rank
@@ -172,6 +166,9 @@ void CandidateSelector::CheckAll(const SelectionInput& in, SelectionCounts* coun
   CandidateSet& cs = *in.candidates;
   const int nc = cs.size(), ns = cs.num_samples();
   checked_.assign(static_cast<size_t>(nc), 0);
+  // Without pruning this pass is the collision stage, timed as a whole (two
+  // clock reads, whatever the number of candidates).
+  const std::int64_t t0 = in.prune ? 0 : StageClockNs(in.clock);
   for (int c = 0; c < nc; ++c) {
     Candidate& cand = cs[c];
     if (!cand.feasible) continue;
@@ -181,12 +178,11 @@ void CandidateSelector::CheckAll(const SelectionInput& in, SelectionCounts* coun
       continue;
     }
     if (in.prune) continue;  // on demand
-    const auto t0 = Clock::now();
     cand.hit = in.checker->Check(cs.traj(c), ns);
-    counts->check_ms += Ms(t0, Clock::now());
     checked_[static_cast<size_t>(c)] = 1;
     ++counts->collision_checked;
   }
+  if (!in.prune) counts->check_ms += StageMs(t0, StageClockNs(in.clock));
 }
 
 int CandidateSelector::Select(const SelectionInput& in, const SelectionConfig& config,
@@ -290,9 +286,9 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
       continue;
     }
     if (!checked_[k]) {  // stage 1 -> 2
-      const auto t0 = Clock::now();
+      const std::int64_t t0 = StageClockNs(StageClock::kWall);  // per check: the cheap clock
       cand.hit = in.checker->Check(cs.traj(e.c), num_samples);
-      counts->check_ms += Ms(t0, Clock::now());
+      counts->check_ms += StageMs(t0, StageClockNs(StageClock::kWall));
       checked_[k] = 1;
       ++counts->collision_checked;
     }

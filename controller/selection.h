@@ -54,6 +54,7 @@
 #include "controller/planning_grid.h"
 #include "controller/road_map.h"
 #include "controller/sampling.h"
+#include "controller/stage_clock.h"
 #include "controller/stop_point.h"
 
 namespace autonovi {
@@ -103,6 +104,7 @@ struct SelectionInput {
   const StopPoint* stop = nullptr;  // the binding stop point (nullptr: none)
   PlanningGrid grid;
   bool prune = true;                // branch and bound (no trace)
+  StageClock clock = StageClock::kWall;  // of the checking pass without pruning
 };
 
 struct SelectionCounts {
@@ -110,7 +112,12 @@ struct SelectionCounts {
   int collision_checked = 0;
   int collision_free = 0;
   int costed = 0;
-  double check_ms = 0.0;  // collision checks inside the selection
+  // Collision checks inside the selection. Without pruning: the checking pass
+  // as a whole, on SelectionInput::clock. With pruning: the sum of the checks
+  // on the wall clock, whatever SelectionInput::clock (a thread CPU clock read
+  // costs more than many a check: +24 % per update at 41 checks, measured
+  // with bench_planner).
+  double check_ms = 0.0;
 };
 
 class CandidateSelector {

@@ -39,6 +39,7 @@ struct RunArgs {
   int control_substeps = 5;
   std::optional<int> candidates;  // default: the planner's
   bool full_evaluation = false;
+  bool cpu_timing = false;
   bool force = false;
 };
 
@@ -157,6 +158,7 @@ int Run(const RunArgs& a) {
   o.control_substeps = a.control_substeps;
   o.candidates = a.candidates.value_or(0);
   o.full_evaluation = a.full_evaluation;
+  o.cpu_timing = a.cpu_timing;
   if (a.end_s) o.end_time_s = *a.end_s;
   o.ssm = !a.no_ssm;
   o.fcd = !a.no_fcd;
@@ -210,6 +212,9 @@ const CommandRegistrar kRegistrar(
       app.add_flag("--full-evaluation", a->full_evaluation,
                    "Check and cost every candidate each update (no branch and bound; same choice, "
                    "the paper's per-update work for timing)");
+      app.add_flag("--cpu-timing", a->cpu_timing,
+                   "planner.csv's stage times in the planner thread's CPU time, not wall-clock time "
+                   "(a few microseconds more per update; sweeps set it)");
       app.add_option("--control-substeps", a->control_substeps, "PID/physics updates per SUMO step")
           ->capture_default_str();
       return [a] { return Run(*a); };

@@ -248,6 +248,7 @@ bridge::SessionConfig MakeSessionConfig(const RunContext& cx) {
                 {"seed", cx.opt.seed},
                 {"candidates", cx.opt.candidates},
                 {"full_evaluation", cx.opt.full_evaluation},
+                {"planner_clock", ToString(cx.opt.cpu_timing ? StageClock::kThreadCpu : StageClock::kWall)},
                 {"mu", cx.sc.mu},
                 {"end_time_s", cx.opt.end_time_s.value_or(cx.sc.end_time_s)},
                 {"end_time_source", cx.opt.end_time_s ? "--end" : cx.sc.end_time_source},
@@ -335,6 +336,7 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
   if (cx.sc.ego.desired_speed_mps) pc.cruise_speed_mps = *cx.sc.ego.desired_speed_mps;
   if (cx.opt.candidates > 0) pc.sampling.candidate_count = cx.opt.candidates;
   pc.prune_candidates = !cx.opt.full_evaluation;
+  pc.stage_clock = cx.opt.cpu_timing ? StageClock::kThreadCpu : StageClock::kWall;
   Planner planner(cx.map, profile, pc);
   PlannerState state;
 

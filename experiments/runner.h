@@ -51,6 +51,11 @@ struct RunOptions {
   // Cost and check every candidate (PlannerConfig::prune_candidates off): the
   // paper's per-update work, for timing experiments. The choice is the same.
   bool full_evaluation = false;
+  // planner.csv's stage times in the planner thread's CPU time
+  // (controller/stage_clock.h) instead of wall-clock time; config.json's
+  // "planner_clock" says which. Sweeps set it: their timing figures should not
+  // count the time other processes held the core.
+  bool cpu_timing = false;
   // SUMO's SSM device on the ego (ssm.xml, ssm_min_ttc_s). On by default: it is
   // the independent cross-check of the TTC metric; a SUMO abort inside it is
   // survived like any other (RunScenarioSupervised).

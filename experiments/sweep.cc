@@ -336,6 +336,9 @@ std::vector<std::string> Prepare(const PlannedRun& p, const Scenario& sc, const 
   if (spec.end_s) cmd.insert(cmd.end(), {"--end", fmt::format("{}", *spec.end_s)});
   if (p.r.candidates > 0) cmd.insert(cmd.end(), {"--candidates", std::to_string(p.r.candidates)});
   if (spec.full_evaluation) cmd.push_back("--full-evaluation");
+  // The timing figures count the planner's own work, not the time the other
+  // runs of the sweep held the core.
+  if (spec.driver == "autonovi") cmd.push_back("--cpu-timing");
   return cmd;
 }
 

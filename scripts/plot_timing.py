@@ -15,6 +15,12 @@ set-up costs, is left out unless --keep-first). Writes, next to the CSV unless -
                                   number of nearby entities (neighbors)
     cost_vs_candidates.png        cost-function evaluation time (cost_ms) vs
                                   the number of candidate trajectories costed
+    time_vs_candidates.png        per update against the candidate
+                                  trajectories sampled (candidates; a sweep's
+                                  --candidates list spreads it): the total
+                                  update time, and the collision checking
+                                  (collision_ms) and cost evaluation
+                                  (cost_ms) of all of them
     total_time.png                total planning update time: histogram and
                                   vs the number of nearby entities
     total_vs_density.png          p50 / p99 of the update time per run vs the
@@ -115,8 +121,10 @@ def load(csv_path, keep_first=False):
 def medians_per_x(x, y, min_points=3, max_bins=40):
     """Median of y per distinct x (the counts are integers), or per equal-width
     bin when there are many distinct x. Medians are robust to the occasional
-    update stretched by the OS scheduling another process (wall-clock times on
-    a shared machine); bins with fewer than min_points updates are dropped."""
+    slow update (a cache-cold one; with wall-clock stage times, one stretched
+    by the OS scheduling another process: sweeps time in the planner thread's
+    CPU time, config.json "planner_clock"); bins with fewer than min_points
+    updates are dropped."""
     ux = np.unique(x)
     if len(ux) > max_bins:
         edges = np.linspace(float(np.min(x)), float(np.max(x)), max_bins + 1)
@@ -226,6 +234,17 @@ def main():
         "cost evaluation per update (ms)", "Cost-function evaluation time", "tab:green")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "cost_vs_candidates.png"), dpi=120)
+    plt.close(fig)
+
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))
+    fits["total_vs_candidates"] = scatter_fit(
+        a1, u["candidates"], u["total_ms"], "candidate trajectories sampled (candidates)",
+        "planning update time (ms)", "Total update time vs candidates", "tab:purple")
+    fits["collision_and_cost_vs_candidates"] = scatter_fit(
+        a2, u["candidates"], u["collision_ms"] + u["cost_ms"], "candidate trajectories sampled (candidates)",
+        "collision checking + cost evaluation (ms)", "Selection time vs candidates", "tab:orange")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "time_vs_candidates.png"), dpi=120)
     plt.close(fig)
 
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))

@@ -100,6 +100,33 @@ BENCHMARK(BM_PlanningUpdate)
     ->ArgsProduct({{0, 5, 10, 20, 30, 50, 100, 200}, {25, 50, 100, 150, 200, 400, 800}})
     ->Unit(benchmark::kMicrosecond);
 
+// What the stage clock costs (controller/stage_clock.h): the update of
+// BM_PlanningUpdate/30/150 with stage times on the wall clock (clock 0, the
+// default) and on the thread's CPU clock (clock 1), pruned (full 0) and
+// with every candidate checked and costed (full 1, what sweeps time).
+void BM_PlanningUpdateStageClock(benchmark::State& st) {
+  Scene s = MakeScene(static_cast<int>(st.range(0)));
+  PlannerConfig cfg = BenchConfig(static_cast<int>(st.range(1)));
+  cfg.stage_clock = st.range(2) != 0 ? StageClock::kThreadCpu : StageClock::kWall;
+  cfg.prune_candidates = st.range(3) == 0;
+  Planner planner(s.map, s.profile, cfg);
+  PlannerState ps;
+  PlanResult r;
+  for (int w = 0; w < 5; ++w) planner.Plan(s.snapshot, s.ego, ps, false, &r);  // warm-up
+  double total = 0.0;
+  for (auto _ : st) {
+    planner.Plan(s.snapshot, s.ego, ps, false, &r);
+    benchmark::DoNotOptimize(r.target_speed_mps);
+    total += r.timing.total_ms;
+  }
+  st.counters["checked"] = r.timing.collision_checked;
+  st.counters["total_ms"] = benchmark::Counter(total, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_PlanningUpdateStageClock)
+    ->ArgNames({"n", "c", "clock", "full"})
+    ->ArgsProduct({{30}, {150}, {0, 1}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+
 // Rollouts of a 150-candidate set for the scene (shared by the next two).
 struct Rollouts {
   Scene scene;
