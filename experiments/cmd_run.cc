@@ -40,6 +40,7 @@ struct RunArgs {
   std::optional<int> candidates;  // default: the planner's
   bool full_evaluation = false;
   std::string plan_trace;  // FROM:TO
+  bool cpu_timing = false;
   bool force = false;
 };
 
@@ -166,6 +167,7 @@ int Run(const RunArgs& a) {
   o.candidates = a.candidates.value_or(0);
   o.full_evaluation = a.full_evaluation;
   if (!a.plan_trace.empty()) o.plan_trace = ParsePlanTraceWindow("--plan-trace", a.plan_trace);
+  o.cpu_timing = a.cpu_timing;
   if (a.end_s) o.end_time_s = *a.end_s;
   o.ssm = !a.no_ssm;
   o.fcd = !a.no_fcd;
@@ -223,6 +225,9 @@ const CommandRegistrar kRegistrar(
                      "Write the planner's full trace (stops, guide, every candidate's fate and cost, "
                      "predictions) of the updates in FROM:TO seconds to plan_trace.jsonl "
                      "(scripts/plan_trace.py prints it)");
+      app.add_flag("--cpu-timing", a->cpu_timing,
+                   "planner.csv's stage times in the planner thread's CPU time, not wall-clock time "
+                   "(a few microseconds more per update; sweeps set it)");
       app.add_option("--control-substeps", a->control_substeps, "PID/physics updates per SUMO step")
           ->capture_default_str();
       return [a] { return Run(*a); };
