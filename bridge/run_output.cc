@@ -56,11 +56,13 @@ void CsvWriter::Close() {
   f_ = nullptr;
 }
 
-void CheckRunDirSchemaVersion(const nlohmann::json& config, const std::string& path) {
-  if (!config.is_object() || !config.contains("schema_version")) return;
+int CheckRunDirSchemaVersion(const nlohmann::json& config, const std::string& path) {
+  if (!config.is_object() || !config.contains("schema_version")) return 1;
   const nlohmann::json& v = config["schema_version"];
-  if (v.is_number_integer() && v.get<long>() == kRunDirSchemaVersion) return;
-  throw std::runtime_error(fmt::format("{}: schema_version {} is not known (this build reads {})", path, v.dump(),
+  if (v.is_number_integer() && v.get<long>() >= 1 && v.get<long>() <= kRunDirSchemaVersion) {
+    return static_cast<int>(v.get<long>());
+  }
+  throw std::runtime_error(fmt::format("{}: schema_version {} is not known (this build reads 1 to {})", path, v.dump(),
                                        kRunDirSchemaVersion));
 }
 

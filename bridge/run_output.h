@@ -41,8 +41,17 @@ class CsvWriter {
 
 // Version of the run-directory layout (file names, CSV columns, JSON keys;
 // experiments/run_dir.h lists them), written as config.json "schema_version".
-// Raise it when a reader of an older directory would misread the new one.
-constexpr int kRunDirSchemaVersion = 1;
+// The rule: it is raised whenever a file gains a key or column, and the
+// change is listed here. Readers accept every version from 1 to this one: a
+// key added after a directory's version may be absent there and reads as
+// unknown (n/a); a key of the directory's own version must be there. Any
+// other version is refused with an error naming the file.
+//   1  the layout when versioning began (directories without schema_version
+//      are read as this)
+//   2  metrics.json gains sumo_warnings, sumo_emergency_braking_warnings,
+//      min_ttc_actor, min_ttc_time_s, ssm_min_ttc_foe, ssm_min_ttc_time_s
+//      and comfort
+constexpr int kRunDirSchemaVersion = 2;
 
 // Columns of ego_log.csv as the session writes it: these, then
 // SessionConfig::ego_log_extra_columns. (collisions.csv and
@@ -55,11 +64,11 @@ inline const std::vector<std::string>& EgoLogBaseColumns() {
   return c;
 }
 
-// Checks config.json's "schema_version" (`path` names the file in the
-// error): absent (a directory written before versioning, same layout) or
-// kRunDirSchemaVersion is accepted; anything else throws std::runtime_error
-// "<path>: schema_version <v> is not known (this build reads <k>)".
-void CheckRunDirSchemaVersion(const nlohmann::json& config, const std::string& path);
+// config.json's "schema_version" (`path` names the file in the error): 1
+// when absent (a directory written before versioning); an integer from 1 to
+// kRunDirSchemaVersion as it is; anything else throws std::runtime_error
+// "<path>: schema_version <v> is not known (this build reads 1 to <k>)".
+int CheckRunDirSchemaVersion(const nlohmann::json& config, const std::string& path);
 
 // Splits one CSV line into its fields (RFC 4180: a quoted field may hold
 // commas and doubled quotes; a trailing comma is a last empty field; '\r' is

@@ -114,10 +114,10 @@ void PrepareOutDir(const RunArgs& a, const std::string& dir) {
 void PrintSumoWarnings(const std::string& run_dir) {
   // A run that ended before writing metrics.json said why on its own.
   const std::optional<RunMetrics> m = ReadMetricsJson(run_dir);
-  if (!m || m->sumo_warnings == 0) return;
-  const int n = m->sumo_warnings;
+  if (!m || m->sumo_warnings.value_or(0) == 0) return;
+  const int n = *m->sumo_warnings;
   fmt::print(stderr, "autonovi run: {} SUMO warning{} ({} of them emergency braking) in {}/sumo.log\n", n,
-             n == 1 ? "" : "s", m->sumo_emergency_braking_warnings, run_dir);
+             n == 1 ? "" : "s", m->sumo_emergency_braking_warnings.value_or(0), run_dir);
 }
 
 int Run(const RunArgs& a) {

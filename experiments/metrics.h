@@ -158,8 +158,9 @@ struct RunMetrics {
   RunInfo info;
   // SUMO's warnings in the run's sumo.log (experiments/runner.h); the
   // emergency-braking ones (of any vehicle) also on their own.
-  int sumo_warnings = 0;
-  int sumo_emergency_braking_warnings = 0;
+  // (Unknown, nullopt, only in a metrics.json of schema version 1.)
+  std::optional<int> sumo_warnings = 0;
+  std::optional<int> sumo_emergency_braking_warnings = 0;
   bool completed = false;
   double travel_time_s = 0.0;
   double distance_m = 0.0;
@@ -184,11 +185,13 @@ struct RunMetrics {
   std::optional<double> min_gap_vehicle_m, min_gap_pedestrian_m, min_gap_cyclist_m,
       min_gap_obstruction_m;
   std::optional<double> min_ttc_s;
-  std::string min_ttc_actor;   // the neighbour of min_ttc_s ("" when none)
-  double min_ttc_time_s = 0.0; // the step of min_ttc_s
-  std::optional<double> ssm_min_ttc_s;  // SUMO device.ssm cross-check, when available
-  std::string ssm_min_ttc_foe;        // its conflict's other vehicle
-  double ssm_min_ttc_time_s = 0.0;    // its time
+  // Whom and when of min_ttc_s and ssm_min_ttc_s: set with them (nullopt
+  // when they are, or in a metrics.json of schema version 1).
+  std::optional<std::string> min_ttc_actor;   // the neighbour of min_ttc_s
+  std::optional<double> min_ttc_time_s;       // the step of min_ttc_s
+  std::optional<double> ssm_min_ttc_s;        // SUMO device.ssm cross-check, when available
+  std::optional<std::string> ssm_min_ttc_foe; // its conflict's other vehicle
+  std::optional<double> ssm_min_ttc_time_s;   // its time
   int red_light_violations = 0;
   int stop_sign_violations = 0;
   int lane_changes = 0;

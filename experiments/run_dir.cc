@@ -97,8 +97,25 @@ std::optional<RunStatus> ReadRunStatus(const std::string& run_dir) {
 
 namespace {
 
-nlohmann::json OrNull(const std::optional<double>& v) {
+template <typename T>
+nlohmann::json OrNull(const std::optional<T>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// The keys metrics.json gained after schema version 1, with the version that
+// added each (bridge/run_output.h lists the versions); a nested key is named
+// by its top-level one.
+constexpr std::pair<const char*, int> kMetricsKeysSince[] = {
+    {"sumo_warnings", 2},   {"sumo_emergency_braking_warnings", 2}, {"min_ttc_actor", 2}, {"min_ttc_time_s", 2},
+    {"ssm_min_ttc_foe", 2}, {"ssm_min_ttc_time_s", 2},              {"comfort", 2},
+};
+
+int MetricsKeySince(const std::string& key) {
+  const std::string top = key.substr(0, key.find('.'));
+  for (const auto& [k, v] : kMetricsKeysSince) {
+    if (top == k) return v;
+  }
+  return 1;
 }
 
 // Typed access to a metrics.json object: a missing required key or a value
@@ -106,6 +123,7 @@ nlohmann::json OrNull(const std::optional<double>& v) {
 struct MetricsReader {
   const nlohmann::json& root;
   const std::string& path;
+  int version;  // the run directory's schema_version
 
   [[noreturn]] void Fail(const std::string& key, const std::string& problem) const {
     throw RunDirError(fmt::format("{}: {}: {}", path, key, problem));
@@ -125,6 +143,8 @@ struct MetricsReader {
       start = dot + 1;
     }
   }
+  // A key added after the directory's version, absent there: unknown (n/a).
+  bool Late(const std::string& key) const { return MetricsKeySince(key) > version && Find(key) == nullptr; }
   const nlohmann::json& Need(const std::string& key) const {
     const nlohmann::json* j = Find(key);
     if (j == nullptr) Fail(key, "missing");
@@ -161,6 +181,12 @@ struct MetricsReader {
     return j.get<std::string>();
   }
   std::string String(const std::string& key) const { return String(Need(key), key); }
+  // A string or null (the key must be there).
+  std::optional<std::string> StringOrNull(const std::string& key) const {
+    const auto& j = Need(key);
+    if (j.is_null()) return std::nullopt;
+    return String(j, key);
+  }
   std::vector<std::string> Strings(const nlohmann::json& j, const std::string& key) const {
     if (!j.is_array()) Fail(key, fmt::format("expected an array of strings, got {}", j.type_name()));
     std::vector<std::string> out;
@@ -244,11 +270,11 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
                     {"cyclist", OrNull(m.min_gap_cyclist_m)},
                     {"obstruction", OrNull(m.min_gap_obstruction_m)}};
   j["min_ttc_s"] = OrNull(m.min_ttc_s);
-  j["min_ttc_actor"] = m.min_ttc_s ? nlohmann::json(m.min_ttc_actor) : nlohmann::json(nullptr);
-  j["min_ttc_time_s"] = m.min_ttc_s ? nlohmann::json(m.min_ttc_time_s) : nlohmann::json(nullptr);
+  j["min_ttc_actor"] = m.min_ttc_s ? OrNull(m.min_ttc_actor) : nlohmann::json(nullptr);
+  j["min_ttc_time_s"] = m.min_ttc_s ? OrNull(m.min_ttc_time_s) : nlohmann::json(nullptr);
   j["ssm_min_ttc_s"] = OrNull(m.ssm_min_ttc_s);
-  j["ssm_min_ttc_foe"] = m.ssm_min_ttc_s ? nlohmann::json(m.ssm_min_ttc_foe) : nlohmann::json(nullptr);
-  j["ssm_min_ttc_time_s"] = m.ssm_min_ttc_s ? nlohmann::json(m.ssm_min_ttc_time_s) : nlohmann::json(nullptr);
+  j["ssm_min_ttc_foe"] = m.ssm_min_ttc_s ? OrNull(m.ssm_min_ttc_foe) : nlohmann::json(nullptr);
+  j["ssm_min_ttc_time_s"] = m.ssm_min_ttc_s ? OrNull(m.ssm_min_ttc_time_s) : nlohmann::json(nullptr);
   j["red_light_violations"] = m.red_light_violations;
   j["stop_sign_violations"] = m.stop_sign_violations;
   j["lane_changes"] = m.lane_changes;
@@ -266,8 +292,8 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
   j["steps"] = m.steps;
   if (!m.aborted.empty()) j["aborted"] = m.aborted;
   j["bridge_warnings"] = m.bridge_warnings;
-  j["sumo_warnings"] = m.sumo_warnings;
-  j["sumo_emergency_braking_warnings"] = m.sumo_emergency_braking_warnings;
+  j["sumo_warnings"] = OrNull(m.sumo_warnings);
+  j["sumo_emergency_braking_warnings"] = OrNull(m.sumo_emergency_braking_warnings);
   if (m.verdict) {
     j["passed"] = m.verdict->passed;
     j["verdict"] = m.verdict->reasons;
@@ -280,9 +306,9 @@ void WriteMetricsJson(const std::string& path, const RunMetrics& m) {
   bridge::WriteJsonFile(path, MetricsToJson(m));
 }
 
-RunMetrics MetricsFromJson(const nlohmann::json& j, const std::string& path) {
+RunMetrics MetricsFromJson(const nlohmann::json& j, const std::string& path, int schema_version) {
   if (!j.is_object()) throw RunDirError(fmt::format("{}: expected an object, got {}", path, j.type_name()));
-  const MetricsReader r{j, path};
+  const MetricsReader r{j, path, schema_version};
   RunMetrics m;
   m.info.scenario = r.String("scenario");
   m.info.vehicle = r.String("vehicle");
@@ -314,15 +340,11 @@ RunMetrics MetricsFromJson(const nlohmann::json& j, const std::string& path) {
   m.min_gap_obstruction_m = r.NumberOrNull("min_gap_m.obstruction");
   m.min_ttc_s = r.NumberOrNull("min_ttc_s");
   m.ssm_min_ttc_s = r.NumberOrNull("ssm_min_ttc_s");
-  // Who and when of the two minimums: null when the minimum is.
-  if (m.min_ttc_s) {
-    m.min_ttc_actor = r.String("min_ttc_actor");
-    m.min_ttc_time_s = r.Number("min_ttc_time_s");
-  }
-  if (m.ssm_min_ttc_s) {
-    m.ssm_min_ttc_foe = r.String("ssm_min_ttc_foe");
-    m.ssm_min_ttc_time_s = r.Number("ssm_min_ttc_time_s");
-  }
+  // Who and when of the two minimums: null when the minimum is (or unknown).
+  if (m.min_ttc_s && !r.Late("min_ttc_actor")) m.min_ttc_actor = r.StringOrNull("min_ttc_actor");
+  if (m.min_ttc_s && !r.Late("min_ttc_time_s")) m.min_ttc_time_s = r.NumberOrNull("min_ttc_time_s");
+  if (m.ssm_min_ttc_s && !r.Late("ssm_min_ttc_foe")) m.ssm_min_ttc_foe = r.StringOrNull("ssm_min_ttc_foe");
+  if (m.ssm_min_ttc_s && !r.Late("ssm_min_ttc_time_s")) m.ssm_min_ttc_time_s = r.NumberOrNull("ssm_min_ttc_time_s");
   m.red_light_violations = r.Int("red_light_violations");
   m.stop_sign_violations = r.Int("stop_sign_violations");
   m.lane_changes = r.Int("lane_changes");
@@ -336,17 +358,32 @@ RunMetrics MetricsFromJson(const nlohmann::json& j, const std::string& path) {
     r.Fail("planner_ms", "p50, p99 and max must all be numbers or all null");
   }
   if (p50) m.planner_ms = Percentiles{*p50, *p99, *pmax};
-  if (const nlohmann::json* c = r.Find("comfort"); c != nullptr && !c->is_null()) m.comfort = ReadComfort(r);
+  if (!r.Late("comfort") && !r.Need("comfort").is_null()) m.comfort = ReadComfort(r);
   m.steps = r.Int("steps");
   if (r.Find("aborted") != nullptr) m.aborted = r.String("aborted");
   m.bridge_warnings = r.Strings("bridge_warnings");
-  m.sumo_warnings = r.Int("sumo_warnings");
-  m.sumo_emergency_braking_warnings = r.Int("sumo_emergency_braking_warnings");
+  for (const auto& [key, field] : {std::pair{"sumo_warnings", &m.sumo_warnings},
+                                   std::pair{"sumo_emergency_braking_warnings", &m.sumo_emergency_braking_warnings}}) {
+    *field = r.Late(key) ? std::nullopt : std::optional<int>(r.Int(key));
+  }
   const bool has_passed = r.Find("passed") != nullptr, has_verdict = r.Find("verdict") != nullptr;
   if (has_passed != has_verdict) r.Fail(has_passed ? "verdict" : "passed", "missing (passed and verdict go together)");
   if (has_passed) m.verdict = Verdict{r.Bool("passed"), r.Strings("verdict")};
   if (r.Find("partial") != nullptr) m.partial = r.Bool("partial");
   return m;
+}
+
+int ReadRunDirSchemaVersion(const std::string& run_dir) {
+  const fs::path p = fs::path(run_dir) / "config.json";
+  std::ifstream f(p);
+  if (!f) return bridge::kRunDirSchemaVersion;
+  const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) throw RunDirError(fmt::format("{}: not valid JSON (truncated?)", p.string()));
+  try {
+    return bridge::CheckRunDirSchemaVersion(j, p.string());
+  } catch (const std::runtime_error& e) {
+    throw RunDirError(e.what());
+  }
 }
 
 std::optional<RunMetrics> ReadMetricsJson(const std::string& run_dir, std::string* error) {
@@ -357,7 +394,7 @@ std::optional<RunMetrics> ReadMetricsJson(const std::string& run_dir, std::strin
     if (!f) throw RunDirError(fmt::format("{}: cannot open", path));
     const nlohmann::json j = nlohmann::json::parse(f, nullptr, /*allow_exceptions=*/false);
     if (j.is_discarded()) throw RunDirError(fmt::format("{}: not valid JSON (truncated?)", path));
-    return MetricsFromJson(j, path);
+    return MetricsFromJson(j, path, ReadRunDirSchemaVersion(run_dir));
   } catch (const std::exception& e) {
     why = e.what();
   }

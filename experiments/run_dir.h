@@ -33,8 +33,10 @@
 // (below), each with its (de)serialisation in one place.
 //
 // The layout's version is config.json "schema_version"
-// (bridge::kRunDirSchemaVersion); readers reject a version they do not know
-// with an error naming the file (bridge::CheckRunDirSchemaVersion). The
+// (bridge::kRunDirSchemaVersion, raised whenever a file gains a key; the
+// versions are listed there). Readers take every version up to it, a key
+// added later than the directory's version reading as unknown, and reject
+// any other with an error naming the file (bridge::CheckRunDirSchemaVersion). The
 // primitives every writer and reader uses (WriteFileAtomically, SplitCsvLine,
 // CsvWriter) are in bridge/run_output.h, because the session in bridge/ writes
 // four of the files.
@@ -174,13 +176,24 @@ nlohmann::json MetricsToJson(const RunMetrics& m);
 // the path on failure.
 void WriteMetricsJson(const std::string& path, const RunMetrics& m);
 
-// The inverse of MetricsToJson. A key MetricsToJson always writes that is
-// missing, or a value of the wrong type, throws RunDirError
-// "<path>: <key>: <problem>"; keys it does not know are ignored.
-RunMetrics MetricsFromJson(const nlohmann::json& j, const std::string& path);
+// The inverse of MetricsToJson, for a file of run-directory schema version
+// `schema_version` (bridge/run_output.h). A key MetricsToJson always writes
+// that is missing, or a value of the wrong type, throws RunDirError
+// "<path>: <key>: <problem>"; keys it does not know are ignored. A key added
+// after `schema_version` may be missing: its field is unknown (nullopt, n/a
+// in the tables).
+RunMetrics MetricsFromJson(const nlohmann::json& j, const std::string& path,
+                           int schema_version = bridge::kRunDirSchemaVersion);
 
-// RUN_DIR/metrics.json; nullopt when it is missing, not JSON or malformed,
-// with `error` (when given) set to why: the file's problem, or the
+// RUN_DIR/config.json's schema_version (bridge::CheckRunDirSchemaVersion);
+// kRunDirSchemaVersion when the directory has no config.json. Throws
+// RunDirError naming config.json when it is not JSON or of a version this
+// build does not know.
+int ReadRunDirSchemaVersion(const std::string& run_dir);
+
+// RUN_DIR/metrics.json, read as of the directory's schema version; nullopt
+// when it is missing, not JSON or malformed, or config.json's version is not
+// known, with `error` (when given) set to why: the file's problem, or the
 // status.json error of a run that failed before writing it.
 std::optional<RunMetrics> ReadMetricsJson(const std::string& run_dir, std::string* error = nullptr);
 

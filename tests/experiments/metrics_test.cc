@@ -180,7 +180,7 @@ TEST(MetricsTest, TtcOfASwerveFollowsTheLane) {
   const RunMetrics m = acc.Result();
   ASSERT_TRUE(m.min_ttc_s);
   EXPECT_NEAR(*m.min_ttc_s, (27.75 - (2.25 * std::cos(h) + 0.9 * std::sin(h))) / v, 1e-9);
-  EXPECT_EQ(m.min_ttc_actor, "lead");
+  EXPECT_EQ(m.min_ttc_actor.value_or(""), "lead");
   ASSERT_EQ(acc.trace().size(), 1u);
   ASSERT_TRUE(acc.trace()[0].ttc_s);
   EXPECT_DOUBLE_EQ(*acc.trace()[0].ttc_s, *m.min_ttc_s);
@@ -220,7 +220,7 @@ TEST(MetricsTest, TtcSeesALateralApproachAlongTheHeading) {
   const RunMetrics m = acc.Result();
   ASSERT_TRUE(m.min_ttc_s);
   EXPECT_NEAR(*m.min_ttc_s, (2.3 - (2.25 * std::sin(h) + 0.9 * std::cos(h))) / (v * std::sin(h)), 1e-9);
-  EXPECT_EQ(m.min_ttc_actor, "beside");
+  EXPECT_EQ(m.min_ttc_actor.value_or(""), "beside");
 }
 
 TEST(MetricsTest, GapsTtcAndCollisionEventsPerType) {

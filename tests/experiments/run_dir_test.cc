@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -79,9 +80,11 @@ TEST(RunDir, EveryNamedWriterExists) {
   }
 }
 
-TEST(RunDirSchema, AcceptsAbsentOrCurrentVersionRejectsOthersNamingTheFile) {
-  EXPECT_NO_THROW(bridge::CheckRunDirSchemaVersion(nlohmann::json::object(), "x/config.json"));
-  EXPECT_NO_THROW(bridge::CheckRunDirSchemaVersion({{"schema_version", bridge::kRunDirSchemaVersion}}, "x/config.json"));
+TEST(RunDirSchema, AcceptsAbsentOrKnownVersionRejectsOthersNamingTheFile) {
+  EXPECT_EQ(bridge::CheckRunDirSchemaVersion(nlohmann::json::object(), "x/config.json"), 1);
+  for (int v = 1; v <= bridge::kRunDirSchemaVersion; ++v) {
+    EXPECT_EQ(bridge::CheckRunDirSchemaVersion({{"schema_version", v}}, "x/config.json"), v);
+  }
   for (const nlohmann::json& bad : {nlohmann::json(bridge::kRunDirSchemaVersion + 1), nlohmann::json("1"),
                                     nlohmann::json(0), nlohmann::json(1.5)}) {
     try {
@@ -517,6 +520,73 @@ TEST(MetricsFile, WrittenAndReadBackTheSame) {
     EXPECT_EQ(back->min_gap_cyclist_m.has_value(), m.min_gap_cyclist_m.has_value());
     EXPECT_EQ(back->comfort.has_value(), m.comfort.has_value());
   }
+}
+
+// A run directory of schema version 1 (before metrics.json had the SUMO
+// warning counts, who and when of the minimum TTCs, and comfort) is read
+// with those unknown; in a version-2 directory they are required; a
+// directory of an unknown version is refused naming its config.json.
+TEST(MetricsFile, OlderSchemaVersionReadsLateKeysAsUnknownNewerIsRefused) {
+  const fs::path dir = fs::path(AUTONOVI_TEST_TMP_DIR) / "run_dir_test_metrics_v1";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  RunMetrics m = SampleMetrics();
+  m.min_ttc_actor = "car3";
+  m.min_ttc_time_s = 4.5;
+  nlohmann::json v1 = MetricsToJson(m);
+  for (const char* late : {"sumo_warnings", "sumo_emergency_braking_warnings", "min_ttc_actor", "min_ttc_time_s",
+                           "ssm_min_ttc_foe", "ssm_min_ttc_time_s", "comfort"}) {
+    ASSERT_TRUE(v1.contains(late)) << late;
+    v1.erase(late);
+  }
+  bridge::WriteJsonFile((dir / "metrics.json").string(), v1);
+  const auto config = [&](const nlohmann::json& version) {
+    nlohmann::json c = bridge::RunConfigToJson(bridge::RunConfig{});
+    if (version.is_null()) {
+      c.erase("schema_version");
+    } else {
+      c["schema_version"] = version;
+    }
+    bridge::WriteJsonFile((dir / "config.json").string(), c);
+  };
+  for (const nlohmann::json& old : {nlohmann::json(1), nlohmann::json(nullptr)}) {  // absent: before versioning, 1
+    config(old);
+    EXPECT_EQ(ReadRunDirSchemaVersion(dir.string()), 1);
+    std::string error;
+    const auto back = ReadMetricsJson(dir.string(), &error);
+    ASSERT_TRUE(back.has_value()) << error;
+    EXPECT_FALSE(back->sumo_warnings.has_value());
+    EXPECT_FALSE(back->sumo_emergency_braking_warnings.has_value());
+    ASSERT_TRUE(back->min_ttc_s.has_value());
+    EXPECT_FALSE(back->min_ttc_actor.has_value());
+    EXPECT_FALSE(back->min_ttc_time_s.has_value());
+    EXPECT_FALSE(back->comfort.has_value());
+    EXPECT_DOUBLE_EQ(back->travel_time_s, m.travel_time_s);  // the keys of version 1 as written
+    // The tables show the unknown values as null (n/a).
+    const auto columns = MetricColumns(*back);
+    ASSERT_NE(FindMetric(columns, "sumo_warnings"), nullptr);
+    EXPECT_TRUE(FindMetric(columns, "sumo_warnings")->is_null());
+    EXPECT_TRUE(FindMetric(columns, "min_ttc_actor")->is_null());
+  }
+  // Keys of version 1 stay required in a version-1 directory.
+  nlohmann::json no_steps = v1;
+  no_steps.erase("steps");
+  bridge::WriteJsonFile((dir / "metrics.json").string(), no_steps);
+  config(1);
+  std::string error;
+  EXPECT_FALSE(ReadMetricsJson(dir.string(), &error).has_value());
+  EXPECT_EQ(error, (dir / "metrics.json").string() + ": steps: missing");
+  // The same file in a directory of the current version lacks a key.
+  bridge::WriteJsonFile((dir / "metrics.json").string(), v1);
+  config(bridge::kRunDirSchemaVersion);
+  EXPECT_FALSE(ReadMetricsJson(dir.string(), &error).has_value());
+  EXPECT_EQ(error, (dir / "metrics.json").string() + ": sumo_warnings: missing");
+  // A newer version than this build knows.
+  config(bridge::kRunDirSchemaVersion + 1);
+  EXPECT_FALSE(ReadMetricsJson(dir.string(), &error).has_value());
+  EXPECT_EQ(error, fmt::format("{}: schema_version {} is not known (this build reads 1 to {})",
+                               (dir / "config.json").string(), bridge::kRunDirSchemaVersion + 1,
+                               bridge::kRunDirSchemaVersion));
 }
 
 TEST(MetricsFile, MissingKeyOrWrongTypeIsAnErrorNamingFileAndKey) {
