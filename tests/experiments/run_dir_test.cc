@@ -580,7 +580,7 @@ TEST(MetricsFile, OlderSchemaVersionReadsLateKeysAsUnknownNewerIsRefused) {
   bridge::WriteJsonFile((dir / "metrics.json").string(), v1);
   config(bridge::kRunDirSchemaVersion);
   EXPECT_FALSE(ReadMetricsJson(dir.string(), &error).has_value());
-  EXPECT_EQ(error, (dir / "metrics.json").string() + ": sumo_warnings: missing");
+  EXPECT_EQ(error, (dir / "metrics.json").string() + ": min_ttc_actor: missing");  // the first late key read
   // A newer version than this build knows.
   config(bridge::kRunDirSchemaVersion + 1);
   EXPECT_FALSE(ReadMetricsJson(dir.string(), &error).has_value());
