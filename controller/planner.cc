@@ -47,8 +47,7 @@ PlanResult Planner::Plan(const WorldSnapshot& snapshot, const dynamics::Kinemati
 
 void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
                    PlannerState& state, bool want_trace, PlanResult* out) {
-  const StageClock clock = config_.stage_clock;
-  const std::int64_t t0 = StageClockNs(clock);
+  StageTimer timer(config_.stage_clock);
   CheckEgo(ego);
   out->timing = PlanTiming{};
   out->has_trace = false;
@@ -58,7 +57,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   Situation sit;
   if (!Perceive(snapshot, ego, state, &sit)) {  // off every lane: nothing to follow, stop
     Emergency(ego, out);
-    out->timing.total_ms = StageMs(t0, StageClockNs(clock));
+    out->timing.total_ms = timer.Total();
     return;
   }
   // 2. Stops: every source proposes, one binds.
@@ -71,46 +70,32 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   out->rule = stop != nullptr ? stop->reason : rules_.reason;
   out->has_stop = stop != nullptr;
   out->stop = stop != nullptr ? *stop : StopPoint{};
-  const std::int64_t t1 = StageClockNs(clock);
-  out->timing.route_rules_fsm_ms = StageMs(t0, t1);
+  out->timing.route_rules_fsm_ms = timer.Lap();
   // 4. Guiding path.
   const bool changing = beh.state == BehaviorState::kChangeLaneLeft ||
                         beh.state == BehaviorState::kChangeLaneRight;
   const LaneId target = state.behavior.lane_change_target;
   const double cap = SpeedCap(stop, params);
   Guide(ego, sit, changing, target, cap, out);
-  const std::int64_t t2 = StageClockNs(clock);
-  out->timing.guide_ms = StageMs(t1, t2);
+  out->timing.guide_ms = timer.Lap();
   // 5. World: virtual obstacles, prediction, control obstacles.
   const CostWeights weights = BuildWorld(ego, stop, params);
-  const std::int64_t t3 = StageClockNs(clock);
-  out->timing.prediction_ms = StageMs(t2, t3);
+  out->timing.prediction_ms = timer.Lap();
   out->timing.neighbors = prediction_.num_neighbors();
   // 6. Sampling.
   const bool prune = config_.prune_candidates && !want_trace;
   Sample(ego, state, stop, params, cap, prune);
-  const std::int64_t t4 = StageClockNs(clock);
-  out->timing.sampling_ms = StageMs(t3, t4);
+  out->timing.sampling_ms = timer.Lap();
   out->timing.candidates = candidates_.size();
   // 7. Selection.
-  // Pruned checks are timed on the wall clock (SelectionCounts::check_ms);
-  // on the CPU clock the selection's time is split in their proportion.
-  const bool split = prune && clock != StageClock::kWall;
-  const std::int64_t w4 = split ? StageClockNs(StageClock::kWall) : 0;
   PrepareCost(sit, changing, target, weights);
-  const int chosen = Select(ego, stop, params, changing, prune, out);
+  const int chosen = Select(ego, stop, params, changing, prune, &timer, out);
+  // 8. Feedback: path clear for the rules, the command, a lane change started by the choice.
   UpdatePathClear(snapshot, state);
-  const double selection_ms = StageMs(t4, StageClockNs(clock));
-  if (split) {
-    const double wall_ms = StageMs(w4, StageClockNs(StageClock::kWall));
-    if (wall_ms > 0.0) out->timing.collision_ms *= std::min(1.0, selection_ms / wall_ms);
-  }
-  out->timing.cost_ms = selection_ms - out->timing.collision_ms;
-  // 8. Feedback: the command, and a lane change started by the choice.
   Commit(ego, chosen, state, out);
   StartLaneChange(sit, chosen, changing, params.allow_lane_change, state, out);
   if (want_trace) FillTrace(out);
-  out->timing.total_ms = StageMs(t0, StageClockNs(clock));
+  out->timing.total_ms = timer.Total();
 }
 
 bool Planner::Perceive(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
@@ -300,7 +285,12 @@ void Planner::PrepareCost(const Situation& sit, bool changing, LaneId target, co
 }
 
 int Planner::Select(const dynamics::KinematicState& ego, const StopPoint* stop,
-                    const BehaviorParams& params, bool changing, bool prune, PlanResult* out) {
+                    const BehaviorParams& params, bool changing, bool prune, StageTimer* timer,
+                    PlanResult* out) {
+  // Pruned checks are timed on the wall clock (SelectionCounts::check_ms);
+  // on the CPU clock the selection's time is split in their proportion.
+  const bool split = prune && timer->clock() != StageClock::kWall;
+  const std::int64_t wall_start = split ? StageClockNs(StageClock::kWall) : 0;
   SelectionInput in;
   in.map = &map_;
   in.candidates = &candidates_;
@@ -326,6 +316,12 @@ int Planner::Select(const dynamics::KinematicState& ego, const StopPoint* stop,
   out->timing.collision_free = counts.collision_free;
   out->timing.costed = counts.costed;
   out->timing.collision_ms = counts.check_ms;
+  const double selection_ms = timer->Lap();
+  if (split) {
+    const double wall_ms = StageMs(wall_start, StageClockNs(StageClock::kWall));
+    if (wall_ms > 0.0) out->timing.collision_ms *= std::min(1.0, selection_ms / wall_ms);
+  }
+  out->timing.cost_ms = selection_ms - out->timing.collision_ms;
   return chosen;
 }
 

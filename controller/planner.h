@@ -225,7 +225,7 @@ class Planner {
               const BehaviorParams& params, double cap, bool defer);
   void PrepareCost(const Situation& sit, bool changing, LaneId target, const CostWeights& weights);
   int Select(const dynamics::KinematicState& ego, const StopPoint* stop, const BehaviorParams& params,
-             bool changing, bool prune, PlanResult* out);
+             bool changing, bool prune, StageTimer* timer, PlanResult* out);
   void UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state) const;
   void Commit(const dynamics::KinematicState& ego, int chosen, PlannerState& state, PlanResult* out);
   void StartLaneChange(const Situation& sit, int chosen, bool changing, bool allow,

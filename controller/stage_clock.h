@@ -28,4 +28,24 @@ inline double StageMs(std::int64_t from_ns, std::int64_t to_ns) {
   return static_cast<double>(to_ns - from_ns) * 1e-6;
 }
 
+// The stage laps of one planning update on one clock: Lap() is the time
+// since the previous lap (or the start), Total() the time since the start.
+class StageTimer {
+ public:
+  explicit StageTimer(StageClock c) : clock_(c), start_ns_(StageClockNs(c)), last_ns_(start_ns_) {}
+  double Lap() {
+    const std::int64_t now = StageClockNs(clock_);
+    const double ms = StageMs(last_ns_, now);
+    last_ns_ = now;
+    return ms;
+  }
+  double Total() const { return StageMs(start_ns_, StageClockNs(clock_)); }
+  StageClock clock() const { return clock_; }
+
+ private:
+  StageClock clock_;
+  std::int64_t start_ns_;
+  std::int64_t last_ns_;
+};
+
 }  // namespace autonovi

@@ -39,6 +39,11 @@ endfunction()
 add_test(NAME core_has_no_sumo_headers
   COMMAND ${CMAKE_COMMAND} -DROOT=${AUTONOVI_SOURCE_ROOT} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_sumo.cmake)
 
+# The planner's shape (issue 11): Plan() at most 60 lines, no function in
+# controller/ over 80, and a unit-test file for every stage.
+add_test(NAME planner_shape
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_function_length.py ${AUTONOVI_SOURCE_ROOT})
+
 add_subdirectory(controller)
 add_subdirectory(dynamics)
 add_subdirectory(bridge)
