@@ -294,14 +294,18 @@ int WideCount(const Context& cx) {
          std::max(0, cx.config.wide_speed_count);
 }
 
-// 4. Swerves: +-f kappa_lim at v' and a few lower speeds.
-void AddWide(const Context& cx) {
+// 4. Swerves: +-f kappa_lim at v' and a few lower speeds, at most `count` of
+// them (a small candidate count has no room for all).
+void AddWide(const Context& cx, int count) {
   const double span = WideSpan(cx);
   if (span <= 0.0) return;
   for (int j = 0; j < cx.config.wide_speed_count; ++j) {
     const double v = std::max(0.0, cx.in.guide_speed_mps - j * cx.config.wide_speed_step_mps);
     for (double f : cx.config.wide_steer_fractions) {
-      for (double side : {-1.0, 1.0}) AddCandidate(cx, v, SteerAt(cx, side * f * span), CandidateSource::kGrid);
+      for (double side : {-1.0, 1.0}) {
+        if (count-- <= 0) return;
+        AddCandidate(cx, v, SteerAt(cx, side * f * span), CandidateSource::kGrid);
+      }
     }
   }
 }
@@ -333,7 +337,7 @@ void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
   const int n_wide = std::clamp(WideCount(cx), 0, std::max(0, total - 1 - n_prev - 1));
   AddGrid(cx, total - 1 - n_prev - n_wide);
   AddPrevious(cx, n_prev);
-  if (n_wide > 0) AddWide(cx);
+  if (n_wide > 0) AddWide(cx, n_wide);
 }
 
 }  // namespace autonovi

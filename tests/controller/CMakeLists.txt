@@ -24,6 +24,8 @@ autonovi_add_test(stop_sources_test SOURCES stop_sources_test.cc LIBS autonovi_c
 autonovi_add_test(tracking_test SOURCES tracking_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
 autonovi_add_test(world_model_test SOURCES world_model_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
 autonovi_add_test(lane_sequence_test SOURCES lane_sequence_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(sampling_test SOURCES sampling_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
+autonovi_add_test(cost_test SOURCES cost_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
 autonovi_add_test(selection_test SOURCES selection_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
 autonovi_add_test(stage_clock_test SOURCES stage_clock_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
 autonovi_add_test(right_of_way_test SOURCES right_of_way_test.cc LIBS autonovi_controller autonovi_test_maps TIMEOUT 60)
