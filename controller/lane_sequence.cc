@@ -1,5 +1,8 @@
 #include "controller/lane_sequence.h"
 
+#include <cstddef>
+#include <stdexcept>
+
 namespace autonovi {
 
 LaneId LocateEgoLane(const RoadMap& map, const WorldSnapshot& snapshot,
@@ -38,6 +41,21 @@ void FollowLane(const RoadMap& map, LaneId lane, double s_m, double ahead_m, std
       covered += map.lane_length(c.to_lane);
     }
   }
+}
+
+double TrimTrackBehind(const RoadMap& map, const Vec2& p, std::vector<LaneId>* seq) {
+  if (seq->empty()) throw std::invalid_argument("TrimTrackBehind: empty lane track");
+  // Within a millimetre of the end counts as at the end (the projection of a
+  // point beyond a polyline lands exactly on its last vertex).
+  constexpr double kAtEndM = 1e-3;
+  size_t i = 0;
+  double s = map.Project((*seq)[0], p).s_m;
+  while (i + 1 < seq->size() && s >= map.lane((*seq)[i]).center.length() - kAtEndM) {
+    ++i;
+    s = map.Project((*seq)[i], p).s_m;
+  }
+  seq->erase(seq->begin(), seq->begin() + static_cast<std::ptrdiff_t>(i));
+  return s;
 }
 
 }  // namespace autonovi

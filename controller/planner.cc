@@ -202,8 +202,9 @@ void Planner::Guide(const dynamics::KinematicState& ego, const Situation& sit, b
   gin.departure = LaneTrack{&seq_, sit.ego_pos.s_m};
   gin.grid = config_.grid;
   if (changing && target != kNone && target != sit.ego_lane) {
-    const double s_t = map_.Project(target, gin.position).s_m;
-    FollowLane(map_, target, s_t, config_.route.lane_sequence_ahead_m, &dest_seq_);
+    FollowLane(map_, target, map_.Project(target, gin.position).s_m, config_.route.lane_sequence_ahead_m,
+               &dest_seq_);
+    const double s_t = TrimTrackBehind(map_, gin.position, &dest_seq_);  // past the target: its connection
     gin.destination = LaneTrack{&dest_seq_, s_t};
   }
   gin.rule_speed_cap_mps = cap;
