@@ -687,7 +687,10 @@ RunOutcome RunScenario(const Scenario& scenario, const RunOptions& opt) {
   out.interrupted = interrupted_by != 0;
   out.metrics = cx.metrics.Result();
   out.metrics.aborted = aborted;
-  if (cx.session) out.metrics.bridge_warnings = cx.session->warnings();
+  out.metrics.bridge_warnings = opt.notes;
+  if (cx.session) {
+    for (const std::string& w : cx.session->warnings()) out.metrics.bridge_warnings.push_back(w);
+  }
   const SumoWarnings sumo_warnings = CountSumoWarnings((fs::path(opt.out_dir) / "sumo.log").string());
   out.metrics.sumo_warnings = sumo_warnings.total;
   out.metrics.sumo_emergency_braking_warnings = sumo_warnings.emergency_braking;
@@ -768,6 +771,25 @@ int RunScenarioSupervised(const Scenario& sc, const RunOptions& opt,
   RecordAbnormalEnd(opt.out_dir, info,
                     interrupted ? fmt::format("interrupted ({})", r.signal == SIGINT ? "SIGINT" : "SIGTERM") : cause,
                     interrupted ? "interrupted" : "failed");
+  if (!interrupted && opt.ssm && last.find("MSDevice_SSM") != std::string::npos) {
+    const fs::path kept = fs::path(opt.out_dir) / kSsmAbortAttemptDir;
+    fs::remove_all(kept);
+    fs::create_directories(kept);
+    // Copied, not moved: the run's inputs (a normalized configuration) and
+    // the logs a parent process holds open stay where they are; the repeat
+    // rewrites every output but ssm.xml, which it does not write.
+    for (const fs::directory_entry& e : fs::directory_iterator(opt.out_dir)) {
+      if (e.is_regular_file()) fs::copy_file(e.path(), kept / e.path().filename());
+    }
+    fs::remove(fs::path(opt.out_dir) / "ssm.xml");
+    fmt::print(stderr, "autonovi run: SUMO's SSM device aborted the run ({}); repeating it without SSM, the "
+               "aborted attempt kept in {}\n", last, kept.string());
+    RunOptions again = opt;
+    again.ssm = false;
+    again.notes.push_back(fmt::format("SUMO's SSM device aborted the first attempt ({}); this run repeats it "
+                                      "without SSM, the first attempt is in {}/", cause, kSsmAbortAttemptDir));
+    return RunScenarioSupervised(sc, again, report);
+  }
   fmt::print(stderr, "autonovi run: {}; metrics.json keeps what was recorded ({})\n",
              interrupted ? "interrupted" : cause, opt.out_dir);
   return interrupted ? kExitInterrupted : kExitSumoDied;

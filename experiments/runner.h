@@ -60,9 +60,12 @@ struct RunOptions {
   // count the time other processes held the core.
   bool cpu_timing = false;
   // SUMO's SSM device on the ego (ssm.xml, ssm_min_ttc_s). On by default: it is
-  // the independent cross-check of the TTC metric; a SUMO abort inside it is
-  // survived like any other (RunScenarioSupervised).
+  // the independent cross-check of the TTC metric. When SUMO aborts inside it,
+  // RunScenarioSupervised keeps that attempt and repeats the run without it.
   bool ssm = true;
+  // Lines added to metrics.json's bridge_warnings (what the supervisor did
+  // before this run: a repeat without SSM names the abort it survived).
+  std::vector<std::string> notes;
   // SUMO's floating-car data (fcd.xml, what replay shows). On by default; off
   // only to measure what it costs (the step-loop timing experiment).
   bool fcd = true;
@@ -120,6 +123,10 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitSumoDied = 3;
 constexpr int kExitInterrupted = 130;
 
+// The folder, inside a run directory, that keeps the attempt SUMO's SSM
+// device aborted (RunScenarioSupervised).
+constexpr const char* kSsmAbortAttemptDir = "attempt-1-ssm-abort";
+
 // RunScenario in a child process (experiments/process_pool.h RunSupervised),
 // so that nothing is lost when SUMO aborts the process: returns 0 when the run
 // ended normally (report() was called in the child with its outcome),
@@ -127,6 +134,12 @@ constexpr int kExitInterrupted = 130;
 // the child was killed by a signal: RecordAbnormalEnd), kExitInterrupted on
 // SIGINT or SIGTERM (passed on to the child: the run stops gracefully; a
 // second one kills it and RecordAbnormalEnd keeps the last checkpoint).
+// SUMO 1.15's SSM device can abort the process on an ego placed by moveToXY
+// (assertions in MSDevice_SSM::determinePET and determineConflictPoint). The
+// SSM is a cross-check of the bridge's own TTC and does not act on the
+// traffic, so such a run is repeated once with ssm off: the aborted attempt's
+// files, recorded as failed, are copied to kSsmAbortAttemptDir inside the run
+// directory; the repeat's metrics.json names the abort in bridge_warnings.
 int RunScenarioSupervised(const Scenario& scenario, const RunOptions& options,
                           const std::function<void(const RunOutcome&)>& report);
 

@@ -27,6 +27,10 @@ autonovi_add_test(sweep_test SOURCES sweep_test.cc
   LIBS autonovi_experiments LABELS experiments sumo TIMEOUT 300)
 target_compile_definitions(sweep_test PRIVATE AUTONOVI_BIN="$<TARGET_FILE:autonovi>")
 add_dependencies(sweep_test autonovi)
+# A SUMO abort in its SSM device: the attempt kept, the run repeated without
+# SSM (real SUMO on a generated grid where SUMO 1.15 aborts; about 30 s).
+autonovi_add_test(ssm_abort_test SOURCES ssm_abort_test.cc
+  LIBS autonovi_experiments LABELS scenario sumo TIMEOUT 300)
 # Collision-avoidance properties of issue 5 (bicycle, jaywalk, sudden stop, car
 # entering) for all three vehicles against the real SUMO, one run per test.
 autonovi_add_test(scenario_safety_test SOURCES scenario_safety_test.cc

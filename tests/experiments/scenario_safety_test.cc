@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/control_obstacle.h"
 #include "experiments/cli_registry.h"
 #include "csv_table.h"
 #include "experiments/runner.h"
@@ -208,11 +209,16 @@ void SuddenStop(const std::string& variant, const std::string& vehicle) {
 // One lane blocked: the ego brakes and steers into the free lane and passes.
 // Both blocked: it stops short, and once the blocker has driven off the road
 // it goes on and reaches the goal (the scenario's full length).
+// The gap kept is the collision check's side margin at town speed
+// (safety_margin_m + min_lateral_extra_m, controller/control_obstacle.h) less
+// the decimetre the PIDs lag the rollout by (stated there).
 void CarEntering(const std::string& variant, const std::string& vehicle) {
   const bool both = variant.find("both") != std::string::npos;
   const Run r = RunVariant("car_entering:" + variant, vehicle, both ? 70.0 : 20.0);
   ExpectNoCollision(r);
-  EXPECT_GE(MinOf(r.trace, "gap_vehicle_m"), 0.5);
+  const CollisionConfig margins;
+  constexpr double kTrackingLagM = 0.1;
+  EXPECT_GE(MinOf(r.trace, "gap_vehicle_m"), margins.safety_margin_m + margins.min_lateral_extra_m - kTrackingLagM);
   const Csv& c = r.trace;
   const int x = c.Col("x_m"), y = c.Col("y_m"), v = c.Col("speed_mps");
   const size_t last = c.rows.size() - 1;
