@@ -502,9 +502,10 @@ void RunSumoDriver(RunContext& cx, double end_time_s) {
   cx.EndLoop();
 }
 
-// The ego's start lane and position for a --sumocfg run: the rightmost lane of
-// the departure edge that allows passenger cars, the front bumper one vehicle
-// length (plus 0.5 m) into it, so the whole footprint is on the lane.
+}  // namespace
+
+// runner.h. The front bumper one vehicle length (plus 0.5 m) into the lane:
+// the whole footprint is on it.
 void ResolveAutoStart(const RoadMap& map, const dynamics::VehicleParams& v, Scenario* sc) {
   const EdgeId e = map.FindEdge(sc->ego.edge);
   if (e == kNone) {
@@ -513,14 +514,42 @@ void ResolveAutoStart(const RoadMap& map, const dynamics::VehicleParams& v, Scen
   if (map.edge(e).function == EdgeFunction::kInternal) {
     throw UserError(fmt::format("--from edge '{}' is an internal (junction) edge; give a normal edge", sc->ego.edge));
   }
+  // As SUMO's departLane="best": the rightmost lane (that allows passenger
+  // cars) from which the route goes on without a lane change, a source lane of
+  // its first maneuver; the rightmost allowed lane when none is (the goal is
+  // on this edge, or no route). A dead-end edge left by a turnaround from its
+  // leftmost lane is thus left from that lane, not from a lane with no way on.
+  LaneId rightmost = kNone;
   for (LaneId l : map.edge(e).lanes) {
-    if (!map.lane(l).Allows("passenger")) continue;
-    sc->ego.lane = map.lane(l).index;
-    sc->ego.pos_m = std::min(v.length_m + 0.5, map.lane_length(l));
-    return;
+    if (map.lane(l).Allows("passenger")) {
+      rightmost = l;
+      break;
+    }
   }
-  throw UserError(fmt::format("--from edge '{}' has no lane that allows passenger cars", sc->ego.edge));
+  if (rightmost == kNone) {
+    throw UserError(fmt::format("--from edge '{}' has no lane that allows passenger cars", sc->ego.edge));
+  }
+  const double pos_m = std::min(v.length_m + 0.5, map.lane_length(rightmost));
+  LaneId depart = rightmost;
+  if (!sc->goals.empty()) {
+    const Vec2 rear = map.PointOnLane(rightmost, std::max(0.0, pos_m - 0.5 * v.length_m));
+    const std::optional<RoutePlan> plan =
+        Router(map).Plan(map.Project(rightmost, rear), ToRouteGoal(map, sc->goals.front(), sc->source_file));
+    if (plan && !plan->maneuvers.empty()) {
+      const std::vector<LaneId>& sources = plan->maneuvers.front().source_lanes;
+      for (LaneId l : map.edge(e).lanes) {
+        if (map.lane(l).Allows("passenger") && std::find(sources.begin(), sources.end(), l) != sources.end()) {
+          depart = l;
+          break;
+        }
+      }
+    }
+  }
+  sc->ego.lane = map.lane(depart).index;
+  sc->ego.pos_m = std::min(v.length_m + 0.5, map.lane_length(depart));
 }
+
+namespace {
 
 // Free-flow time of a route: each edge's length at its first lane's speed limit.
 double FreeFlowTime(const RoadMap& map, const RoutePlan& plan) {

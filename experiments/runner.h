@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "dynamics/vehicle_params.h"
 #include "experiments/metrics.h"
 #include "experiments/plan_trace.h"
 #include "experiments/scenario.h"
@@ -156,5 +157,14 @@ struct SumocfgRequest {
   std::string scratch_dir;  // where SUMO writes the normalized copy (the run directory)
 };
 Scenario ScenarioFromSumocfg(const SumocfgRequest& request);
+
+// The ego's start for a scenario with ego.auto_lane_and_pos (a --sumocfg
+// run): the departure lane as SUMO's departLane="best" picks it, the
+// rightmost lane allowing passenger cars from which the route to the first
+// goal goes on without a lane change (the rightmost allowed lane when none
+// does), and the front bumper one vehicle length (plus 0.5 m) into it.
+// Throws UserError naming the edge when it is unknown, internal or has no
+// lane for passenger cars.
+void ResolveAutoStart(const RoadMap& map, const dynamics::VehicleParams& vehicle, Scenario* scenario);
 
 }  // namespace autonovi::experiments

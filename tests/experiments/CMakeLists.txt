@@ -3,6 +3,9 @@ autonovi_add_test(scenario_test SOURCES scenario_test.cc
   LIBS autonovi_experiments tinyxml2::tinyxml2 LABELS experiments TIMEOUT 120)
 # The run-directory module: file list vs README, schema version, CSV splitter,
 # atomic writes.
+# The runner's SUMO-free parts (the ego's departure lane) on hand-made maps.
+autonovi_add_test(runner_test SOURCES runner_test.cc
+  LIBS autonovi_experiments autonovi_test_maps LABELS experiments TIMEOUT 60)
 autonovi_add_test(run_dir_test SOURCES run_dir_test.cc
   LIBS autonovi_experiments LABELS experiments TIMEOUT 60)
 # Replay of run directories in sumo-gui (under Xvfb) through the libtraci backend.
