@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -156,6 +158,16 @@ CsvTable ReadCsvTable(const std::string& path, std::vector<std::string>* warning
   }
   if (!have_header) throw std::runtime_error(fmt::format("{}: empty file (no header)", path));
   return t;
+}
+
+bool PathExists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) && !ec;
+}
+
+bool IsDirectoryPath(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_directory(path, ec) && !ec;
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {

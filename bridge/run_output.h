@@ -106,6 +106,16 @@ CsvTable ReadCsvTable(const std::string& path, std::vector<std::string>* warning
 // part. Throws std::runtime_error naming the file when it cannot be written.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
+// Whether `path` names an existing file or directory (PathExists) or an
+// existing directory (IsDirectoryPath). A path the system cannot look up
+// (a name longer than NAME_MAX or PATH_MAX, a parent without search
+// permission, a symlink loop) names nothing that can be opened, so it counts
+// as absent: these never throw. A path from a user's file or command line is
+// checked with these, so that its reader's error names the file and the option
+// instead of std::filesystem's "status: File name too long".
+bool PathExists(const std::string& path);
+bool IsDirectoryPath(const std::string& path);
+
 // `j` pretty-printed (2 spaces) with a final newline; strings may come from a
 // user's files: invalid UTF-8 becomes U+FFFD instead of failing.
 std::string JsonText(const nlohmann::json& j);

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dynamics/vehicle_params.h"
+#include "bridge/run_output.h"
 #include "experiments/cli_registry.h"
 #include "experiments/run_dir.h"
 #include "experiments/runner.h"
@@ -50,7 +51,7 @@ void ValidateArgs(const RunArgs& a) {
   RequireAtLeast("--seed", a.seed, 0);
   if (!a.step_profile.empty()) {
     const std::filesystem::path dir = std::filesystem::absolute(a.step_profile).parent_path();
-    if (!std::filesystem::is_directory(dir)) {
+    if (!bridge::IsDirectoryPath(dir.string())) {
       throw BadArgument("--step-profile", a.step_profile, "its directory does not exist");
     }
   }

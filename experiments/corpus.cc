@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "bridge/run_output.h"
 #include "bridge/net_reader.h"
 #include "controller/route.h"
 #include "dynamics/vehicle_params.h"
@@ -73,7 +74,7 @@ CorpusCase ParseCaseJson(const json& j, const std::string& case_dir, const std::
   } catch (const std::exception& e) {
     throw UserError(fmt::format("{}: \"vehicle\": {}", file, e.what()));
   }
-  if (!fs::exists(c.SumocfgPath())) {
+  if (!bridge::PathExists(c.SumocfgPath())) {
     throw UserError(fmt::format("{}: configuration '{}' does not exist", file, c.SumocfgPath()));
   }
   return c;
@@ -108,7 +109,7 @@ json CaseToJson(const CorpusCase& c) {
 }
 
 std::vector<CorpusCase> LoadCorpus(const std::string& corpus_dir) {
-  if (!fs::is_directory(corpus_dir)) throw UserError(fmt::format("{}: no such corpus directory", corpus_dir));
+  if (!bridge::IsDirectoryPath(corpus_dir)) throw UserError(fmt::format("{}: no such corpus directory", corpus_dir));
   std::vector<std::string> dirs;
   for (const auto& e : fs::directory_iterator(corpus_dir)) {
     if (e.is_directory() && fs::exists(e.path() / "case.json")) dirs.push_back(e.path().string());

@@ -582,7 +582,7 @@ RunState StateOf(const std::string& run_dir) {
 }  // namespace
 
 std::string StatusReport(const std::string& out_dir) {
-  if (!fs::is_directory(out_dir)) throw UserError(fmt::format("{}: no such output directory", out_dir));
+  if (!bridge::IsDirectoryPath(out_dir)) throw UserError(fmt::format("{}: no such output directory", out_dir));
   // Every run directory: OUT/runs/* and the task lists of the submissions.
   std::vector<std::string> dirs;
   std::set<std::string> seen;

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <tinyxml2.h>
 
+#include "bridge/run_output.h"
 #include "bridge/run_config.h"
 #include "bridge/session_files.h"
 
@@ -859,7 +860,7 @@ bridge::RunConfig ReadRunConfig(const std::string& run_dir) { return ReadConfig(
 
 RunRecording LoadRunRecording(const std::string& run_dir, const LoadOptions& options) {
   const fs::path dir(run_dir);
-  if (!fs::is_directory(dir)) throw RunDirError(fmt::format("{}: no such run directory", run_dir));
+  if (!bridge::IsDirectoryPath(dir.string())) throw RunDirError(fmt::format("{}: no such run directory", run_dir));
   RunRecording rec;
   rec.run_dir = run_dir;
   const fs::path cfg_path = dir / "config.json";

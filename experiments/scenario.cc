@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bridge/run_output.h"
+
 namespace autonovi::experiments {
 namespace {
 
@@ -106,13 +108,13 @@ std::string ResolveFile(const std::string& rel, const std::string& data_dir,
                         const std::string& scenario_file, const Ctx& c) {
   const fs::path p(rel);
   if (p.is_absolute()) {
-    if (!fs::exists(p)) c.Fail("file not found: " + rel);
+    if (!bridge::PathExists(p.string())) c.Fail("file not found: " + rel);
     return p.lexically_normal().string();
   }
   const fs::path in_data = fs::path(data_dir) / p;
-  if (fs::exists(in_data)) return in_data.lexically_normal().string();
+  if (bridge::PathExists(in_data.string())) return in_data.lexically_normal().string();
   const fs::path in_dir = fs::path(scenario_file).parent_path() / p;
-  if (fs::exists(in_dir)) return in_dir.lexically_normal().string();
+  if (bridge::PathExists(in_dir.string())) return in_dir.lexically_normal().string();
   c.Fail("file not found: " + rel + " (looked in " + data_dir + " and next to the scenario file)");
 }
 
@@ -449,7 +451,7 @@ std::string JoinNames(const std::vector<std::string>& names) {
 std::vector<std::string> ShippedFiles(const std::string& data_dir) {
   std::vector<std::string> files;
   const fs::path dir = ScenarioDir(data_dir);
-  if (!fs::is_directory(dir)) return files;
+  if (!bridge::IsDirectoryPath(dir.string())) return files;
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (entry.path().extension() == ".json") files.push_back(entry.path().string());
   }
@@ -497,11 +499,11 @@ Scenario LoadScenario(const std::string& name_or_file, const std::string& data_d
   std::string file = base;
   if (!is_file) {
     file = (fs::path(ScenarioDir(data_dir)) / (base + ".json")).string();
-    if (base.empty() || !fs::exists(file)) {
+    if (base.empty() || !bridge::PathExists(file)) {
       throw ScenarioError("unknown scenario '" + name_or_file +
                           "' (valid: " + JoinNames(ScenarioNames(data_dir)) + ")");
     }
-  } else if (!fs::exists(file)) {
+  } else if (!bridge::PathExists(file)) {
     throw ScenarioError(file + ": scenario file not found");
   }
   std::vector<Scenario> variants = LoadScenarioVariants(file, data_dir);

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <tinyxml2.h>
 
+#include "bridge/run_output.h"
 #include "experiments/cli_registry.h"
 #include "experiments/process_pool.h"
 
@@ -115,13 +116,13 @@ std::string SumoRejection(const std::string& cfg, const std::string& log) {
 // Every file the configuration names must exist; line_of(option) says where.
 template <class LineOf>
 void CheckFilesExist(const SumoConfig& c, const LineOf& line_of) {
-  if (!fs::exists(c.net_file)) {
+  if (!bridge::PathExists(c.net_file)) {
     throw UserError(fmt::format("{}:{}: net-file '{}' does not exist", c.file, line_of("net-file"), c.net_file));
   }
   for (const auto& [option, list] : {std::make_pair("route-files", &c.route_files),
                                      std::make_pair("additional-files", &c.additional_files)}) {
     for (const std::string& p : *list) {
-      if (!fs::exists(p)) {
+      if (!bridge::PathExists(p)) {
         throw UserError(fmt::format("{}:{}: {} entry '{}' does not exist", c.file, line_of(option), option, p));
       }
     }
@@ -201,7 +202,7 @@ SumoConfig ParseSumoConfigXml(const std::string& xml_text, const std::string& fi
 
 SumoConfig ReadSumoConfig(const std::string& path, const std::string& scratch_dir,
                           const std::string& sumo_binary) {
-  if (!fs::exists(path)) throw UserError(fmt::format("{}: no such file", path));
+  if (!bridge::PathExists(path)) throw UserError(fmt::format("{}: no such file", path));
   if (fs::file_size(path) > kMaxConfigBytes) {
     throw UserError(fmt::format("{}:0: larger than {} bytes; not a SUMO configuration", path, kMaxConfigBytes));
   }
@@ -213,7 +214,7 @@ SumoConfig ReadSumoConfig(const std::string& path, const std::string& scratch_di
   const ChildJob job{{sumo_binary, "-c", cfg, "--save-configuration", copy}, log};
   const int rc = RunChildren({job}, 1, nullptr).front().exit_code;
   if (rc == 127) throw std::runtime_error(fmt::format("cannot run '{}' to read {}", sumo_binary, cfg));
-  if (rc != 0 || !fs::exists(copy)) throw UserError(SumoRejection(cfg, ReadSmallFile(log)));
+  if (rc != 0 || !bridge::PathExists(copy)) throw UserError(SumoRejection(cfg, ReadSmallFile(log)));
   // SUMO rewrote every path relative to the copy; errors still name the user's file.
   SumoConfig c = ParseSumoConfigXml(ReadSmallFile(copy), cfg, fs::path(copy).parent_path().string(),
                                     /*check_files=*/false);

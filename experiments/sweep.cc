@@ -241,9 +241,9 @@ struct PlannedRun {
 std::string AbsoluteData(const std::string& p, const std::string& scenario_file) {
   if (p.empty() || fs::path(p).is_absolute()) return p;
   const fs::path in_data = fs::path(DataDir()) / p;
-  if (fs::exists(in_data)) return fs::absolute(in_data).lexically_normal().string();
+  if (bridge::PathExists(in_data.string())) return fs::absolute(in_data).lexically_normal().string();
   const fs::path beside = fs::path(scenario_file).parent_path() / p;
-  if (fs::exists(beside)) return fs::absolute(beside).lexically_normal().string();
+  if (bridge::PathExists(beside.string())) return fs::absolute(beside).lexically_normal().string();
   return p;  // the loader will report it
 }
 

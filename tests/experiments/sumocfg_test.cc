@@ -107,5 +107,27 @@ TEST(SumoConfig, NoNetworkAtAllIsAnError) {
   EXPECT_THROW(ParseSumoConfigXml(std::string(2 << 20, ' '), "x.sumocfg", "/tmp"), UserError);
 }
 
+// A file name the system cannot look up (longer than NAME_MAX) names no
+// file: the error is the reader's own, naming the configuration, its line and
+// the option, not std::filesystem's "status: File name too long".
+TEST(SumoConfig, ANetworkNameTooLongToLookUpIsNamedAsMissing) {
+  for (const std::string& option : {"net-file", "route-files", "additional-files"}) {
+    const std::string name(300, 'n');
+    const std::string net = option == "net-file" ? name : std::string(AUTONOVI_DATA_DIR) + "/networks/city/city.net.xml";
+    std::string xml = "<configuration><input>\n<net-file value=\"" + net + "\"/>\n";
+    if (option != "net-file") xml += "<" + option + " value=\"" + name + "\"/>\n";
+    xml += "</input></configuration>\n";
+    try {
+      (void)ParseSumoConfigXml(xml, "long.sumocfg", "/tmp");
+      ADD_FAILURE() << option << ": accepted";
+    } catch (const UserError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("long.sumocfg:", 0), 0u) << what;
+      EXPECT_NE(what.find(option), std::string::npos) << what;
+      EXPECT_NE(what.find("does not exist"), std::string::npos) << what;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace autonovi::experiments
