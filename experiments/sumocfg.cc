@@ -8,6 +8,8 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <system_error>
 
 #include <fmt/format.h>
 #include <tinyxml2.h>
@@ -203,7 +205,10 @@ SumoConfig ParseSumoConfigXml(const std::string& xml_text, const std::string& fi
 SumoConfig ReadSumoConfig(const std::string& path, const std::string& scratch_dir,
                           const std::string& sumo_binary) {
   if (!bridge::PathExists(path)) throw UserError(fmt::format("{}: no such file", path));
-  if (fs::file_size(path) > kMaxConfigBytes) {
+  std::error_code size_error;
+  const std::uintmax_t bytes = fs::file_size(path, size_error);
+  if (size_error) throw UserError(fmt::format("{}: not a readable file ({})", path, size_error.message()));
+  if (bytes > kMaxConfigBytes) {
     throw UserError(fmt::format("{}:0: larger than {} bytes; not a SUMO configuration", path, kMaxConfigBytes));
   }
   const std::string cfg = fs::absolute(path).lexically_normal().string();

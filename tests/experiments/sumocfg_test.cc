@@ -101,6 +101,16 @@ TEST(SumoConfig, AMissingNetworkIsNamed) {
   EXPECT_NE(e.find(":2:"), std::string::npos) << e;
 }
 
+TEST(SumoConfig, ADirectoryGivenAsTheConfigurationIsNamed) {
+  const fs::path d = CaseDir("a_directory");
+  try {
+    (void)ReadSumoConfig(d.string(), (d / "scratch").string());
+    ADD_FAILURE() << "a directory was read as a configuration";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(d.string() + ": not a readable file", 0), 0u) << e.what();
+  }
+}
+
 TEST(SumoConfig, NoNetworkAtAllIsAnError) {
   EXPECT_THROW(ParseSumoConfigXml("<configuration><input/></configuration>", "x.sumocfg", "/tmp"), UserError);
   EXPECT_THROW(ParseSumoConfigXml("<notaconfig/>", "x.sumocfg", "/tmp"), UserError);
@@ -111,7 +121,7 @@ TEST(SumoConfig, NoNetworkAtAllIsAnError) {
 // file: the error is the reader's own, naming the configuration, its line and
 // the option, not std::filesystem's "status: File name too long".
 TEST(SumoConfig, ANetworkNameTooLongToLookUpIsNamedAsMissing) {
-  for (const std::string& option : {"net-file", "route-files", "additional-files"}) {
+  for (const std::string option : {"net-file", "route-files", "additional-files"}) {
     const std::string name(300, 'n');
     const std::string net = option == "net-file" ? name : std::string(AUTONOVI_DATA_DIR) + "/networks/city/city.net.xml";
     std::string xml = "<configuration><input>\n<net-file value=\"" + net + "\"/>\n";
