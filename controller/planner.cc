@@ -94,7 +94,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   UpdatePathClear(snapshot, state);
   Commit(ego, chosen, state, out);
   StartLaneChange(sit, chosen, changing, params.allow_lane_change, state, out);
-  if (want_trace) FillTrace(out);
+  if (want_trace) FillTrace(sit, state, out);
   out->timing.total_ms = timer.Total();
 }
 
@@ -398,9 +398,21 @@ void Planner::Emergency(const dynamics::KinematicState& ego, PlanResult* out) {
   Rollout(ego, v, ego.steer_rad, config_.grid.dt_s, k_, profile_, out->trajectory.data());
 }
 
-void Planner::FillTrace(PlanResult* out) {
+void Planner::FillTrace(const Situation& sit, const PlannerState& state, PlanResult* out) {
   PlanTrace& tr = out->trace;
   out->has_trace = true;
+  RouteTrace& rt = tr.route;
+  rt.edges_ahead.clear();
+  rt.source_lanes.clear();
+  if (state.route.plan && sit.route.edge_index >= 0) {
+    const std::vector<EdgeId>& edges = state.route.plan->edges;
+    const size_t first = static_cast<size_t>(sit.route.edge_index);
+    for (size_t i = first; i < edges.size() && i < first + 5; ++i) rt.edges_ahead.push_back(edges[i]);
+  }
+  if (sit.route.maneuver) rt.source_lanes = sit.route.maneuver->source_lanes;
+  rt.wrong_lane = sit.route.wrong_lane;
+  rt.distance_to_maneuver_m = sit.route.distance_to_maneuver_m;
+  rt.replans = state.route.replans;
   tr.guide = guide_;
   tr.rules = rules_;
   tr.stops = stops_;

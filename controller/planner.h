@@ -146,7 +146,17 @@ struct PlanTiming {
   double total_ms = 0.0;
 };
 
+// The route as this update saw it (trace only).
+struct RouteTrace {
+  std::vector<EdgeId> edges_ahead;      // the ego's routing edge and up to 4 after it
+  std::vector<LaneId> source_lanes;     // valid source lanes of the next maneuver
+  bool wrong_lane = false;
+  double distance_to_maneuver_m = 0.0;
+  int replans = 0;
+};
+
 struct PlanTrace {
+  RouteTrace route;
   GuidingPath guide;
   TrafficRuleResult rules;
   StopList stops;          // every proposal of this update (rules, pedestrian, blocker)
@@ -231,7 +241,7 @@ class Planner {
   void StartLaneChange(const Situation& sit, int chosen, bool changing, bool allow,
                        PlannerState& state, PlanResult* out);
   void Emergency(const dynamics::KinematicState& ego, PlanResult* out);
-  void FillTrace(PlanResult* out);
+  void FillTrace(const Situation& sit, const PlannerState& state, PlanResult* out);
 
   const RoadMap& map_;
   dynamics::DynamicsProfile profile_;

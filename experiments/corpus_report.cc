@@ -90,6 +90,8 @@ CorpusRun CorpusRunFromMetrics(const std::string& case_name, const std::string& 
     r.travel_time_s = m.travel_time_s;
     r.depart_delay_s = m.depart_delay_s;
     r.max_standstill_s = m.max_standstill_s;
+    r.max_standstill_outside_red_s = m.max_standstill_outside_red_s ? m.max_standstill_outside_red_s
+                                                                    : std::optional<double>(m.max_standstill_s);
     r.aborted = m.aborted;
     const std::string prefix = kComfortPrefix;
     for (const MetricColumn& c : MetricColumns(m)) {
@@ -140,11 +142,13 @@ std::optional<double> GeometricMean(const std::vector<double>& values) {
 }
 
 std::optional<bool> IsDeadlock(const CorpusRun& av, const CorpusRun& sumo) {
-  if (av.Failed() || sumo.Failed() || !av.max_standstill_s) return std::nullopt;
-  if (*av.max_standstill_s <= kDeadlockStandstillS) return false;
-  if (sumo.max_standstill_s && *sumo.max_standstill_s <= kDeadlockStandstillS) return true;
+  const std::optional<double>& a = av.max_standstill_outside_red_s;
+  const std::optional<double>& s = sumo.max_standstill_outside_red_s;
+  if (av.Failed() || sumo.Failed() || !a) return std::nullopt;
+  if (*a <= kDeadlockStandstillS) return false;
+  if (s && *s <= kDeadlockStandstillS) return true;
   if (sumo.completed && av.completed) return *sumo.completed && !*av.completed;
-  return sumo.max_standstill_s ? std::optional<bool>(false) : std::nullopt;
+  return s ? std::optional<bool>(false) : std::nullopt;
 }
 
 CorpusHeadline ComputeHeadline(const std::vector<CorpusRun>& runs) {

@@ -31,9 +31,10 @@
 
 namespace autonovi::experiments {
 
-// The threshold for standing still. Alone it does not separate
-// waiting (a red light, a queue) from being stuck, so a deadlock also needs
-// SUMO's driver to move on in the same case (IsDeadlock).
+// The threshold for standing still, applied to the standstill less
+// the time a red signal held it (Metrics::max_standstill_outside_red_s).
+// That still does not separate waiting in a queue from being stuck, so a
+// deadlock also needs SUMO's driver to move on in the same case (IsDeadlock).
 inline constexpr double kDeadlockStandstillS = 30.0;
 
 // The metrics.json object whose values are corpus.csv's comfort_* columns.
@@ -50,6 +51,9 @@ struct CorpusRun {
   std::optional<bool> passed, completed;
   std::optional<int> collisions, collisions_at_fault;
   std::optional<double> travel_time_s, depart_delay_s, max_standstill_s;
+  // metrics.json max_standstill_outside_red_s; what IsDeadlock reads (its
+  // max_standstill_s when a run directory predates it).
+  std::optional<double> max_standstill_outside_red_s;
   std::string aborted;                       // metrics.json "aborted" (SUMO died), empty if none
   std::vector<std::string> verdict;          // metrics.json "verdict"
   // metrics.json "comfort" values, keys without the "comfort." prefix

@@ -155,8 +155,16 @@ void MetricsAccumulator::Add(const StepSample& s) {
   if (s.speed_mps < config_.stop_speed_mps) {
     if (!standstill_since_s_) standstill_since_s_ = prev_ ? prev_->time_s : s.time_s;
     m_.max_standstill_s = std::max(m_.max_standstill_s, s.time_s - *standstill_since_s_);
+    const bool at_red = s.signal && IsRed(s.signal->state);
+    if (prev_ && !at_red) {
+      standstill_outside_red_s_ += s.time_s - prev_->time_s;
+    }
+    m_.max_standstill_outside_red_s =
+        std::max(m_.max_standstill_outside_red_s.value_or(0.0), standstill_outside_red_s_);
   } else {
     standstill_since_s_.reset();
+    standstill_outside_red_s_ = 0.0;
+    if (!m_.max_standstill_outside_red_s) m_.max_standstill_outside_red_s = 0.0;
   }
   sumo_colliding_ = {s.sumo_collision_ids.begin(), s.sumo_collision_ids.end()};
   m_.max_speed_mps = std::max(m_.max_speed_mps, s.speed_mps);

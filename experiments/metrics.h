@@ -183,6 +183,13 @@ struct RunMetrics {
   double depart_delay_s = 0.0; // insertion time - requested departure
   // Longest stretch with speed below stop_speed_mps (from the first sample).
   double max_standstill_s = 0.0;
+  // The same stretches, less the time in them during which the signal ahead
+  // on the ego's route (SUMO's next traffic light, both drivers alike) showed
+  // red or red-yellow: waiting at a red light is the rule, not being stuck
+  // (a signal's red lasts up to its cycle, 90 s in netgenerate's programs).
+  // A standstill that spans green phases still counts their time. nullopt in
+  // a metrics.json written before it existed.
+  std::optional<double> max_standstill_outside_red_s;
   std::string aborted;         // SUMO's cause of death; "" when the run ended normally
   std::vector<std::string> bridge_warnings;  // Session::warnings(): survived SUMO refusals
   std::optional<Verdict> verdict;  // declared outcome (experiments/outcome.h)
@@ -280,6 +287,7 @@ class MetricsAccumulator {
   std::vector<double> planner_samples_;
   std::optional<SsmMinTtc> ssm_min_ttc_;
   std::optional<double> standstill_since_s_;
+  double standstill_outside_red_s_ = 0.0;  // of the current standstill
   std::vector<TraceRow> trace_;
   std::vector<ComfortSample> comfort_samples_;
 };

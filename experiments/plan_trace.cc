@@ -82,6 +82,13 @@ void PlanTraceWriter::Write(const RoadMap& map, double time_s, const dynamics::K
                      {"binding", i == tr.binding_stop}});
   }
   j["stops"] = std::move(stops);
+  nlohmann::json edges = nlohmann::json::array(), sources = nlohmann::json::array();
+  for (EdgeId e : tr.route.edges_ahead) edges.push_back(map.edge(e).id);
+  for (LaneId l : tr.route.source_lanes) sources.push_back(map.lane(l).id);
+  j["route"] = {{"edges_ahead", std::move(edges)}, {"source_lanes", std::move(sources)},
+                {"wrong_lane", tr.route.wrong_lane},
+                {"distance_to_maneuver_m", Num(tr.route.distance_to_maneuver_m)},
+                {"replans", tr.route.replans}};
   j["guide"] = {{"speed_mps", plan.guide_speed_mps}, {"steer_rad", plan.guide_steer_rad},
                 {"radius_m", Num(plan.guide_arc.radius_m)}, {"length_m", plan.guide_arc.length_m}};
   j["chosen"] = {{"speed_mps", plan.target_speed_mps}, {"steer_rad", plan.target_steer_rad},

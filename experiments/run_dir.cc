@@ -270,6 +270,7 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
   j["departed"] = m.departed;
   j["depart_delay_s"] = m.depart_delay_s;
   j["max_standstill_s"] = m.max_standstill_s;
+  j["max_standstill_outside_red_s"] = OrNull(m.max_standstill_outside_red_s);
   j["min_gap_m"] = {{"vehicle", OrNull(m.min_gap_vehicle_m)},
                     {"pedestrian", OrNull(m.min_gap_pedestrian_m)},
                     {"cyclist", OrNull(m.min_gap_cyclist_m)},
@@ -339,6 +340,7 @@ RunMetrics MetricsFromJson(const nlohmann::json& j, const std::string& path, int
   m.departed = r.Bool("departed");
   m.depart_delay_s = r.Number("depart_delay_s");
   m.max_standstill_s = r.Number("max_standstill_s");
+  m.max_standstill_outside_red_s = r.NumberOrNull("max_standstill_outside_red_s");
   m.min_gap_vehicle_m = r.NumberOrNull("min_gap_m.vehicle");
   m.min_gap_pedestrian_m = r.NumberOrNull("min_gap_m.pedestrian");
   m.min_gap_cyclist_m = r.NumberOrNull("min_gap_m.cyclist");

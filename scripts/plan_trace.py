@@ -52,6 +52,8 @@ def summary(rows):
 def detail(u, top):
     print(json.dumps({k: u[k] for k in ("time_s", "ego", "behavior", "behavior_reason", "emergency",
                                         "horizon_used_s", "rule", "guide", "chosen")}, indent=1))
+    if "route" in u:
+        print("route:", json.dumps(u["route"]))
     print("stops:")
     for s in u["stops"]:
         print("  ", s)

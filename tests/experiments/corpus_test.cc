@@ -182,6 +182,7 @@ CorpusRun Row(const std::string& c, const std::string& driver, bool completed, d
   m.verdict = Verdict{completed && at_fault.value_or(0) == 0, {}};
   CorpusRun r = CorpusRunFromMetrics(c, driver, "runs/" + c + "-" + driver, m, "done", "");
   r.max_standstill_s = standstill_s;
+  r.max_standstill_outside_red_s = standstill_s;
   r.collisions_at_fault = at_fault;
   return r;
 }
@@ -207,6 +208,10 @@ TEST(Headline, DeadlockNeedsSumoToMoveOn) {
             false);
   // No standstill recorded: unknown.
   EXPECT_FALSE(IsDeadlock(Row("c", "autonovi", false, 300, std::nullopt), Row("c", "sumo", true, 90, 1.0)));
+  // AutonoVi stood 45 s, 40 of them at a red light: waiting, not a deadlock.
+  CorpusRun at_red = Row("c", "autonovi", true, 200, 45.0);
+  at_red.max_standstill_outside_red_s = 5.0;
+  EXPECT_EQ(IsDeadlock(at_red, Row("c", "sumo", true, 190, 10.0)), false);
   // A failed run: unknown.
   CorpusRun failed = CorpusRunFromMetrics("c", "sumo", "d", std::nullopt, "failed", "SUMO died");
   EXPECT_FALSE(IsDeadlock(Row("c", "autonovi", false, 300, 60.0), failed).has_value());

@@ -487,6 +487,31 @@ TEST(SsmTest, ParsesFreshSumoOutput) {
   fs::remove(out);
 }
 
+// Standing at a red light is waiting, not being stuck: the standstill less
+// its time at red counts only the seconds after the light turned green (and
+// any standstill without a signal ahead in full).
+TEST(MetricsTest, StandstillOutsideRedLeavesOutTheTimeAtARedLight) {
+  auto acc = Acc();
+  // Moves 1 s, stands 40 s at a red light, 2 s more after it turns green,
+  // moves 1 s, stands 5 s with no signal ahead.
+  double x = 0.0;
+  for (int k = 0; k <= 980; ++k) {
+    const double t = k * kDt;
+    const bool stands = (t > 1.0 && t <= 43.0) || t > 44.0;
+    const double v = stands ? 0.0 : 5.0;
+    x += v * kDt;
+    StepSample s = Ego(t, x, 0.0, 0.0, v);
+    if (t <= 43.0) s.signal = SignalSample{"J", 0, t <= 41.0 ? SignalState::kRed : SignalState::kGreenPriority, 20.0};
+    acc.Add(s);
+  }
+  const RunMetrics m = acc.Result();
+  EXPECT_NEAR(m.max_standstill_s, 42.0, kDt + 1e-9);
+  ASSERT_TRUE(m.max_standstill_outside_red_s.has_value());
+  EXPECT_NEAR(*m.max_standstill_outside_red_s, 5.0, kDt + 1e-9);
+  const nlohmann::json j = MetricsToJson(m);
+  EXPECT_NEAR(j["max_standstill_outside_red_s"].get<double>(), 5.0, kDt + 1e-9);
+}
+
 // The longest standstill, and the contact categories of metrics.json.
 TEST(MetricsTest, LongestStandstillAndCollisionCategories) {
   auto acc = Acc();
