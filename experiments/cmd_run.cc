@@ -223,7 +223,7 @@ const CommandRegistrar kRegistrar(
                    "Check and cost every candidate each update (no branch and bound; same choice, "
                    "the paper's per-update work for timing)");
       app.add_option("--plan-trace", a->plan_trace,
-                     "Write the planner's full trace (stops, guide, every candidate's fate and cost, "
+                     "Write the planner's full trace (route, stops, guide, every candidate's fate and cost, "
                      "predictions) of the updates in FROM:TO seconds to plan_trace.jsonl "
                      "(scripts/plan_trace.py prints it)");
       app.add_flag("--cpu-timing", a->cpu_timing,
