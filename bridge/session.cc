@@ -43,6 +43,14 @@ constexpr double kContextMarginM = 25.0;
 // emergency braking (17.7 m/s^2 at 16.7 m/s). The ego's own planner keeps the
 // speed limit; SUMO only has to report the true speed, so its factor is fixed
 // at the smallest one whose cap reaches the vehicle's top speed on every lane.
+// It is set on the vehicle once SUMO has inserted it, and the ego departs with
+// the factor 1: SUMO raises its network-wide maximum speed factor to that of
+// each departing vehicle, and every lane's search for followers (lane changes,
+// insertion) reaches the braking distance at the limit times that maximum, so
+// a departure at this factor (about 6 in the city) made those searches reach
+// about 36 times as far and SUMO's step cost twice that of its own driver. The
+// planner keeps the speed limit, so traffic's own maximum still bounds the
+// ego's speed in those searches.
 double ProjectDrivenSpeedFactor(const RoadMap& map, double max_speed_mps) {
   double min_limit = std::numeric_limits<double>::infinity();
   for (const Lane& l : map.lanes()) {
@@ -362,7 +370,8 @@ bool Session::AddEgo(const EgoSpec& spec) {
   // --collision.mingap-factor 0, so it does not widen the ego's footprint).
   t.min_gap_m = 2.5;
   t.max_speed_mps = spec.max_speed_mps.value_or(spec.vehicle.max_speed_mps);
-  if (!spec.sumo_driven) t.speed_factor = ProjectDrivenSpeedFactor(*m.map, t.max_speed_mps);
+  if (!spec.sumo_driven) t.speed_factor = 1.0;  // raised after departure (ProjectDrivenSpeedFactor)
+  const double speed_factor = ProjectDrivenSpeedFactor(*m.map, t.max_speed_mps);
   t.rgba = {220, 30, 30, 255};
   try {
     m.sumo->AddVehicleType(t);
@@ -392,6 +401,7 @@ bool Session::AddEgo(const EgoSpec& spec) {
         for (const std::string& id : m.sumo->DepartedIds()) departed = departed || id == spec.id;
         if (!departed) m.sumo->ReadStep("", &m.raw);
       }
+      if (!spec.sumo_driven) m.sumo->SetSpeedFactor(spec.id, speed_factor);
       // SUMO's departure time is the start of the step that inserted the ego.
       m.depart_delay_s = std::max(0.0, m.raw.time_s - t_request);
       m.has_ego = true;
@@ -427,6 +437,7 @@ bool Session::AddEgo(const EgoSpec& spec) {
   // A placed vehicle's speed is SUMO's displacement estimate (0 right after
   // insertion); hand the initial speed to SUMO's driver in baseline mode.
   if (spec.sumo_driven) m.sumo->SetPreviousSpeed(spec.id, spec.speed_mps, 0.0);
+  else m.sumo->SetSpeedFactor(spec.id, speed_factor);
   return true;
 }
 
@@ -503,6 +514,8 @@ std::optional<ActorSnapshot> Session::ActorState(const std::string& id) {
   s.length_m = a.length_m;
   s.width_m = a.width_m;
   s.sumo_lane = a.lane_id;
+  s.speed_factor = a.speed_factor;
+  s.type_speed_factor = a.type_speed_factor;
   return s;
 }
 

@@ -146,6 +146,8 @@ struct ActorSnapshot {
   double length_m = 0.0;
   double width_m = 0.0;
   std::string sumo_lane;
+  double speed_factor = 1.0;       // vehicles: SUMO's speed factor of the vehicle
+  double type_speed_factor = 1.0;  // vehicles: that of its vType
 };
 
 // The pose the project computed for the end of the next step.

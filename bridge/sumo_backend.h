@@ -73,6 +73,10 @@ struct RawActor {
   std::string type_id;
   std::string lane_id;       // "" when off-lane
   bool riding = false;       // person inside a vehicle
+  // Vehicles, QueryActor only: the vehicle's speed factor and its vType's
+  // (the factor a vehicle of that type departs with when its deviation is 0).
+  double speed_factor = 1.0;
+  double type_speed_factor = 1.0;
 };
 
 struct RawEgo {
@@ -154,6 +158,10 @@ class SumoBackend {
   virtual void SetRoute(const std::string& id, const std::vector<std::string>& edges) = 0;
   virtual void SetAccel(const std::string& id, double accel_mps2) = 0;  // the vehicle's max accel
   virtual void SetDecel(const std::string& id, double decel_mps2) = 0;  // the vehicle's comfortable decel
+  // The vehicle's own speed factor (its cap is the lane limit times it). Set
+  // after departure it leaves SUMO's network-wide maximum factor, which SUMO
+  // fixes at each departure, unchanged.
+  virtual void SetSpeedFactor(const std::string& id, double factor) = 0;
   virtual void MovePersonToXY(const std::string& id, double x, double y, double angle_deg,
                               int keep_route) = 0;
   // On-demand state of one vehicle or person (not for per-step perception);

@@ -154,6 +154,9 @@ class SumoBackendBase : public SumoBackend {
   void SetDecel(const std::string& id, double d) override {
     Call([&] { Api::Vehicle::setDecel(id, d); });
   }
+  void SetSpeedFactor(const std::string& id, double f) override {
+    Call([&] { Api::Vehicle::setSpeedFactor(id, f); });
+  }
   void MovePersonToXY(const std::string& id, double x, double y, double angle_deg, int keep_route) override {
     Call([&] { Api::Person::moveToXY(id, "", x, y, angle_deg, keep_route); });
   }
@@ -214,6 +217,9 @@ class SumoBackendBase : public SumoBackend {
       a->width_m = Call([&] { return Api::Vehicle::getWidth(id); });
       a->vclass = Call([&] { return Api::Vehicle::getVehicleClass(id); });
       a->lane_id = Call([&] { return Api::Vehicle::getLaneID(id); });
+      a->type_id = Call([&] { return Api::Vehicle::getTypeID(id); });
+      a->speed_factor = Call([&] { return Api::Vehicle::getSpeedFactor(id); });
+      a->type_speed_factor = Call([&] { return Api::VehicleType::getSpeedFactor(a->type_id); });
       return true;
     } catch (const SumoError&) {
     }

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -145,6 +146,35 @@ TEST_P(SessionBackends, SumoReportsTheEgosTrueSpeedAboveTheLimit) {
   }
   EXPECT_LT(max_err, 0.02);
   EXPECT_GT(v_end, 1.55 * 13.89);
+}
+
+// SUMO bounds every lane's search for followers (lane changes, insertion) by
+// the braking distance at the lane limit times the largest speed factor of
+// any vehicle at its departure. The project-driven ego departs at the factor
+// 1, so that bound stays traffic's own, and only then gets the factor whose
+// cap reaches its top speed on the slowest lane: both ways of adding it.
+TEST_P(SessionBackends, TheEgoDepartsAtSpeedFactorOneAndGetsItsOwnAfter) {
+  const RoadMap map = ReadNet(kDemoNet);
+  double min_limit = std::numeric_limits<double>::infinity();
+  for (const Lane& l : map.lanes()) {
+    if (l.speed_limit_mps > 0.0) min_limit = std::min(min_limit, l.speed_limit_mps);
+  }
+  for (const bool sumo_inserts : {false, true}) {
+    SCOPED_TRACE(sumo_inserts ? "inserted by SUMO" : "placed");
+    Session s(DemoConfig(GetParam(), /*traffic=*/false), &map);
+    EgoSpec e = EgoOn(map, "W_C_2", 20.0, {"W_C", "C_N"}, 0.0);
+    if (sumo_inserts) {
+      e.depart_lane = 2;  // W_C_2
+      e.depart_pos_m = 30.0;
+    }
+    ASSERT_TRUE(s.AddEgo(e));
+    const std::optional<ActorSnapshot> st = s.ActorState(e.id);
+    ASSERT_TRUE(st.has_value());
+    EXPECT_DOUBLE_EQ(st->type_speed_factor, 1.0);
+    EXPECT_GE(st->speed_factor * min_limit, e.vehicle.max_speed_mps - 1e-9);
+    EXPECT_GT(st->speed_factor, 1.0);
+    s.Close();
+  }
 }
 
 TEST_P(SessionBackends, SumoRouteFollowsTheProjectRoute) {
