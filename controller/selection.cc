@@ -41,6 +41,27 @@ bool PassesStop(const SelectionInput& in, const SelectionConfig& config,
          std::fabs(lp.lateral_m) < 0.5 * in.map->lane(stop.lane).width_m;
 }
 
+// A candidate whose rollout may keep the start pose whatever its steering (the
+// yaw rate is v tan(phi) / L): it travels less than a micrometre over the
+// horizon. Only a filter for the comparison of poses (SamePoses), which is
+// exact; a standing ego's speed decays towards 0 through denormals.
+bool StandsStill(const double* speeds_mps, int num_samples, double dt_s) {
+  double travel_m = 0.0;
+  for (int i = 0; i < num_samples; ++i) travel_m += std::fabs(speeds_mps[i]) * dt_s;
+  return travel_m < 1e-6;
+}
+
+// Bitwise the same position, heading and speed at every sample: what the
+// validators, the tier and the cost read of a trajectory (never its steering).
+bool SamePoses(const dynamics::KinematicState* a, const dynamics::KinematicState* b, int num_samples) {
+  for (int i = 0; i < num_samples; ++i) {
+    if (a[i].x_m != b[i].x_m || a[i].y_m != b[i].y_m || a[i].heading_rad != b[i].heading_rad ||
+        a[i].speed_mps != b[i].speed_mps)
+      return false;
+  }
+  return true;
+}
+
 bool MergeRankActive(const SelectionInput& in, const SelectionConfig& config) {
   return config.prefer_leaving_wrong_lane && in.stop != nullptr &&
          in.stop->release == StopRelease::kLaneChange && in.lanes->has_maneuver;
@@ -252,16 +273,7 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
   auto later = [](const HeapEntry& a, const HeapEntry& b) {
     return a.bound > b.bound || (a.bound == b.bound && a.c > b.c);
   };
-  for (int c = 0; c < nc; ++c) {
-    const Candidate& cand = cs[c];
-    const size_t k = static_cast<size_t>(c);
-    costs_[k] = CostTerms{};
-    fates_[k] = !cand.feasible ? CandidateFate::kInfeasible : CandidateFate::kCollides;
-    if (!cand.feasible || (checked_[k] && Collides(cand, num_samples))) continue;
-    fates_[k] = CandidateFate::kValid;
-    stage_[k] = 0;
-    heap_.push_back(HeapEntry{SpeedCostBound(cx, cs.rollouts().SpeedProfile(cand.speed_mps), num_samples), c, 0});
-  }
+  const int standing = PushEntries(in, num_samples);
   std::make_heap(heap_.begin(), heap_.end(), later);
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), later);
@@ -305,8 +317,53 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
     std::push_heap(heap_.begin(), heap_.end(), later);
   }
   const int chosen = ArgminDeferred();
-  if (chosen >= 0) fates_[static_cast<size_t>(chosen)] = CandidateFate::kChosen;
+  if (chosen >= 0) {
+    fates_[static_cast<size_t>(chosen)] = CandidateFate::kChosen;
+  } else {
+    ShareStandingCheck(cs, standing);
+  }
   return chosen;
+}
+
+int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {
+  CandidateSet& cs = *in.candidates;
+  const CostContext& cx = *in.cost;
+  int standing = -1;  // the first candidate whose rollout stands still
+  same_as_standing_.clear();
+  for (int c = 0; c < cs.size(); ++c) {
+    const Candidate& cand = cs[c];
+    const size_t k = static_cast<size_t>(c);
+    costs_[k] = CostTerms{};
+    fates_[k] = !cand.feasible ? CandidateFate::kInfeasible : CandidateFate::kCollides;
+    if (!cand.feasible || (checked_[k] && Collides(cand, num_samples))) continue;
+    fates_[k] = CandidateFate::kValid;
+    const double* speeds = cs.rollouts().SpeedProfile(cand.speed_mps);
+    if (StandsStill(speeds, num_samples, in.grid.dt_s)) {
+      cs.EnsureRollout(c);
+      // The same poses as the first such candidate, so the same validators,
+      // tier and cost, and a larger index: never the argmin (see the header).
+      if (standing >= 0 && SamePoses(cs.traj(standing), cs.traj(c), num_samples)) {
+        same_as_standing_.push_back(c);
+        continue;
+      }
+      if (standing < 0) standing = c;
+    }
+    stage_[k] = 0;
+    heap_.push_back(HeapEntry{SpeedCostBound(cx, speeds, num_samples), c, 0});
+  }
+  return standing;
+}
+
+// Nothing is free over the horizon and every entry has been checked: the
+// shrunk horizons re-select among all candidates' first collisions, so those
+// left out share the check of the one they equal.
+void CandidateSelector::ShareStandingCheck(CandidateSet& cs, int standing) {
+  if (standing < 0) return;
+  for (int c : same_as_standing_) {
+    cs[c].hit = cs[standing].hit;
+    checked_[static_cast<size_t>(c)] = 1;
+    fates_[static_cast<size_t>(c)] = fates_[static_cast<size_t>(standing)];
+  }
 }
 
 }  // namespace autonovi

@@ -37,8 +37,15 @@
 // making each a bound of the next. The entry with the smallest (bound, index)
 // is advanced one stage at a time; one coming out at the last stage with tier
 // 0 is the argmin. Others are set aside and, once every candidate is
-// evaluated, compared by the full key. The choice equals the full
-// evaluation's (tests/controller/rollout_equivalence_test.cc).
+// evaluated, compared by the full key. Validators, tier and cost read only
+// the poses and speeds of a trajectory, never its steering, so of candidates
+// whose rollouts are the same poses and speeds bit for bit only the first
+// enters (the others share its key but for a larger index). That is what a
+// standing ego (waiting at a red light, in a queue) samples: every candidate
+// at speed 0 keeps the start pose whatever its steering, and without this
+// each would be checked and costed. The rollouts compared are those of
+// candidates that travel less than a micrometre. The choice equals the full evaluation's
+// (tests/controller/rollout_equivalence_test.cc).
 //
 // If nothing is collision-free over tau, the horizon is shrunk to each of
 // shrink_fractions (not below min_horizon_s); the candidates' first
@@ -142,6 +149,10 @@ class CandidateSelector {
   // Tier of candidate c (see the header); sets its fate when > 0.
   int Tier(const SelectionInput& in, const SelectionConfig& config, int c, int num_samples);
   int ArgminDeferred();
+  // SelectPruned's heap entries at stage 0; returns the first candidate that
+  // stands still (-1: none), leaving out later ones with the same poses.
+  int PushEntries(const SelectionInput& in, int num_samples);
+  void ShareStandingCheck(CandidateSet& cs, int standing);
 
   std::vector<CostTerms> costs_;
   std::vector<CandidateFate> fates_;
@@ -149,6 +160,7 @@ class CandidateSelector {
   std::vector<char> stage_;
   std::vector<int> tier_;
   std::vector<HeapEntry> heap_;
+  std::vector<int> same_as_standing_;  // left out: the same poses as an earlier candidate
   std::vector<int> deferred_;
   int used_samples_ = 0;
 };

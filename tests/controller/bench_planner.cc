@@ -8,6 +8,7 @@
 
 #include <cstdio>
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -69,6 +70,32 @@ Scene MakeScene(int n) {
   return s;
 }
 
+// The nested scene family: one pool of kPoolSize placements, drawn once at
+// the density of MakeScene(kPoolSize) (one neighbour per 2.5 m of road within
+// +-500 m, same type mix, same 12 m clear of the ego, 6 m apart in a lane),
+// sorted by distance from the ego (ties by draw order); NestedScene(n) is the
+// pool's n nearest. So every scene of the family contains the smaller ones and
+// shares their near field: a larger N only adds neighbours farther out, each
+// of which the planner must still predict, cull or check. BM_PlanningUpdate's
+// scenes are independent draws per N at a density that changes up to N = 24,
+// so their costs need not grow with N (a different near field each).
+constexpr int kPoolSize = 200;
+
+Scene NestedScene(int n) {
+  static const Scene pool = [] {
+    Scene s = MakeScene(kPoolSize);
+    const Vec2 ego = s.snapshot.ego.box.center;
+    std::stable_sort(s.snapshot.neighbors.begin(), s.snapshot.neighbors.end(),
+                     [&](const Neighbor& a, const Neighbor& b) {
+                       return (a.box.center - ego).squaredNorm() < (b.box.center - ego).squaredNorm();
+                     });
+    return s;
+  }();
+  Scene s = pool;
+  s.snapshot.neighbors.resize(static_cast<size_t>(std::min(n, kPoolSize)));
+  return s;
+}
+
 PlannerConfig BenchConfig(int c) {
   PlannerConfig cfg;
   cfg.sampling.candidate_count = c;
@@ -98,6 +125,27 @@ void BM_PlanningUpdate(benchmark::State& st) {
 }
 BENCHMARK(BM_PlanningUpdate)
     ->ArgsProduct({{0, 5, 10, 20, 30, 50, 100, 200}, {25, 50, 100, 150, 200, 400, 800}})
+    ->Unit(benchmark::kMicrosecond);
+
+// BM_PlanningUpdate on the nested family (NestedScene): a scene with more
+// neighbours contains every smaller one.
+void BM_PlanningUpdateNested(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0)), c = static_cast<int>(st.range(1));
+  Scene s = NestedScene(n);
+  Planner planner(s.map, s.profile, BenchConfig(c));
+  PlannerState ps;
+  PlanResult r;
+  for (int w = 0; w < 5; ++w) planner.Plan(s.snapshot, s.ego, ps, false, &r);  // warm-up
+  for (auto _ : st) {
+    planner.Plan(s.snapshot, s.ego, ps, false, &r);
+    benchmark::DoNotOptimize(r.target_speed_mps);
+  }
+  st.counters["checked"] = r.timing.collision_checked;
+  st.counters["costed"] = r.timing.costed;
+  st.counters["collision_free"] = r.timing.collision_free;
+}
+BENCHMARK(BM_PlanningUpdateNested)
+    ->ArgsProduct({{0, 5, 10, 20, 30, 50, 100, 200}, {150}})
     ->Unit(benchmark::kMicrosecond);
 
 // What the stage clock costs (controller/stage_clock.h): the update of

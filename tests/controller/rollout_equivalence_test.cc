@@ -376,5 +376,66 @@ TEST(PlannerPruning, ChoosesWhatFullEvaluationChooses) {
   EXPECT_LT(pruned_checks, full_checks);  // the pruning does prune
 }
 
+// Standing at a red light among standing and passing traffic: every
+// candidate is sampled at speed 0, so all keep the start pose; the pruned
+// selection costs one of them and still picks what evaluating all of them
+// picks (the same command, total and horizon).
+// With a car closing in from behind in the ego's lane nothing is free over
+// the whole horizon, and the shrunk horizons re-select among every
+// candidate's known first collision.
+TEST(PlannerPruning, AStandingEgoChoosesWhatFullEvaluationChooses) {
+ for (const bool closing : {false, true}) {
+  SCOPED_TRACE(closing ? "a car closing in from behind" : "standing traffic");
+  Scene s;
+  s.ego = testing::MakeEgo(800.0, 4.8, 0.0, 0.0);
+  const auto car = [&](const std::string& id, int lane, double x, double v) {
+    const LaneId l = s.map.FindLane("in_" + std::to_string(lane));
+    return testing::MakeNeighbor(id, NeighborType::kVehicle, Vec2(x, 1.6 + 3.2 * lane), 0.0, v, 4.5, 1.8, l);
+  };
+  s.neighbors = {car("behind", 1, 792.0, 0.0), car("left", 2, 801.0, 0.0), car("right", 0, 799.0, 0.0),
+                 car("passing", 3, 780.0, 12.0)};
+  if (closing) s.neighbors[0] = car("closing", 1, 775.0, 12.0);
+  WorldSnapshot snap;
+  snap.ego.box = OrientedBox{Vec2(s.ego.x_m, s.ego.y_m), 0.0, s.profile.length_m, s.profile.width_m};
+  snap.ego.speed_mps = 0.0;
+  snap.ego.lane = s.map.FindLane("in_1");
+  snap.ego.lane_s_m = 800.0;
+  snap.neighbors = s.neighbors;
+  SignalAhead red;
+  red.tls_id = "J";
+  red.link_index = 0;
+  red.state = SignalState::kRed;
+  red.lane = snap.ego.lane;
+  red.distance_m = 0.5;  // front bumper half a metre before the line
+  snap.signal = red;
+  PlannerConfig full_cfg;
+  full_cfg.prune_candidates = false;
+  PlannerConfig pruned_cfg = full_cfg;
+  pruned_cfg.prune_candidates = true;
+  Planner full(s.map, s.profile, full_cfg), pruned(s.map, s.profile, pruned_cfg);
+  PlannerState fs, ps;
+  PlanResult a, b;
+  int shrunk = 0;
+  for (int step = 0; step < 3; ++step) {
+    snap.time_s = 0.1 * step;
+    full.Plan(snap, s.ego, fs, false, &a);
+    pruned.Plan(snap, s.ego, ps, false, &b);
+    ASSERT_EQ(a.target_speed_mps, 0.0) << "step " << step;
+    ASSERT_EQ(a.target_speed_mps, b.target_speed_mps) << "step " << step;
+    ASSERT_EQ(a.target_steer_rad, b.target_steer_rad) << "step " << step;
+    ASSERT_EQ(a.cost.total, b.cost.total) << "step " << step;
+    ASSERT_EQ(a.horizon_used_s, b.horizon_used_s) << "step " << step;
+    ASSERT_EQ(a.emergency, b.emergency) << "step " << step;
+    if (closing) {
+      shrunk += a.horizon_used_s < 3.0 ? 1 : 0;
+    } else {
+      EXPECT_GT(a.timing.costed, 10) << "step " << step;
+      EXPECT_LE(b.timing.costed, 2) << "step " << step;
+    }
+  }
+  if (closing) EXPECT_GE(shrunk, 1);  // the re-selection over shorter horizons ran
+ }
+}
+
 }  // namespace
 }  // namespace autonovi
