@@ -46,9 +46,10 @@ constexpr double kContextMarginM = 25.0;
 // It is set on the vehicle once SUMO has inserted it, and the ego departs with
 // the factor 1: SUMO raises its network-wide maximum speed factor to that of
 // each departing vehicle, and every lane's search for followers (lane changes,
-// insertion) reaches the braking distance at the limit times that maximum, so
-// a departure at this factor (about 6 in the city) made those searches reach
-// about 36 times as far and SUMO's step cost twice that of its own driver. The
+// insertion) reaches the braking distance at the limit times that maximum
+// (squared in it). A departure at this factor (60 for the sports car in the
+// city, whose walking areas have a 1 m/s limit) made those searches reach far
+// upstream, and SUMO's step cost twice that under its own driver. The
 // planner keeps the speed limit, so traffic's own maximum still bounds the
 // ego's speed in those searches.
 double ProjectDrivenSpeedFactor(const RoadMap& map, double max_speed_mps) {
