@@ -95,6 +95,9 @@ struct LaneReference {
   std::array<double, 3> offset_m{{0.0, 0.0, 0.0}};     // centre offset, left positive
   std::array<double, 3> half_width_m{{1.6, 1.6, 1.6}};
   std::array<bool, 3> wrong_lane{{false, false, false}};  // WrongLane per lateral index
+  // Lane changes from each lateral lane to the nearest source lane of the
+  // maneuver (0 on a source lane, or on a lane of another edge).
+  std::array<int, 3> changes_to_source{{0, 0, 0}};
   int intended = 0;            // lateral index where LaneChanged is false
   bool has_maneuver = false;
   Vec2 maneuver_point = Vec2::Zero();  // p_m

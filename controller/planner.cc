@@ -268,12 +268,18 @@ void Planner::PrepareCost(const Situation& sit, bool changing, LaneId target, co
   const RouteStatus& route = sit.route;
   lane_ref_.has_maneuver = route.maneuver.has_value() && !sit.in_junction;
   lane_ref_.wrong_lane = {false, false, false};
+  lane_ref_.changes_to_source = {0, 0, 0};
   if (lane_ref_.has_maneuver) {
     lane_ref_.maneuver_point = route.maneuver->start_point;
     for (size_t k = 0; k < 3; ++k) {
       const LaneId l = lane_ref_.lanes[k];
       lane_ref_.wrong_lane[k] = l != kNone && map_.lane(l).edge == route.maneuver->from_edge &&
                                 !route.maneuver->IsSourceLane(l);
+      if (!lane_ref_.wrong_lane[k]) continue;
+      int changes = std::numeric_limits<int>::max();
+      for (LaneId src : route.maneuver->source_lanes)
+        changes = std::min(changes, std::abs(map_.lane(src).index - map_.lane(l).index));
+      lane_ref_.changes_to_source[k] = changes;
     }
   }
   cost_cx_.lanes = &lane_ref_;

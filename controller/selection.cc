@@ -17,16 +17,20 @@ bool Collides(const Candidate& c, int num_samples) {
   return c.hit.collides() && c.hit.sample < num_samples;
 }
 
-// Sample num_samples - 1 of traj lies in a neighbour lane that is a source
-// lane of the next maneuver (LaneReference::wrong_lane false).
-bool EndsInSourceLane(const SelectionInput& in, const dynamics::KinematicState* traj, int num_samples) {
+// Sample num_samples - 1 of traj lies in a neighbour lane from which fewer
+// lane changes lead to a source lane of the next maneuver than from the
+// current one (a source lane itself, LaneReference::wrong_lane false, needs
+// none). Each lane change is progress: where two are needed, the first one
+// ends in another wrong lane.
+bool EndsNearerASourceLane(const SelectionInput& in, const dynamics::KinematicState* traj, int num_samples) {
   const dynamics::KinematicState& s = traj[num_samples - 1];
   const LaneReference& ref = *in.lanes;
   int hint = ref.ego_index;
   double lat = 0.0;
   const int idx = ref.Locate(Vec2(s.x_m, s.y_m), &hint, &lat);
   const size_t k = static_cast<size_t>(idx + 1);
-  return idx != 0 && ref.lanes[k] != kNone && !ref.wrong_lane[k];
+  return idx != 0 && ref.lanes[k] != kNone &&
+         (!ref.wrong_lane[k] || ref.changes_to_source[k] < ref.changes_to_source[1]);
 }
 
 // The front at sample num_samples - 1 is on the stop's lane beyond its point.
@@ -150,7 +154,7 @@ int CandidateSelector::Tier(const SelectionInput& in, const SelectionConfig& con
   int tier = 0;
   CandidateFate fate = CandidateFate::kValid;
   if (MergeRankActive(in, config)) {
-    if (!(t.lane_changed && t.offroad <= 0.0 && EndsInSourceLane(in, tr, num_samples))) {
+    if (!(t.lane_changed && t.offroad <= 0.0 && EndsNearerASourceLane(in, tr, num_samples))) {
       const bool passes = PassesStop(in, config, tr, num_samples);
       tier += passes ? 2 : 1;
       fate = passes ? CandidateFate::kPassesStop : CandidateFate::kStaysInWrongLane;

@@ -22,8 +22,10 @@
 //      choice, and is made with room;
 //   3. while the binding stop is released by leaving the lane (the wrong-lane
 //      stop, StopRelease::kLaneChange) and a maneuver lies ahead: a
-//      candidate that merges into a source lane of the maneuver (on the road)
-//      ranks first, one staying short of the stop point second
+//      candidate that merges into a lane nearer a source lane of the
+//      maneuver (on the road; fewer lane changes left, none on a source lane:
+//      where two are needed the first ends in another wrong lane, and is
+//      progress) ranks first, one staying short of the stop point second
 //      (kStaysInWrongLane), one passing it last (kPassesStop). c_mdist alone
 //      cannot rank them from a standstill: a merge leaves the wrong lane only
 //      late in the horizon and pays c_vel, c_prog and comfort for moving.

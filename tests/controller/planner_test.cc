@@ -196,6 +196,28 @@ TEST(Planner, StandingAtTheEndOfAWrongLaneDrivesOnThroughItsOwnLane) {
   EXPECT_EQ(far.state.route.replans, 0);
 }
 
+// Two lane changes to the turn's lane: the left turn leaves W_in from its
+// left lane (2) only, and the ego comes in on lane 0, 50 m before the
+// junction. Changing into lane 1 ends in another wrong lane, but one lane
+// change nearer the turn: it ranks as a merge (selection.h, tier 3), so the
+// ego goes on to lane 2 and turns without re-routing.
+TEST(Planner, TwoLaneChangesToTheTurnLaneAreMadeOneByOne) {
+  Sim sim(testing::MakeFourWay(JunctionType::kPriority, 3, 100.0, 13.89, /*turnarounds=*/true));
+  sim.ego = MakeEgo(-60.0, -8.0, 0.0, 6.0);
+  sim.SyncEgo();
+  ASSERT_EQ(sim.snap.ego.lane, sim.map.FindLane("W_in_0"));
+  ASSERT_TRUE(sim.planner->SetGoal(sim.snap, RouteGoal::AtEdge(sim.map.FindEdge("N_out")), sim.state));
+  const LaneId w_in_2 = sim.map.FindLane("W_in_2");
+  bool reached = false;
+  for (int i = 0; i < 300 && sim.ego.x_m < -10.0; ++i) {
+    sim.Step();
+    sim.SyncEgo();
+    reached = reached || sim.snap.ego.lane == w_in_2;
+  }
+  EXPECT_TRUE(reached) << "never reached the turn lane W_in_2";
+  EXPECT_EQ(sim.state.route.replans, 0);
+}
+
 // Inside a junction SUMO may map the ego onto another connection's internal
 // lane (here: the straight one while it turns right). The ego keeps driving
 // the connection of its route and leaves the junction on the right turn's
