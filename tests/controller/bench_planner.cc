@@ -102,10 +102,9 @@ PlannerConfig BenchConfig(int c) {
   return cfg;
 }
 
-void BM_PlanningUpdate(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0)), c = static_cast<int>(st.range(1));
-  Scene s = MakeScene(n);
-  Planner planner(s.map, s.profile, BenchConfig(c));
+// Plan() on scene s with st.range(1) candidates, timed per update.
+void TimePlanningUpdate(benchmark::State& st, const Scene& s) {
+  Planner planner(s.map, s.profile, BenchConfig(static_cast<int>(st.range(1))));
   PlannerState ps;
   PlanResult r;
   for (int w = 0; w < 5; ++w) planner.Plan(s.snapshot, s.ego, ps, false, &r);  // warm-up
@@ -123,6 +122,10 @@ void BM_PlanningUpdate(benchmark::State& st) {
   st.counters["collision_ms"] = benchmark::Counter(coll, benchmark::Counter::kAvgIterations);
   st.counters["cost_ms"] = benchmark::Counter(cost, benchmark::Counter::kAvgIterations);
 }
+
+void BM_PlanningUpdate(benchmark::State& st) {
+  TimePlanningUpdate(st, MakeScene(static_cast<int>(st.range(0))));
+}
 BENCHMARK(BM_PlanningUpdate)
     ->ArgsProduct({{0, 5, 10, 20, 30, 50, 100, 200}, {25, 50, 100, 150, 200, 400, 800}})
     ->Unit(benchmark::kMicrosecond);
@@ -130,19 +133,7 @@ BENCHMARK(BM_PlanningUpdate)
 // BM_PlanningUpdate on the nested family (NestedScene): a scene with more
 // neighbours contains every smaller one.
 void BM_PlanningUpdateNested(benchmark::State& st) {
-  const int n = static_cast<int>(st.range(0)), c = static_cast<int>(st.range(1));
-  Scene s = NestedScene(n);
-  Planner planner(s.map, s.profile, BenchConfig(c));
-  PlannerState ps;
-  PlanResult r;
-  for (int w = 0; w < 5; ++w) planner.Plan(s.snapshot, s.ego, ps, false, &r);  // warm-up
-  for (auto _ : st) {
-    planner.Plan(s.snapshot, s.ego, ps, false, &r);
-    benchmark::DoNotOptimize(r.target_speed_mps);
-  }
-  st.counters["checked"] = r.timing.collision_checked;
-  st.counters["costed"] = r.timing.costed;
-  st.counters["collision_free"] = r.timing.collision_free;
+  TimePlanningUpdate(st, NestedScene(static_cast<int>(st.range(0))));
 }
 BENCHMARK(BM_PlanningUpdateNested)
     ->ArgsProduct({{0, 5, 10, 20, 30, 50, 100, 200}, {150}})
