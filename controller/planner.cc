@@ -91,7 +91,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   PrepareCost(sit, changing, target, weights);
   const int chosen = Select(ego, stop, params, changing, prune, &timer, out);
   // 8. Feedback: path clear for the rules, the command, a lane change started by the choice.
-  UpdatePathClear(snapshot, state);
+  UpdatePathClear(snapshot, state, want_trace ? &out->trace.path : nullptr);
   Commit(ego, chosen, state, out);
   StartLaneChange(sit, chosen, changing, params.allow_lane_change, state, out);
   if (want_trace) FillTrace(sit, state, out);
@@ -332,16 +332,23 @@ int Planner::Select(const dynamics::KinematicState& ego, const StopPoint* stop,
   return chosen;
 }
 
-void Planner::UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state) const {
+void Planner::UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state,
+                              PathClearTrace* trace) const {
   // Path clear for the rules' next step: the guide candidate at v' is free.
   state.path_clear = candidates_[0].feasible && !candidates_[0].hit.collides() &&
                      candidates_[0].speed_mps >= guide_.target_speed_mps - 1e-9;
+  const bool guide_free = state.path_clear;
+  GapRefusal refusal;
   if (rules_.has_yield && state.path_clear) {
     EgoAtJunction ego;
     ego.line_distance_m = rules_.yield.ego_line_distance_m;
     ego.speed_mps = snapshot.ego.speed_mps;
     ego.length_m = profile_.length_m;
-    state.path_clear = GapAccepted(map_, config_.rules.gap, rules_.yield, snapshot.neighbors, ego);
+    state.path_clear = GapAccepted(map_, config_.rules.gap, rules_.yield, snapshot.neighbors, ego, &refusal);
+  }
+  if (trace != nullptr) {
+    *trace = PathClearTrace{state.path_clear, guide_free, rules_.has_yield && guide_free,
+                            guide_free && !state.path_clear, refusal};
   }
 }
 

@@ -40,6 +40,7 @@
 #include "controller/guiding_path.h"
 #include "controller/planning_grid.h"
 #include "controller/prediction.h"
+#include "controller/right_of_way.h"
 #include "controller/road_map.h"
 #include "controller/route.h"
 #include "controller/sampling.h"
@@ -155,8 +156,19 @@ struct RouteTrace {
   int replans = 0;
 };
 
+// The path-clear input of the rules' next step (trace only): the guide
+// candidate free at v', and, at a yield, whether the gap was accepted.
+struct PathClearTrace {
+  bool clear = false;
+  bool guide_free = false;
+  bool gap_checked = false;   // a yield request and the guide free
+  bool gap_refused = false;
+  GapRefusal refusal;         // when gap_refused
+};
+
 struct PlanTrace {
   RouteTrace route;
+  PathClearTrace path;
   GuidingPath guide;
   TrafficRuleResult rules;
   StopList stops;          // every proposal of this update (rules, pedestrian, blocker)
@@ -236,7 +248,7 @@ class Planner {
   void PrepareCost(const Situation& sit, bool changing, LaneId target, const CostWeights& weights);
   int Select(const dynamics::KinematicState& ego, const StopPoint* stop, const BehaviorParams& params,
              bool changing, bool prune, StageTimer* timer, PlanResult* out);
-  void UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state) const;
+  void UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state, PathClearTrace* trace) const;
   void Commit(const dynamics::KinematicState& ego, int chosen, PlannerState& state, PlanResult* out);
   void StartLaneChange(const Situation& sit, int chosen, bool changing, bool allow,
                        PlannerState& state, PlanResult* out);

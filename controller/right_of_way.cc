@@ -237,14 +237,17 @@ double ArrivalTime(const RoadMap& map, const GapAcceptanceConfig& cfg, const Foe
 }  // namespace
 
 bool GapAccepted(const RoadMap& map, const GapAcceptanceConfig& cfg, const YieldRequest& yield,
-                 const std::vector<Neighbor>& neighbors, const EgoAtJunction& ego) {
+                 const std::vector<Neighbor>& neighbors, const EgoAtJunction& ego, GapRefusal* why) {
   for (const FoePath& f : yield.foes) {
     const double width = f.via.empty() ? 3.2 : map.lane(f.via.front()).width_m;
     const double t_clear = TimeToClear(cfg, ego, f.ego_conflict_s_m, width) + cfg.reaction_time_s;
     for (const Neighbor& n : neighbors) {
       const bool pedestrian = n.type == NeighborType::kPedestrian;
       if (pedestrian != f.crossing || n.type == NeighborType::kObstruction) continue;
-      if (ArrivalTime(map, cfg, f, n) <= t_clear) return false;
+      const double t = ArrivalTime(map, cfg, f, n);
+      if (t > t_clear) continue;
+      if (why != nullptr) *why = GapRefusal{n.id, f.via.empty() ? kNone : f.via.front(), t, t_clear};
+      return false;
     }
   }
   return true;

@@ -33,6 +33,7 @@
 #pragma once
 
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "controller/geometry.h"
@@ -98,10 +99,20 @@ struct EgoAtJunction {
 double TimeToClear(const GapAcceptanceConfig& config, const EgoAtJunction& ego,
                    double ego_conflict_s_m, double conflict_width_m);
 
+// Why a gap was refused: the first neighbour found arriving too soon.
+struct GapRefusal {
+  std::string neighbor;     // its id
+  LaneId foe_lane = kNone;  // the foe link's first internal lane (a crossing: the crossing)
+  double arrival_s = 0.0;   // its arrival at the conflict area (< 0: in it now)
+  double needed_s = 0.0;    // t_e + t_r: the ego's clearing time plus the reaction time
+};
+
 // True when every foe of `yield` arrives at its conflict area later than the
-// ego clears it plus the reaction time (see the header).
+// ego clears it plus the reaction time (see the header). When false and `why`
+// is given, it names the neighbour that refused the gap.
 bool GapAccepted(const RoadMap& map, const GapAcceptanceConfig& config, const YieldRequest& yield,
-                 const std::vector<Neighbor>& neighbors, const EgoAtJunction& ego);
+                 const std::vector<Neighbor>& neighbors, const EgoAtJunction& ego,
+                 GapRefusal* why = nullptr);
 
 // True when a neighbour on a foe's approach or via lane reaches that foe's
 // conflict point within time_gap_s at its current speed (distance / max(speed,

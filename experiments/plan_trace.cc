@@ -89,6 +89,15 @@ void PlanTraceWriter::Write(const RoadMap& map, double time_s, const dynamics::K
                 {"wrong_lane", tr.route.wrong_lane},
                 {"distance_to_maneuver_m", Num(tr.route.distance_to_maneuver_m)},
                 {"replans", tr.route.replans}};
+  const PathClearTrace& pc = tr.path;
+  nlohmann::json gap = nullptr;
+  if (pc.gap_refused) {
+    gap = {{"foe", pc.refusal.neighbor},
+           {"foe_lane", pc.refusal.foe_lane != kNone ? map.lane(pc.refusal.foe_lane).id : ""},
+           {"arrival_s", pc.refusal.arrival_s}, {"needed_s", pc.refusal.needed_s}};
+  }
+  j["path_clear"] = {{"clear", pc.clear}, {"guide_free", pc.guide_free},
+                     {"gap_checked", pc.gap_checked}, {"gap_refused_by", std::move(gap)}};
   j["guide"] = {{"speed_mps", plan.guide_speed_mps}, {"steer_rad", plan.guide_steer_rad},
                 {"radius_m", Num(plan.guide_arc.radius_m)}, {"length_m", plan.guide_arc.length_m}};
   j["chosen"] = {{"speed_mps", plan.target_speed_mps}, {"steer_rad", plan.target_steer_rad},

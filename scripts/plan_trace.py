@@ -54,6 +54,8 @@ def detail(u, top):
                                         "horizon_used_s", "rule", "guide", "chosen")}, indent=1))
     if "route" in u:
         print("route:", json.dumps(u["route"]))
+    if "path_clear" in u:
+        print("path_clear:", json.dumps(u["path_clear"]))
     print("stops:")
     for s in u["stops"]:
         print("  ", s)

@@ -192,10 +192,18 @@ TEST_F(RightOfWay, GapIsTheClearingTimePlusTheReactionTime) {
     return Car("foe", "S_in_0", s_front - 2.25, v);
   };
   EXPECT_TRUE(GapAccepted(map_, cfg_.gap, one, {foe_arriving_in(t_need + 0.3)}, ego));
-  EXPECT_FALSE(GapAccepted(map_, cfg_.gap, one, {foe_arriving_in(t_need - 0.3)}, ego));
+  GapRefusal why;
+  EXPECT_FALSE(GapAccepted(map_, cfg_.gap, one, {foe_arriving_in(t_need - 0.3)}, ego, &why));
+  // The refusal names the foe, its arrival and the gap it had to leave.
+  EXPECT_EQ(why.neighbor, "foe");
+  EXPECT_EQ(why.foe_lane, f->via.front());
+  EXPECT_NEAR(why.arrival_s, t_need - 0.3, 1e-6);
+  EXPECT_NEAR(why.needed_s, t_need, 1e-9);
   // A foe in the conflict area now: no gap.
   Neighbor inside = Car("in", map_.lane(f->via.front()).id, f->conflict_s_m - 1.0, 0.0);
-  EXPECT_FALSE(GapAccepted(map_, cfg_.gap, one, {inside}, ego));
+  EXPECT_FALSE(GapAccepted(map_, cfg_.gap, one, {inside}, ego, &why));
+  EXPECT_EQ(why.neighbor, "in");
+  EXPECT_LT(why.arrival_s, 0.0);
 }
 
 }  // namespace
