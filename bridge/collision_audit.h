@@ -11,7 +11,15 @@
 // axes with the least overlap (the separating-axis test's minimum
 // translation, restricted to the ego's axes); n is the road direction (front
 // and rear faces) or its normal (sides), pointing from the ego to the other;
-// each party's closing speed along n is c_ego = v_ego . n, c_other = -v_other . n.
+// each party's closing speed along n is c_ego = v_ego . n, c_other = -v_other . n,
+// with v the velocity of the contact point on that party's body when its pose
+// one step earlier is known (BodyMotion): a body that turns moves its ends
+// sideways, and what moves into the other is the point that touches it (a car
+// making a tight U-turn swings its tail across the next lane while its centre
+// moves away from it). The contact point is the mean of the corners of either
+// box inside the other; its velocity is that of the body point there, from
+// the earlier pose to the current one (rigid motion). Without the earlier
+// pose, v is the centre's velocity.
 //   at_insertion  the contact exists at the step in which either party entered
 //                 the simulation: the ego's first step, or the step SUMO
 //                 inserted the other (its departed lists, Session::entered_ids).
@@ -29,6 +37,7 @@
 // Only ego_at_fault counts against the ego.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -57,8 +66,21 @@ bool ContactAtInsertion(const EnteredThisStep& entered, const std::string& other
 // at_insertion: ContactAtInsertion for this pair.
 // road_heading_rad: the direction of the ego's lane at its position (the
 // ego's heading when it is off any lane).
+// The pose of a body one step (dt_s) before the contact.
+struct BodyMotion {
+  OrientedBox before;
+  double dt_s = 0.0;
+};
 CollisionCategory ClassifyContact(const OrientedBox& ego, const Vec2& ego_velocity, const OrientedBox& other,
-                                  const Vec2& other_velocity, bool at_insertion, double road_heading_rad);
+                                  const Vec2& other_velocity, bool at_insertion, double road_heading_rad,
+                                  const BodyMotion* ego_motion = nullptr, const BodyMotion* other_motion = nullptr);
+
+// Where two overlapping boxes touch: the mean of the corners of either box
+// inside the other (the midpoint of the centres when no corner is inside).
+Vec2 ContactPoint(const OrientedBox& a, const OrientedBox& b);
+// Velocity of the point of `now` at world position p, the body having moved
+// rigidly from motion.before over motion.dt_s.
+Vec2 PointVelocity(const OrientedBox& now, const BodyMotion& motion, const Vec2& p);
 
 struct AuditHit {
   double time_s = 0.0;
@@ -82,6 +104,9 @@ class CollisionAudit {
 
  private:
   std::unordered_map<std::string, CollisionCategory> in_contact_;
+  std::unordered_map<std::string, OrientedBox> last_boxes_;  // the neighbours' boxes at last_time_s_
+  OrientedBox last_ego_;
+  double last_time_s_ = std::numeric_limits<double>::quiet_NaN();
   long contacts_ = 0;
 };
 

@@ -344,6 +344,8 @@ void Planner::UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state
     ego.line_distance_m = rules_.yield.ego_line_distance_m;
     ego.speed_mps = snapshot.ego.speed_mps;
     ego.length_m = profile_.length_m;
+    if (rules_.yield.ego_connection != kNone)
+      ego.through_speed_mps = ThroughSpeed(map_, rules_.yield.ego_connection, profile_.LateralAccelLimit());
     state.path_clear = GapAccepted(map_, config_.rules.gap, rules_.yield, snapshot.neighbors, ego,
                                    trace != nullptr ? &refusal : nullptr);  // the id copied for the trace only
   }

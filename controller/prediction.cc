@@ -18,21 +18,61 @@ double TravelledDistance(double speed_mps, double accel_mps2, double t_s) {
   return v * t_s + 0.5 * accel_mps2 * t_s * t_s;
 }
 
-bool FollowsLane(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config) {
-  if (nb.type == NeighborType::kPedestrian) return false;
-  if (nb.lane < 0 || static_cast<size_t>(nb.lane) >= map.lanes().size()) return false;
-  const Lane& lane = map.lane(nb.lane);
+namespace {
+
+// nb's box lies on `lane`, aligned with it (see the header comment); sets
+// *before_start when its centre projects onto the lane's start from behind.
+bool OnLaneShape(const RoadMap& map, LaneId lane_id, const Neighbor& nb, const PredictionConfig& config,
+                 bool* before_start = nullptr) {
+  const Lane& lane = map.lane(lane_id);
   if (lane.center.empty()) return false;
   const PolylineProjection pr = lane.center.Project(nb.box.center);
-  if (std::fabs(WrapAngle(nb.box.heading_rad - pr.heading_rad)) > config.max_lane_heading_error_rad)
-    return false;
   // Beyond an end of the centre line the projection clamps: the remaining
   // distance is the longitudinal overshoot (the box centre of a vehicle whose
   // front just entered the lane lies up to half its length before the start).
   const double lat = std::fabs(pr.lateral_m);
   const double over = std::sqrt(std::max(0.0, pr.distance_m * pr.distance_m - lat * lat));
+  if (before_start != nullptr) *before_start = pr.s_m <= 1e-9 && over > 1e-6;
+  if (std::fabs(WrapAngle(nb.box.heading_rad - pr.heading_rad)) > config.max_lane_heading_error_rad)
+    return false;
   return lat <= 0.5 * lane.width_m + config.lane_tolerance_m &&
          over <= 0.5 * nb.box.length_m + config.lane_tolerance_m;
+}
+
+// The lane just before `lane` on which nb's box lies: the approach lane of a
+// connection running via it, or the lane (the last internal one) before it.
+LaneId LaneBehind(const RoadMap& map, LaneId lane_id, const Neighbor& nb, const PredictionConfig& config) {
+  const Lane& lane = map.lane(lane_id);
+  for (ConnectionId c : lane.entered_via) {
+    const LaneId from = map.connection(c).from_lane;
+    if (OnLaneShape(map, from, nb, config)) return from;
+  }
+  for (ConnectionId c : lane.incoming) {
+    const Connection& con = map.connection(c);
+    const std::vector<LaneId> via = map.ViaChain(c);
+    const LaneId before = via.empty() ? con.from_lane : via.back();
+    if (before != lane_id && OnLaneShape(map, before, nb, config)) return before;
+  }
+  return kNone;
+}
+
+}  // namespace
+
+PredictedLanes LaneToFollow(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config) {
+  if (nb.type == NeighborType::kPedestrian) return {};
+  if (nb.lane < 0 || static_cast<size_t>(nb.lane) >= map.lanes().size()) return {};
+  bool before_start = false;
+  const bool on = OnLaneShape(map, nb.lane, nb, config, &before_start);
+  if (before_start || !on) {
+    const LaneId behind = LaneBehind(map, nb.lane, nb, config);
+    if (behind != kNone) return {behind, nb.lane};
+  }
+  if (on) return {nb.lane, kNone};
+  return {};
+}
+
+bool FollowsLane(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config) {
+  return LaneToFollow(map, nb, config).first != kNone;
 }
 
 namespace {
@@ -89,9 +129,10 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
     d.radius_m = 0.5 * std::hypot(nb.box.length_m, nb.box.width_m);
     d.type = nb.type;
     PredictedPose* out = poses_.data() + static_cast<size_t>(n * num_samples_);
-    d.on_lane = FollowsLane(map, nb, config);
+    const PredictedLanes track = LaneToFollow(map, nb, config);
+    d.on_lane = track.first != kNone;
     if (d.on_lane) {
-      PredictOnLane(map, nb, config, out);
+      PredictOnLane(map, nb, track, config, out);
     } else {
       PredictFree(nb, config, out);
     }
@@ -143,11 +184,12 @@ bool NeighborPrediction::ExtendSequence(const RoadMap& map) {
   return true;
 }
 
-void NeighborPrediction::PredictOnLane(const RoadMap& map, const Neighbor& nb,
+void NeighborPrediction::PredictOnLane(const RoadMap& map, const Neighbor& nb, const PredictedLanes& track,
                                        const PredictionConfig& config, PredictedPose* out) {
   seq_.clear();
-  seq_.push_back(nb.lane);
-  const PolylineProjection pr = map.lane(nb.lane).center.Project(nb.box.center);
+  seq_.push_back(track.first);
+  if (track.next != kNone) seq_.push_back(track.next);
+  const PolylineProjection pr = map.lane(track.first).center.Project(nb.box.center);
   const double speed = std::max(0.0, nb.speed_mps);
   size_t j = 0;
   double s_base = 0.0;  // arc length of seq_[j]'s start along the sequence

@@ -14,6 +14,15 @@
 //     (c the centre line, n its left normal, h its heading, l the observed
 //     lateral offset), so a stopped vehicle keeps exactly its observed pose
 //     (e.g. one standing at an angle across the lane);
+//     A vehicle whose box centre lies before the start of its reported lane,
+//     or whose box is off that lane's shape but on a lane leading into it
+//     (SUMO reports the lane of the front bumper: a car whose front just
+//     entered a turn's internal lane) is followed from the lane it comes from
+//     (the approach lane whose connection runs via that lane, or the lane
+//     before it) on into the reported lane, not through the straight
+//     successor: the reported lane says which way it turns, and the box
+//     still lies on the lane behind, aligned with it (a U-turn's internal
+//     lane starts at an angle to the car that has just entered it);
 //   * a vehicle on a lane but across it or off its shape (a car pulling out of
 //     a driveway, a vehicle moved across lanes by a script) is predicted free
 //     (below), as is a vehicle without a lane;
@@ -78,6 +87,14 @@ struct PredictionConfig {
   double max_free_turn_rad = 1.5707963267948966;  // a right angle
 };
 
+// The lane a neighbour is predicted along (kNone: free) and, when its centre
+// lies before its reported lane, that reported lane as the next one.
+struct PredictedLanes {
+  LaneId first = kNone;
+  LaneId next = kNone;
+};
+PredictedLanes LaneToFollow(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config);
+
 class NeighborPrediction {
  public:
   // Predicts every neighbour at t_i = i * dt_s for i = 0..num_intervals.
@@ -120,8 +137,9 @@ class NeighborPrediction {
     bool on_lane = false;
     Aabb swept;
   };
-  void PredictOnLane(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config,
-                     PredictedPose* out);
+  // Along `track` (its first lane, then the lane it continues into, or kNone).
+  void PredictOnLane(const RoadMap& map, const Neighbor& nb, const PredictedLanes& track,
+                     const PredictionConfig& config, PredictedPose* out);
   void PredictFree(const Neighbor& nb, const PredictionConfig& config, PredictedPose* out) const;
   // Extends seq_ with successors of its last lane (straight connection first).
   bool ExtendSequence(const RoadMap& map);
@@ -136,7 +154,7 @@ class NeighborPrediction {
   std::vector<LaneId> seq_;  // scratch lane sequence for lane following
 };
 
-// Whether neighbour nb is predicted along its lane (see the header comment).
+// Whether neighbour nb is predicted along a lane (LaneToFollow names one).
 bool FollowsLane(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config);
 
 // Arc length travelled after t seconds from speed v and acceleration a, with

@@ -200,11 +200,31 @@ std::vector<FoePath> YieldFoes(const RoadMap& map, ConnectionId ego_c) {
   return foes;
 }
 
+double ThroughSpeed(const RoadMap& map, ConnectionId c, double lateral_accel_mps2) {
+  constexpr double kChordM = 4.0, kStepM = 1.0;  // the guiding path's curve preview (guiding_path.h)
+  const std::vector<LaneId> via = map.ViaChain(c);
+  if (via.empty()) return map.lane(map.connection(c).to_lane).speed_limit_mps;
+  double v = std::numeric_limits<double>::infinity();
+  for (LaneId l : via) {
+    const Lane& lane = map.lane(l);
+    v = std::min(v, lane.speed_limit_mps);
+    for (double s = 0.0; s <= lane.center.length(); s += kStepM) {
+      const double kappa = std::abs(lane.center.CurvatureAt(s, 0.5 * kChordM));
+      if (kappa > 1e-9) v = std::min(v, std::sqrt(lateral_accel_mps2 / kappa));
+    }
+  }
+  return v;
+}
+
 double TimeToClear(const GapAcceptanceConfig& cfg, const EgoAtJunction& ego, double ego_conflict_s_m,
                    double conflict_width_m) {
   const double d = std::max(0.0, ego.line_distance_m + ego_conflict_s_m + ego.length_m + 0.5 * conflict_width_m);
-  const double v0 = std::max(0.0, ego.speed_mps), a = cfg.ego_accel_mps2;
-  return (std::sqrt(v0 * v0 + 2.0 * a * d) - v0) / a;
+  const double a = cfg.ego_accel_mps2;
+  const double vj = std::max(ego.through_speed_mps, cfg.min_foe_speed_mps);
+  const double v0 = std::min(std::max(0.0, ego.speed_mps), vj);
+  const double d_up = (vj * vj - v0 * v0) / (2.0 * a);  // road taken to reach v_j
+  if (d <= d_up) return (std::sqrt(v0 * v0 + 2.0 * a * d) - v0) / a;
+  return (vj - v0) / a + (d - d_up) / vj;
 }
 
 namespace {

@@ -22,7 +22,15 @@
 // side of the conflict area (its front to the conflict point along its path,
 // plus its length and half the foe lane's width), starting at v0 with the
 // acceleration a of a normal start, clears it at
-//     t_e = (sqrt(v0^2 + 2 a d_e) - v0) / a.
+//     t_e = (sqrt(v0^2 + 2 a d_e) - v0) / a
+// when its speed through the junction is not bounded. It is: the ego drives
+// its path through the junction no faster than v_j, the through speed
+// (ThroughSpeed: the internal lanes' limit and sqrt(mu r g) at the path's
+// tightest radius, the curve speed the guiding path holds it to). So t_e is
+// the time to cover d_e starting at min(v0, v_j) and accelerating at a up to
+// v_j; an ego that will slow for a turn is not credited with its approach
+// speed (at 17 m/s, 40 m before a left turn taken at 7 m/s, the unbounded
+// model clears a 20 m conflict in ~3.3 s, the turn takes ~8.5 s).
 // The gap is accepted when every foe arrives later than t_e + t_r, t_r the
 // reaction time (1 s: a driver's perception-reaction time, the foe must not
 // have to brake; SUMO's junction model uses the same 1 s look-ahead,
@@ -93,7 +101,15 @@ struct EgoAtJunction {
   double line_distance_m = 0.0;  // front bumper to the stop line (<= 0: past it)
   double speed_mps = 0.0;
   double length_m = 4.5;
+  double through_speed_mps = std::numeric_limits<double>::infinity();  // v_j (see the header)
 };
+
+// The ego's highest speed through the junction on connection c, v_j: the
+// smallest speed limit of its internal lanes and the curve speed
+// sqrt(lateral_accel_mps2 * r) at the tightest radius r of their centre line
+// (curvature over the guiding path's 4 m preview chord, sampled every metre).
+// A connection without internal lanes is bounded by its destination lane's limit.
+double ThroughSpeed(const RoadMap& map, ConnectionId c, double lateral_accel_mps2);
 
 // Clearing time t_e of a conflict `ego_conflict_s_m` beyond the stop line.
 double TimeToClear(const GapAcceptanceConfig& config, const EgoAtJunction& ego,

@@ -103,6 +103,7 @@ ConnectionId RoadMap::AddConnection(Connection c) {
   const ConnectionId id = static_cast<ConnectionId>(connections_.size());
   lanes_[static_cast<size_t>(c.from_lane)].outgoing.push_back(id);
   lanes_[static_cast<size_t>(c.to_lane)].incoming.push_back(id);
+  if (c.via_lane >= 0) lanes_[static_cast<size_t>(c.via_lane)].entered_via.push_back(id);
   connections_.push_back(std::move(c));
   return id;
 }

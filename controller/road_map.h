@@ -65,6 +65,7 @@ struct Lane {
   bool internal = false;
   std::vector<ConnectionId> outgoing;  // connections whose from_lane is this lane
   std::vector<ConnectionId> incoming;  // connections whose to_lane is this lane
+  std::vector<ConnectionId> entered_via;  // connections whose via_lane is this lane
 
   // True if vehicles of the SUMO vClass may use the lane.
   bool Allows(const std::string& vclass) const;

@@ -251,9 +251,18 @@ void MetricsAccumulator::UpdateNeighbors(const StepSample& s, TraceRow& row) {
       if (overlapping_.count(n.id) == 0) {
         ++m_.collisions;
         m_.collided_with.push_back(n.id);
+        // The poses one step earlier: the contact point's velocities (bridge/collision_audit.h).
+        bridge::BodyMotion ego_m, other_m;
+        if (prev_) {
+          const double dt = s.time_s - prev_->time_s;
+          ego_m = bridge::BodyMotion{prev_->ego_box, dt};
+          for (const NeighborSample& p : prev_->neighbors) {
+            if (p.id == n.id) other_m = bridge::BodyMotion{p.box, dt};
+          }
+        }
         const bridge::CollisionCategory c =
             bridge::ClassifyContact(s.ego_box, ego_v, n.box, n.velocity, bridge::ContactAtInsertion(entered, n.id),
-                                    s.road_heading_rad.value_or(s.ego_box.heading_rad));
+                                    s.road_heading_rad.value_or(s.ego_box.heading_rad), &ego_m, &other_m);
         switch (c) {
           case bridge::CollisionCategory::kEgoAtFault: ++m_.collisions_ego_at_fault; break;
           case bridge::CollisionCategory::kRearEnded: ++m_.collisions_rear_ended; break;

@@ -45,6 +45,29 @@ TEST(ClassifyContact, EgoChangingLanesIntoACarIsAtFault) {
             CollisionCategory::kEgoAtFault);
 }
 
+// A car making a tight left U-turn alongside on the left, rotating at
+// 2 rad/s about its front (as SUMO moves it), swings its tail into the ego,
+// which keeps its lane at 4 m/s. Its centre moves away from the ego; the
+// touching tail moves into it at ~3.8 m/s: not the ego's fault. Without the
+// earlier poses (centre velocities only) the same contact reads as the ego's.
+TEST(ClassifyContact, ATailSwingingIntoTheEgoIsNotItsFault) {
+  const double len = 5.0, h1 = 0.83, h0 = 0.73, dt = 0.05;
+  const Vec2 tail(0.5, 0.7);
+  const Vec2 front = tail + len * HeadingVector(h1);
+  const OrientedBox other{front - 0.5 * len * HeadingVector(h1), h1, len, 1.8};
+  const Vec2 front0 = front - 0.2 * HeadingVector(0.5 * (h0 + h1));
+  const OrientedBox other0{front0 - 0.5 * len * HeadingVector(h0), h0, len, 1.8};
+  const OrientedBox ego = Car(0, 0), ego0 = Car(-0.2, 0);
+  ASSERT_TRUE(BoxesOverlap(ego, other));
+  const Vec2 v_other = 4.0 * HeadingVector(h1);
+  EXPECT_EQ(ClassifyContact(ego, V(4, 0), other, v_other, false, 0.0), CollisionCategory::kEgoAtFault);
+  const BodyMotion ego_m{ego0, dt}, other_m{other0, dt};
+  EXPECT_EQ(ClassifyContact(ego, V(4, 0), other, v_other, false, 0.0, &ego_m, &other_m), CollisionCategory::kOther);
+  // Translation only: the point velocities are the centre velocities.
+  const BodyMotion still{Car(-0.2, 0), dt};
+  EXPECT_NEAR((PointVelocity(ego, still, Vec2(1.0, 0.5)) - V(4, 0)).norm(), 0.0, 1e-9);
+}
+
 TEST(ClassifyContact, APedestrianWalkingIntoAStandingEgoIsNotAtFault) {
   const OrientedBox ped{Vec2(0.0, 1.1), -M_PI / 2, 0.3, 0.5};
   EXPECT_EQ(ClassifyContact(Car(0, 0), V(0, 0), ped, V(0, -1.4), false, 0.0), CollisionCategory::kOther);

@@ -63,6 +63,35 @@ TEST(NeighborPrediction, ContinuesOntoTheSuccessorLane) {
   EXPECT_GT(lp.s_m, 15.0);
 }
 
+// SUMO reports the lane of the front bumper: a car whose front is 1 m into
+// a turnaround (an internal lane at a right angle to it here) still lies on
+// the lane it comes from. It is predicted from that lane on through the
+// turnaround it has entered and back along E_in, not straight on off the end
+// of E_out (the free prediction of a box across its reported lane).
+TEST(NeighborPrediction, AVehicleJustIntoATurnIsPredictedAlongThatTurn) {
+  const RoadMap map = testing::MakeFourWay(JunctionType::kPriority, 2, 100.0, 13.89, /*turnarounds=*/true);
+  const LaneId out = map.FindLane("E_out_1"), back = map.FindLane("E_in_1");
+  const ConnectionId uturn = map.FindConnection(out, back);
+  ASSERT_NE(uturn, kNone);
+  const LaneId via = map.connection(uturn).via_lane;
+  ASSERT_NE(via, kNone);
+  const double len = map.lane_length(out);
+  const Vec2 c = map.PointOnLane(out, len - 1.25);  // front 1 m past the lane end
+  const Neighbor nb =
+      MakeNeighbor("car", NeighborType::kVehicle, c, map.HeadingOnLane(out, len - 1.25), 4.0, 4.5, 1.8, via);
+  const PredictedLanes track = LaneToFollow(map, nb, PredictionConfig{});
+  EXPECT_EQ(track.first, out);
+  EXPECT_EQ(track.next, via);
+  NeighborPrediction pred;
+  pred.Predict(map, {nb}, 0.1, 30);
+  EXPECT_TRUE(pred.follows_lane(0));
+  // 12 m travelled: 1.25 m to the end of E_out, across the turnaround, then back along E_in.
+  const PredictedPose& q = pred.pose(0, 30);
+  const LanePosition lp = map.Project(back, Vec2(q.x_m, q.y_m));
+  EXPECT_LT(lp.distance_m, 0.05);
+  EXPECT_NEAR(WrapAngle(q.heading_rad - map.HeadingOnLane(back, lp.s_m)), 0.0, 1e-6);
+}
+
 TEST(NeighborPrediction, FreeMotionWithTurnRateFollowsACircle) {
   const RoadMap map;
   Neighbor nb = MakeNeighbor("v", NeighborType::kVehicle, Vec2(0, 0), 0.0, 5.0);

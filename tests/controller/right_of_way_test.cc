@@ -166,6 +166,41 @@ TEST(GapAcceptance, TimeToClearIsTheStartFromRest) {
   EXPECT_LT(TimeToClear(cfg, moving, 10.0, 3.2), TimeToClear(cfg, ego, 10.0, 3.2));
 }
 
+// The ego is not credited with an approach speed it will shed for the turn:
+// it covers d_e no faster than its through speed v_j.
+TEST(GapAcceptance, TimeToClearHoldsTheThroughSpeed) {
+  GapAcceptanceConfig cfg;
+  const double d = 2.0 + 10.0 + 4.0 + 1.6;
+  // At 17 m/s, through at 7 m/s: d / 7, not the ~1 s of keeping 17 m/s.
+  EgoAtJunction fast{2.0, 17.0, 4.0};
+  const double unbounded = TimeToClear(cfg, fast, 10.0, 3.2);
+  fast.through_speed_mps = 7.0;
+  EXPECT_NEAR(TimeToClear(cfg, fast, 10.0, 3.2), d / 7.0, 1e-9);
+  EXPECT_GT(TimeToClear(cfg, fast, 10.0, 3.2), 2.0 * unbounded);
+  // From rest, through at 5 m/s: accelerate to 5 m/s (6.25 m at 2 m/s^2), then hold it.
+  EgoAtJunction rest{2.0, 0.0, 4.0};
+  rest.through_speed_mps = 5.0;
+  const double d_up = 25.0 / (2.0 * cfg.ego_accel_mps2);
+  EXPECT_NEAR(TimeToClear(cfg, rest, 10.0, 3.2), 5.0 / cfg.ego_accel_mps2 + (d - d_up) / 5.0, 1e-9);
+  // A bound above the speed reached in d_e changes nothing.
+  rest.through_speed_mps = 50.0;
+  EXPECT_NEAR(TimeToClear(cfg, rest, 10.0, 3.2), std::sqrt(2.0 * d / cfg.ego_accel_mps2), 1e-9);
+}
+
+// v_j: the internal lane's limit on a straight, the curve speed sqrt(a_lat r)
+// where the turn's radius binds (it scales with sqrt(a_lat)).
+TEST_F(RightOfWay, ThroughSpeedIsTheLimitOrTheCurveSpeed) {
+  UseMap(JunctionType::kPriority, PriorityYields);
+  const ConnectionId straight = Con("W_in_0", "E_out_0");
+  EXPECT_DOUBLE_EQ(ThroughSpeed(map_, straight, 4.0), map_.lane(map_.connection(straight).via_lane).speed_limit_mps);
+  const ConnectionId left = Con("W_in_1", "N_out_1");
+  const double limit = map_.lane(map_.connection(left).via_lane).speed_limit_mps;
+  const double v1 = ThroughSpeed(map_, left, 0.5);
+  EXPECT_LT(v1, 0.5 * limit);
+  EXPECT_NEAR(ThroughSpeed(map_, left, 2.0), std::min(limit, 2.0 * v1), 1e-9);
+  EXPECT_DOUBLE_EQ(ThroughSpeed(map_, left, 1000.0), limit);
+}
+
 TEST_F(RightOfWay, GapIsTheClearingTimePlusTheReactionTime) {
   UseMap(JunctionType::kRightBeforeLeft, RightBeforeLeftYields);
   WorldSnapshot w = Snap("W_in_0", 100.0 - 0.5 * kEgoLength - 1.0, 0.0, 0.0);
