@@ -182,6 +182,32 @@ double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double spee
   return best;
 }
 
+double LimitPreviewSpeed(const RoadMap& map, const LaneTrack& track, double speed_mps,
+                         const dynamics::DynamicsProfile& profile, const GuidingPathConfig& config,
+                         double horizon_s) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const double b = config.preview_decel_mps2;
+  if (!config.curve_preview || !(b > 0.0) || track.lanes == nullptr || track.lanes->empty()) return kInf;
+  const double v = std::max(0.0, speed_mps);
+  const double reach = std::min(config.preview_max_distance_m,
+                                v * horizon_s + v * v / (2.0 * b) + config.preview_margin_m);
+  double best = kInf;
+  double d = -track.s0_m;  // from p to the start of the lane at i
+  for (size_t i = 0; i < track.lanes->size() && d <= reach; ++i) {
+    const LaneId l = (*track.lanes)[i];
+    if (i > 0) {
+      const double lim = map.lane(l).speed_limit_mps;
+      best = std::min(best, std::sqrt(lim * lim + 2.0 * b * std::max(0.0, d)));
+    }
+    d += map.lane_length(l);
+  }
+  const Lane& last = map.lane(track.lanes->back());
+  if (d <= reach && last.outgoing.empty() && d + config.goal_slack_m < track.goal_m) {
+    best = std::min(best, std::sqrt(2.0 * b * std::max(0.0, d - 0.5 * profile.length_m)));
+  }
+  return best;
+}
+
 void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
                         const dynamics::DynamicsProfile& profile,
                         const GuidingPathConfig& config, GuidingPath* out) {
@@ -221,6 +247,8 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
   const LaneTrack& ahead = changing ? in.destination : in.departure;
   out->preview_speed_mps = CurvePreviewSpeed(map, ahead, in.speed_mps, profile, config,
                                              &out->preview_min_radius_m, in.grid.horizon_s);
+  out->preview_speed_mps = std::min(
+      out->preview_speed_mps, LimitPreviewSpeed(map, ahead, in.speed_mps, profile, config, in.grid.horizon_s));
   out->curve_speed_mps = std::min(out->curve_speed_mps, out->preview_speed_mps);
   out->rule_speed_cap_mps = in.rule_speed_cap_mps;
   out->target_speed_mps =

@@ -50,6 +50,17 @@
 // b = preview_decel_mps2 (comfortable braking), d_0 = preview_reach_m: so the ego
 // brakes before a curve to reach it at the curve's safe speed and never exceeds
 // it inside.
+// Limit and road-end preview (the same braking rule for the lanes ahead): a
+// lane's speed limit holds from its start, so the ego reaches it there,
+//     v_limits = min_l sqrt(v_lim(l)^2 + 2 b max(0, d_l)),
+// d_l the distance from p to lane l's start along the track (netconvert sets
+// an internal lane's limit to its turn speed, so this is also SUMO's own
+// driver's braking into a tight turn, e.g. a 3.65 m/s turnaround); and where
+// the track ends in a lane with no outgoing connection (a dead end: no road
+// goes on), the ego must be able to stop with its front before that end,
+//     v_end = sqrt(2 b max(0, d_end - length / 2)),
+// unless the run's goal lies at or before that end (goal_m: the run ends
+// there, as SUMO's vehicles arrive, at speed). Both enter v_preview.
 #pragma once
 
 #include <array>
@@ -76,6 +87,9 @@ struct GuidingPathConfig {
   double preview_margin_m = 10.0;
   double preview_max_distance_m = 250.0;
   double preview_reach_m = 0.0;         // d_0: curvature this close already counts fully
+  // A dead end within this of the goal is the goal's end (RouteConfig's
+  // goal_reached_tolerance_m: the ego has arrived that close to it).
+  double goal_slack_m = 2.0;
 };
 
 // Circle arc from `start` through `mid` to `end` (the guiding arc).
@@ -112,6 +126,8 @@ Vec2 ReflectAboutLine(const Vec2& q, const Vec2& a, const Vec2& b);
 struct LaneTrack {
   const std::vector<LaneId>* lanes = nullptr;  // consecutive lanes incl. internal ones
   double s0_m = 0.0;
+  // Distance from s0_m along the track to the run's goal (+inf: no goal on it).
+  double goal_m = std::numeric_limits<double>::infinity();
 };
 
 struct GuidingPathInput {
@@ -150,6 +166,12 @@ void ComputeGuidingPath(const RoadMap& map, const GuidingPathInput& in,
 double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double speed_mps,
                          const dynamics::DynamicsProfile& profile, const GuidingPathConfig& config,
                          double* min_radius_m = nullptr, double horizon_s = 3.0);
+
+// min(v_limits, v_end) of the header along `track` for a vehicle at speed_mps
+// (+inf when nothing ahead within the preview's reach binds).
+double LimitPreviewSpeed(const RoadMap& map, const LaneTrack& track, double speed_mps,
+                         const dynamics::DynamicsProfile& profile, const GuidingPathConfig& config,
+                         double horizon_s = 3.0);
 
 // Curvature of the circle through p tangent to heading_rad and through q
 // (2 y / (x^2 + y^2) in the frame of p; 0 when q == p).

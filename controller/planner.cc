@@ -199,13 +199,14 @@ void Planner::Guide(const dynamics::KinematicState& ego, const Situation& sit, b
   gin.position = Vec2(ego.x_m, ego.y_m);
   gin.heading_rad = ego.heading_rad;
   gin.speed_mps = ego.speed_mps;
-  gin.departure = LaneTrack{&seq_, sit.ego_pos.s_m};
+  const double goal_m = sit.route.has_plan ? sit.route.distance_to_goal_m : std::numeric_limits<double>::infinity();
+  gin.departure = LaneTrack{&seq_, sit.ego_pos.s_m, goal_m};
   gin.grid = config_.grid;
   if (changing && target != kNone && target != sit.ego_lane) {
     FollowLane(map_, target, map_.Project(target, gin.position).s_m, config_.route.lane_sequence_ahead_m,
                &dest_seq_);
     const double s_t = TrimTrackBehind(map_, gin.position, &dest_seq_);  // past the target: its connection
-    gin.destination = LaneTrack{&dest_seq_, s_t};
+    gin.destination = LaneTrack{&dest_seq_, s_t, goal_m};
   }
   gin.rule_speed_cap_mps = cap;
   ComputeGuidingPath(map_, gin, profile_, config_.guide, &guide_);

@@ -303,6 +303,8 @@ void AllWayRule(Ctx& c, const Approach& a) {
 
 bool IsPermissive(const RoadMap& map, const Approach& a, const WorldSnapshot& snap, const std::vector<FoePath>& foes) {
   if (snap.signal && snap.signal->state == SignalState::kGreenMinor) return true;
+  // Nobody yields at an unregulated junction: the ego finds its own gap.
+  if (a.type == JunctionType::kUnregulated || map.junction(a.junction).type == JunctionType::kUnregulated) return true;
   // With the junction's logic: the ego has foes to yield to (`foes`); at a
   // signal only a minor green yields (a major green is open).
   if (HasJunctionLogic(map, a.connection)) return !(a.type == JunctionType::kTrafficLight && snap.signal);

@@ -30,7 +30,12 @@
 //     the links its request's response names; at a signal only on a
 //     green-minor 'g'); a network without logic falls back on link states
 //     ('m', '=', 'Z', 'g') and a left turn across oncoming straight traffic,
-//     with every crossing or merging connection as a foe. A YieldRequest
+//     with every crossing or merging connection as a foe. At an unregulated
+//     junction (netconvert's type "unregulated", e.g. the centre of a large
+//     right-before-left star; every link 'M', no logic) nobody yields: SUMO's
+//     vehicles pass it without braking for foes, so the ego, which has no
+//     right of way to rely on either, yields to every crossing or merging
+//     connection by the same gap acceptance. A YieldRequest
 //     names the foes and their conflict areas; until
 //     inputs.path_clear the cap is the red-light stop at the line (waiting
 //     there once stopped). Once clear while the ego can no longer stop

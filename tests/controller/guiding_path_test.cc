@@ -188,7 +188,8 @@ TEST(CurvePreview, BrakesAheadOfATurnAndMatchesTheTurnAtIt) {
   in.speed_mps = 14.0;
   GuidingPath gp;
   ComputeGuidingPath(map, in, prof, cfg, &gp);
-  EXPECT_NEAR(gp.preview_speed_mps, v_far, 1e-9);
+  const double v_limits = LimitPreviewSpeed(map, LaneTrack{&seq, len - 40.0}, 14.0, prof, cfg);
+  EXPECT_NEAR(gp.preview_speed_mps, std::min(v_far, v_limits), 1e-9);
   EXPECT_LE(gp.target_speed_mps, v_far + 1e-9);
   // Disabled: no cap.
   GuidingPathConfig off = cfg;
@@ -206,6 +207,51 @@ TEST(CurvePreview, LowerLateralGripGivesALowerCap) {
   const double v_grippy = CurvePreviewSpeed(map, LaneTrack{&seq, s0}, 8.0, grippy, {});
   const double v_tall = CurvePreviewSpeed(map, LaneTrack{&seq, s0}, 8.0, tall, {});
   EXPECT_LT(v_tall, v_grippy - 0.3);
+}
+
+// A lane's speed limit holds from its start: 40 m before the turn's internal
+// lane (6 m/s in the test maps) at 14 m/s the cap is sqrt(6^2 + 2 b 40).
+TEST(LimitPreview, ReachesALowerLimitAtTheStartOfItsLane) {
+  const RoadMap map = MakeFourWay(JunctionType::kPriority, 2, 100.0);
+  const std::vector<LaneId> seq = RightTurnSequence(map);
+  const auto prof = TestProfile();
+  const GuidingPathConfig cfg;
+  const double len = map.lane_length(seq.front());
+  const double lim = map.lane(seq[1]).speed_limit_mps;
+  ASSERT_LT(lim, map.lane(seq.front()).speed_limit_mps);
+  const double b = cfg.preview_decel_mps2;
+  EXPECT_NEAR(LimitPreviewSpeed(map, LaneTrack{&seq, len - 40.0}, 14.0, prof, cfg),
+              std::sqrt(lim * lim + 2.0 * b * 40.0), 1e-9);
+  EXPECT_NEAR(LimitPreviewSpeed(map, LaneTrack{&seq, len - 10.0}, 9.0, prof, cfg),
+              std::sqrt(lim * lim + 2.0 * b * 10.0), 1e-9);
+  // Beyond the preview's reach (v tau + v^2 / 2b + margin) nothing binds.
+  EXPECT_TRUE(std::isinf(LimitPreviewSpeed(map, LaneTrack{&seq, 0.0}, 5.0, prof, cfg)));
+  // Disabled with the curve preview.
+  GuidingPathConfig off = cfg;
+  off.curve_preview = false;
+  EXPECT_TRUE(std::isinf(LimitPreviewSpeed(map, LaneTrack{&seq, len - 40.0}, 14.0, prof, off)));
+}
+
+// A track ending in a lane with no outgoing connection is a dead end: the ego
+// must be able to stop its front before it, unless the run's goal is there.
+// A track merely cut at its look-ahead length (its last lane goes on) is not.
+TEST(LimitPreview, StopsBeforeADeadEndUnlessTheGoalIsThere) {
+  const RoadMap map = MakeStraightRoad(1, 100.0, 20.0);
+  const auto prof = TestProfile();
+  const GuidingPathConfig cfg;
+  const std::vector<LaneId> dead{map.FindLane("out_0")};
+  ASSERT_TRUE(map.lane(dead.front()).outgoing.empty());
+  const double s0 = map.lane_length(dead.front()) - 50.0;
+  const double b = cfg.preview_decel_mps2;
+  EXPECT_NEAR(LimitPreviewSpeed(map, LaneTrack{&dead, s0}, 15.0, prof, cfg),
+              std::sqrt(2.0 * b * (50.0 - 0.5 * prof.length_m)), 1e-9);
+  EXPECT_TRUE(std::isinf(LimitPreviewSpeed(map, LaneTrack{&dead, s0, 50.0}, 15.0, prof, cfg)));
+  EXPECT_NEAR(LimitPreviewSpeed(map, LaneTrack{&dead, s0, 80.0}, 15.0, prof, cfg),
+              std::sqrt(2.0 * b * (50.0 - 0.5 * prof.length_m)), 1e-9);  // the goal lies beyond
+  const std::vector<LaneId> cut{map.FindLane("in_0")};
+  ASSERT_FALSE(map.lane(cut.front()).outgoing.empty());
+  EXPECT_TRUE(std::isinf(
+      LimitPreviewSpeed(map, LaneTrack{&cut, map.lane_length(cut.front()) - 50.0}, 15.0, prof, cfg)));
 }
 
 TEST(ComputeGuidingPath, LaneChangeBlendsDepartureAndDestination) {

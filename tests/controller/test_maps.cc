@@ -186,6 +186,7 @@ std::string LinkState(JunctionType type, bool major_road, TurnDirection dir) {
       return major_road ? (dir == TurnDirection::kLeft ? "m" : "M") : "s";
     case JunctionType::kPriority:
       return major_road ? (dir == TurnDirection::kLeft ? "m" : "M") : "m";
+    case JunctionType::kUnregulated: return "M";
     default: return "=";
   }
 }

@@ -63,6 +63,7 @@ RoadMap MakeStraightRoad(int lanes = 3, double length_m = 200.0, double speed_li
 //   kAllwayStop:   "w";
 //   kPriorityStop: W/E road major ("M", left turns "m"), S/N minor "s";
 //   kPriority:     W/E major ("M", left "m"), S/N minor "m";
+//   kUnregulated:  "M" everywhere, as netconvert writes it;
 //   others:        "=".
 // With turnarounds, each dead end gets a U-turn connection "<A>_out" lane
 // (lanes-1) -> "<A>_in" lane (lanes-1) (dir t, state "M"), so every edge is

@@ -380,6 +380,31 @@ TEST_F(Rules, YieldPastTheLineCommitsInsteadOfStoppingInTheJunction) {
   EXPECT_EQ(r.reason, RuleReason::kYield);
 }
 
+// Nobody yields at an unregulated junction, so the ego does: straight across
+// with a car coming straight from the left it waits at the line until the
+// path is clear. The same approach on the major road of a priority junction
+// ("M") yields to nobody.
+TEST_F(Rules, UnregulatedJunctionYieldsToEveryFoe) {
+  auto approach = [&](JunctionType type, bool clear) {
+    UseMap(type);
+    state_ = TrafficRuleState{};
+    WorldSnapshot w = Snap("W_in_0", 70.0, 8.0, 0.0);
+    AddJunction(w, "E_out_0", false);
+    w.neighbors = {Car("left", "S_in_0", 80.0, 12.0)};
+    return Apply(w, clear);
+  };
+  TrafficRuleResult r = approach(JunctionType::kUnregulated, false);
+  ASSERT_EQ(map_.connection(map_.FindConnection(map_.FindLane("W_in_0"), map_.FindLane("E_out_0"))).state, "M");
+  ASSERT_TRUE(r.has_yield);
+  EXPECT_FALSE(r.yield.foes.empty());
+  EXPECT_TRUE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kYield);
+  EXPECT_FALSE(approach(JunctionType::kUnregulated, true).must_stop);
+  r = approach(JunctionType::kPriority, false);
+  EXPECT_FALSE(r.has_yield);
+  EXPECT_FALSE(r.must_stop);
+}
+
 TEST_F(Rules, GreenMinorSignalIsAYield) {
   UseMap(JunctionType::kTrafficLight);
   WorldSnapshot w = Snap("W_in_1", 70.0, 8.0, 0.0);
