@@ -130,7 +130,11 @@ bool ContinueLaneChange(const BehaviorConfig& c, const BehaviorInputs& in, const
     }
     return true;
   }
-  if (in.ego_lane == m.lane_change_origin) return true;
+  if (in.ego_lane == m.lane_change_origin) {
+    if (!in.chose_to_stay) return true;
+    *reason = "lane change abandoned: the chosen candidate stays in the origin lane";
+    return false;
+  }
   // Straight through a junction the lane ids change under the ego; the change
   // goes on (until the timeout) and ends on the lanes after it.
   if (in.in_junction && JunctionLaneChangeOk(c, in, m)) return true;

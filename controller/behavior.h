@@ -21,7 +21,12 @@
 //                           |lateral| <= lane_centered_tolerance_m and |heading error| <=
 //                           lane_centered_heading_tol_rad, then re-evaluated (usually
 //                           kLaneFollow). Aborted (re-evaluated) if the ego ends up on a lane
-//                           that is neither origin nor target, or after lane_change_timeout_s.
+//                           that is neither origin nor target, or after lane_change_timeout_s,
+//                           or when, still on the origin lane, the optimisation chose a
+//                           candidate that stays in it (inputs.chose_to_stay): the change
+//                           begins with the optimiser's choice and ends with it too (a car
+//                           coming up the target lane leaves only candidates that stay, and
+//                           the ego goes back instead of pressing on towards it).
 //   -> kStopping            the only stop is the wrong-lane stop of the traffic rules
 //                           (inputs.wrong_lane, must_stop without hold), moving or not:
 //                           lane changes stay allowed and the `wrong_lane` parameter set
@@ -144,6 +149,9 @@ struct BehaviorInputs {
   // Optimisation (previous step's chosen candidate).
   LaneChangeDirection lane_change = LaneChangeDirection::kNoChange;
   LaneId lane_change_target = kNone;
+  // During a lane change: the chosen candidate, from the origin lane, never
+  // crossed into another lane (the optimiser chose to stay).
+  bool chose_to_stay = false;
   bool no_feasible_candidate = false;
 };
 

@@ -194,6 +194,7 @@ void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoSh
   lateral_extra_m_ = 0.0;
   scale_.assign(static_cast<size_t>(prediction != nullptr ? prediction->num_neighbors() : 0), 1.0);
   met_.assign(scale_.size(), 0);
+  contact_d2_.assign(scale_.size(), -1.0);
   CachePairs();
 }
 
@@ -252,6 +253,7 @@ void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     double& f = scale_[static_cast<size_t>(n)];
     f = 1.0;
+    contact_d2_[static_cast<size_t>(n)] = -1.0;
     if (!OverlapAt(x0, n, 0, 1.0)) continue;
     double lo = 0.0, hi = 1.0;  // free at lo (or overlapping even without margins)
     for (int k = 0; k < 10; ++k) {
@@ -259,6 +261,11 @@ void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
       (OverlapAt(x0, n, 0, mid) ? hi : lo) = mid;
     }
     f = lo;
+    if (f == 0.0 && OverlapAt(x0, n, 0, 0.0)) {  // in contact (see CollisionConfig)
+      const PredictedPose& q0 = pred_->pose(n, 0);
+      const double d = std::max(0.0, (ego_.BoxCenter(x0) - Vec2(q0.x_m, q0.y_m)).norm() - config_.contact_tolerance_m);
+      contact_d2_[static_cast<size_t>(n)] = d * d;
+    }
   }
   CachePairs();
 }
@@ -300,7 +307,7 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
       bp.ns = q[i].sin_h;
       bp.ec = ec[i];
       bp.es = es[i];
-      if (BoxesOverlap(bp, dx, dy)) {
+      if (BoxesOverlap(bp, dx, dy) && Deepens(n, dx, dy)) {
         hit.neighbor = n;
         hit.sample = i;
         limit = i;
@@ -312,7 +319,11 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
 }
 
 bool CollisionChecker::Overlaps(const dynamics::KinematicState& st, int n, int i) const {
-  return OverlapAt(st, n, i, margin_scale(n));
+  if (!OverlapAt(st, n, i, margin_scale(n))) return false;
+  if (n < 0 || static_cast<size_t>(n) >= contact_d2_.size()) return true;
+  const PredictedPose& q = pred_->pose(n, i);
+  const Vec2 rel = ego_.BoxCenter(st) - Vec2(q.x_m, q.y_m);  // no following gap at scale 0
+  return Deepens(n, rel.x(), rel.y());
 }
 
 }  // namespace autonovi

@@ -127,6 +127,12 @@ inline void SmallAngleCosSin(double a, double* c, double* s) {
 // neighbour the margins are scaled down by the largest factor in [0, 1] that
 // leaves sample 0 free (StartFrom), so moving away or holding stays possible
 // while any further approach is still rejected.
+// A neighbour the ego's bare box already touches at sample 0 (a contact
+// exists: a bicycle that ran into the ego's flank stands there) leaves no
+// candidate free, and no choice of the ego undoes the contact. For it a
+// sample counts as a collision only when the boxes overlap and their centres
+// are closer than at sample 0 (by more than contact_tolerance_m): holding
+// still or moving apart is admissible, pressing on into it is not.
 struct CollisionConfig {
   double safety_margin_m = 0.25;     // added to every side of the ego box
   double front_margin_m = 1.0;       // added ahead of the ego box
@@ -141,6 +147,7 @@ struct CollisionConfig {
   // a car stopped across the next lane at 0.3 m is no safe pass.
   double min_lateral_extra_m = 0.3;
   int first_sample = 1;              // sample 0 is shared by all candidates; not tested
+  double contact_tolerance_m = 1e-3;  // rounding only: "closer" means by more than this
   // "Standing" for the following-gap rule above: slower than a walking pace
   // (pinned by control_obstacle_test FollowingGapOnlyTowardsVehiclesTheEgoFollows).
   double met_standing_speed_mps = 0.5;
@@ -195,6 +202,12 @@ class CollisionChecker {
     double e_half_len, e_half_wid, shift, n_half_len, n_half_wid;
   };
   Pair PairFor(int n, double f) const;
+  // True when an overlap with neighbour n, centres (dx, dy) apart, is a
+  // collision (not the contact of sample 0 held or left).
+  bool Deepens(int n, double dx, double dy) const {
+    const double c = contact_d2_[static_cast<size_t>(n)];
+    return c < 0.0 || dx * dx + dy * dy < c;
+  }
   // Per neighbour at its margin scale: the pair, the growth of its footprint
   // bounds and the squared sum of the two boxes' bounding radii.
   struct CachedPair {
@@ -208,6 +221,9 @@ class CollisionChecker {
   double len_ = 0.0, wid_ = 0.0;  // inflated ego box (full margins)
   std::vector<double> scale_;  // per neighbour margin scale (StartFrom)
   std::vector<char> met_;      // per neighbour: a vehicle met, not followed (StartFrom)
+  // Per neighbour in contact at sample 0: the box centres' distance there, less
+  // the tolerance, squared (-1: no contact; StartFrom).
+  std::vector<double> contact_d2_;
   double lateral_extra_m_ = 0.0;  // speed-dependent side margin (StartFrom)
   mutable EgoSweep sweep_;  // scratch (a checker is not shared between threads)
 };

@@ -184,6 +184,7 @@ BehaviorResult Planner::Behave(const WorldSnapshot& snapshot, const dynamics::Ki
   bin.wrong_lane = stop != nullptr && stop->release == StopRelease::kLaneChange;
   bin.lane_change = state.lane_change;
   bin.lane_change_target = state.lane_change_target;
+  bin.chose_to_stay = state.chose_to_stay;
   bin.no_feasible_candidate = state.no_feasible_candidate;
   return StepBehavior(config_.behavior, bin, state.behavior);
 }
@@ -382,15 +383,20 @@ void Planner::StartLaneChange(const Situation& sit, int chosen, bool changing, b
   out->lane_change = LaneChangeDirection::kNoChange;
   state.lane_change = LaneChangeDirection::kNoChange;
   state.lane_change_target = kNone;
+  state.chose_to_stay = false;
   // A state that forbids lane changes (turns, waiting) may still fall back on a
   // candidate over a boundary (selection's lowest tier); that starts no lane change.
-  if (chosen < 0 || changing || !out->cost.lane_changed || !allow) return;
+  if (chosen < 0 || !allow || (!changing && !out->cost.lane_changed)) return;
   traj_points_.resize(out->trajectory.size());
   for (size_t i = 0; i < out->trajectory.size(); ++i)
     traj_points_[i] = Vec2(out->trajectory[i].x_m, out->trajectory[i].y_m);
   LaneId tgt = kNone;
   const LaneChangeDirection d =
       CandidateLaneChange(map_, sit.ego_lane, traj_points_, &tgt, config_.route.vclass);
+  if (changing) {  // the FSM ends a change the optimiser no longer makes (behavior.h)
+    state.chose_to_stay = sit.ego_lane == state.behavior.lane_change_origin && d == LaneChangeDirection::kNoChange;
+    return;
+  }
   if (d != LaneChangeDirection::kNoChange && tgt != kNone) {
     out->lane_change = d;
     state.lane_change = d;

@@ -97,6 +97,7 @@ struct PlannerState {
   double previous_steer_rad = 0.0;
   LaneChangeDirection lane_change = LaneChangeDirection::kNoChange;  // chosen last step
   LaneId lane_change_target = kNone;
+  bool chose_to_stay = false;       // during a lane change: the chosen candidate stayed in its lane
   bool no_feasible_candidate = false;  // last step ended in the emergency command
   bool path_clear = false;          // last step's guide check (traffic-rule input)
   long updates = 0;

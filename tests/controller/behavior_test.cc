@@ -110,6 +110,31 @@ TEST_F(BehaviorFsm, LaneChangeRightAbortsOnTimeoutOrForeignLane) {
   EXPECT_EQ(Step(Cruise(20.5, 7)).state, BehaviorState::kLaneFollow);
 }
 
+// The change begins with the optimiser's choice and ends with it: still on
+// the origin lane, a chosen candidate that stays there abandons the change
+// (lane following on the origin lane); once on the target lane it does not.
+TEST_F(BehaviorFsm, LaneChangeIsAbandonedWhenTheChosenCandidateStays) {
+  BehaviorInputs in = Cruise(1.0, /*lane=*/0);
+  in.lane_change = LaneChangeDirection::kLeft;
+  in.lane_change_target = 1;
+  EXPECT_EQ(Step(in).state, BehaviorState::kChangeLaneLeft);
+  in = Cruise(1.5, 0);
+  in.chose_to_stay = true;
+  BehaviorResult r = Step(in);
+  EXPECT_EQ(r.state, BehaviorState::kLaneFollow);
+  EXPECT_STREQ(r.reason, "lane change abandoned: the chosen candidate stays in the origin lane");
+  EXPECT_EQ(memory_.lane_change_target, kNone);
+  // On the target lane a candidate staying in it is the change going on.
+  in = Cruise(2.0, 0);
+  in.lane_change = LaneChangeDirection::kLeft;
+  in.lane_change_target = 1;
+  EXPECT_EQ(Step(in).state, BehaviorState::kChangeLaneLeft);
+  in = Cruise(2.5, 1);
+  in.lateral_offset_m = -1.0;
+  in.chose_to_stay = true;
+  EXPECT_EQ(Step(in).state, BehaviorState::kChangeLaneLeft);
+}
+
 TEST_F(BehaviorFsm, NoLaneChangeInsideAJunction) {
   BehaviorInputs in = Cruise(0.0);
   in.in_junction = true;

@@ -147,6 +147,37 @@ TEST(CollisionChecker, FollowingGapOnlyTowardsVehiclesTheEgoFollows) {
   EXPECT_TRUE(collides(kPi, 3.0) == collides(kPi, 0.0));  // the gap plays no part
 }
 
+// A bicycle already touching the ego (its box overlaps the ego's bare box at
+// the start) cannot be avoided by any candidate: holding still or driving
+// away from it is admissible, driving on into it is not.
+TEST(CollisionChecker, AContactAtTheStartMayBeHeldOrLeftButNotPressed) {
+  const RoadMap map;
+  const CollisionConfig cfg;
+  std::vector<dynamics::KinematicState> hold(31), forward(31);
+  for (int i = 0; i <= 30; ++i) {
+    forward[i].x_m = 2.0 * 0.1 * i;
+    forward[i].speed_mps = 2.0;
+  }
+  auto hits = [&](const Vec2& bike_centre, const std::vector<dynamics::KinematicState>& tr) {
+    std::vector<Neighbor> nbs(1);
+    nbs[0].id = "bike";
+    nbs[0].type = NeighborType::kCyclist;
+    nbs[0].box = OrientedBox{bike_centre, 0.0, 1.6, 0.65};
+    NeighborPrediction pred;
+    pred.Predict(map, nbs, 0.1, 30);
+    CollisionChecker ck;
+    ck.Prepare(&pred, EgoShape{4.6, 1.9, 0.0}, cfg);
+    ck.StartFrom(tr[0]);
+    EXPECT_DOUBLE_EQ(ck.margin_scale(0), 0.0);  // touching even without margins
+    return ck.Check(tr.data(), 31).collides();
+  };
+  const Vec2 rear_right(-2.6, -1.0), front_right(2.6, -1.0);  // ego box [-2.3, 2.3] x [-0.95, 0.95]
+  EXPECT_FALSE(hits(rear_right, hold));
+  EXPECT_FALSE(hits(rear_right, forward));  // drives away from it
+  EXPECT_FALSE(hits(front_right, hold));
+  EXPECT_TRUE(hits(front_right, forward));  // drives on into it
+}
+
 }  // namespace
 }  // namespace autonovi
 

@@ -44,12 +44,12 @@
 -->
 
 <SSMLog>
-    <conflict begin="0.00" end="30.30" ego="ego" foe="adj0">
-        <minTTC time="18.40" position="202.07,-1.60" type="2" value="2.48"/>
-        <maxDRAC time="17.65" position="196.10,-1.60" type="2" value="0.50"/>
+    <conflict begin="0.00" end="31.05" ego="ego" foe="adj0">
+        <minTTC time="19.45" position="210.45,-1.60" type="2" value="2.41"/>
+        <maxDRAC time="19.30" position="209.25,-1.60" type="2" value="0.63"/>
         <PET time="NA" position="NA" type="NA" value="NA"/>
     </conflict>
-    <conflict begin="2.70" end="30.95" ego="ego" foe="bike0">
+    <conflict begin="2.70" end="31.50" ego="ego" foe="bike0">
         <minTTC time="6.15" position="128.87,-4.80" type="2" value="2.45"/>
         <maxDRAC time="4.10" position="118.65,-4.80" type="2" value="1.89"/>
         <PET time="NA" position="NA" type="NA" value="NA"/>
