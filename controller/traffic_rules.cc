@@ -269,8 +269,9 @@ bool UpdateQueue(Ctx& c, JunctionId j) {
                            [&](const AllWayArrival& q) { return q.id == n.id; });
     if (it != c.state.arrivals.end()) {
       kept.push_back(*it);
+      kept.back().speed_mps = n.speed_mps;
     } else if (n.speed_mps < c.cfg.allway_arrival_speed_mps) {
-      kept.push_back(AllWayArrival{n.id, c.snap.time_s, n.lane});
+      kept.push_back(AllWayArrival{n.id, c.snap.time_s, n.lane, n.speed_mps});
     }
   }
   std::sort(kept.begin(), kept.end(),
@@ -289,11 +290,23 @@ void AllWayRule(Ctx& c, const Approach& a) {
   }
   if (!FullStop(c, a, RuleReason::kAllWayStop)) return;
   int ahead = 0;
+  bool ahead_starting = false;
   for (const AllWayArrival& q : c.state.arrivals) {
-    if (q.arrival_time_s <= c.state.ego_arrival_time_s + c.cfg.arrival_tie_s) ++ahead;
+    if (q.arrival_time_s > c.state.ego_arrival_time_s + c.cfg.arrival_tie_s) continue;
+    ++ahead;
+    ahead_starting |= q.speed_mps >= c.cfg.allway_arrival_speed_mps;
   }
   c.out.queue_position = ahead;
-  if (ahead == 0 && !moving_inside) {
+  // A free turn the earlier arrivals do not use (see the header).
+  const bool unused = ahead > 0 && !moving_inside && !ahead_starting;
+  if (!unused) {
+    c.state.allway_unused_since_s = -1.0;
+  } else if (c.state.allway_unused_since_s < 0.0) {
+    c.state.allway_unused_since_s = c.snap.time_s;
+  }
+  const bool forfeited =
+      unused && c.snap.time_s - c.state.allway_unused_since_s >= c.cfg.allway_forfeit_s - 1e-9;
+  if ((ahead == 0 || forfeited) && !moving_inside) {
     c.state.go = true;
     c.note = RuleReason::kAllWayStop;
   } else {

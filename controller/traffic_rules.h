@@ -25,6 +25,13 @@
 //     allway_arrival_speed_mps; it leaves the queue when no longer seen there.
 //     The ego goes when no queued neighbour arrived before it and no neighbour
 //     moves inside the junction (a driver going out of turn is deferred to).
+//     A turn is kept only while it is used: once the ego has made its full
+//     stop, nobody moves inside the junction and every earlier arrival still
+//     stands, the earlier arrivals have allway_forfeit_s to start; after that
+//     they are yielding (to the ego, or stuck) and the ego takes the turn.
+//     Without this, drivers who each wait for the other stand for ever (two
+//     rules of precedence disagreeing, as when SUMO's all-way stop lets the
+//     ego go first while the ego's arrival order says otherwise).
 //   * yield: "limit the speed controls until the guiding path is safe". Whom
 //     the ego yields to comes from the junction's logic (right_of_way.h:
 //     the links its request's response names; at a signal only on a
@@ -100,6 +107,12 @@ struct TrafficRuleConfig {
   double allway_arrival_zone_m = 8.0;
   double allway_arrival_speed_mps = 0.5;
   double inside_junction_speed_mps = 0.5;  // moving inside the junction: faster than that
+  // An earlier arrival that has not started this long after its way became
+  // free forfeits its turn: the start-up lost time of the first driver in a
+  // queue, about 2 s (US Highway Capacity Manual), is what a driver who has
+  // the turn takes to go (pinned by traffic_rules_test
+  // AllWayStopTakesATurnAnEarlierArrivalDoesNotUse).
+  double allway_forfeit_s = 2.0;
   double arrival_tie_s = 0.05;           // arrivals within half a step count as earlier (defer)
   GapAcceptanceConfig gap;               // when a yielding ego may go (right_of_way.h)
   // Signals and junctions farther than this are ignored: the comfortable
@@ -141,6 +154,7 @@ struct AllWayArrival {
   std::string id;          // neighbour id
   double arrival_time_s;   // first time seen stopped near the line
   LaneId lane = kNone;
+  double speed_mps = 0.0;  // as last seen
 };
 
 // Rule memory, passed in and out.
@@ -151,6 +165,8 @@ struct TrafficRuleState {
   double ego_arrival_time_s = -1.0;     // time of the ego's full stop (all-way queue)
   bool go = false;                      // latched permission to enter this junction
   std::vector<AllWayArrival> arrivals;  // queue, by arrival time
+  // Since when the earlier arrivals have let a free turn go unused (< 0: not).
+  double allway_unused_since_s = -1.0;
   // Yellow latch for one signal.
   std::string yellow_tls;
   int yellow_link = -1;

@@ -247,6 +247,33 @@ TEST_F(Rules, AllWayStopQueueByArrivalOrder) {
   EXPECT_TRUE(state_.go);
 }
 
+// A turn is kept only while it is used (the header): n1 arrived first but
+// stands at its line with the junction empty. 2 s (allway_forfeit_s) after the
+// ego's full stop it goes; n1 starting to move before that keeps its turn.
+TEST_F(Rules, AllWayStopTakesATurnAnEarlierArrivalDoesNotUse) {
+  UseMap(JunctionType::kAllwayStop);
+  auto ego_at = [&](double t, double n1_speed) {
+    WorldSnapshot w = Snap("W_in_0", 96.8, 0.0, t);
+    AddJunction(w, "E_out_0", false);
+    w.neighbors = {Car("n1", "S_in_0", 97.0, n1_speed)};
+    return w;
+  };
+  EXPECT_TRUE(Apply(ego_at(0.0, 0.0)).hold);  // n1 arrives first (the ego's stop is at 0 too: a tie defers)
+  EXPECT_EQ(state_.arrivals.size(), 1u);
+  EXPECT_TRUE(Apply(ego_at(1.0, 0.0)).hold);
+  TrafficRuleResult r = Apply(ego_at(1.9, 0.0));
+  EXPECT_TRUE(r.hold);
+  EXPECT_EQ(r.queue_position, 1);
+  // n1 starts at 1.95 s: its turn, the wait starts again once it stands.
+  EXPECT_TRUE(Apply(ego_at(1.95, 0.6)).hold);
+  EXPECT_TRUE(Apply(ego_at(2.0, 0.0)).hold);
+  EXPECT_TRUE(Apply(ego_at(3.9, 0.0)).hold);
+  r = Apply(ego_at(4.0, 0.0));  // 2 s of a free turn unused
+  EXPECT_FALSE(r.must_stop);
+  EXPECT_EQ(r.reason, RuleReason::kAllWayStop);
+  EXPECT_TRUE(state_.go);
+}
+
 TEST_F(Rules, AllWayStopDefersToADriverGoingOutOfTurn) {
   UseMap(JunctionType::kAllwayStop);
   auto ego_at = [&](double t) {
