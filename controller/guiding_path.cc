@@ -147,6 +147,19 @@ double ThreePointCurvature(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 }  // namespace
 
+namespace {
+
+// How far ahead the previews look from speed v: the horizon at v, the braking
+// distance v^2 / 2b and the margin, capped at preview_max_distance_m.
+double PreviewReach(double speed_mps, const GuidingPathConfig& config, double horizon_s) {
+  const double v = std::max(0.0, speed_mps);
+  const double b = config.preview_decel_mps2;
+  return std::min(config.preview_max_distance_m,
+                  v * horizon_s + v * v / (2.0 * b) + config.preview_margin_m);
+}
+
+}  // namespace
+
 double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double speed_mps,
                          const dynamics::DynamicsProfile& profile, const GuidingPathConfig& config,
                          double* min_radius_m, double horizon_s) {
@@ -155,9 +168,7 @@ double CurvePreviewSpeed(const RoadMap& map, const LaneTrack& track, double spee
   const double b = config.preview_decel_mps2;
   const double step = config.preview_step_m;
   if (!config.curve_preview || !(b > 0.0) || !(step > 0.0)) return kInf;
-  const double v = std::max(0.0, speed_mps);
-  const double reach = std::min(config.preview_max_distance_m,
-                                v * horizon_s + v * v / (2.0 * b) + config.preview_margin_m);
+  const double reach = PreviewReach(speed_mps, config, horizon_s);
   const int m = std::max(1, static_cast<int>(std::lround(config.preview_chord_m / step)));
   const int n = static_cast<int>(std::ceil(reach / step));
   double best = kInf, tightest = kInf;
@@ -188,9 +199,7 @@ double LimitPreviewSpeed(const RoadMap& map, const LaneTrack& track, double spee
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const double b = config.preview_decel_mps2;
   if (!config.curve_preview || !(b > 0.0) || track.lanes == nullptr || track.lanes->empty()) return kInf;
-  const double v = std::max(0.0, speed_mps);
-  const double reach = std::min(config.preview_max_distance_m,
-                                v * horizon_s + v * v / (2.0 * b) + config.preview_margin_m);
+  const double reach = PreviewReach(speed_mps, config, horizon_s);
   double best = kInf;
   double d = -track.s0_m;  // from p to the start of the lane at i
   for (size_t i = 0; i < track.lanes->size() && d <= reach; ++i) {

@@ -1,7 +1,7 @@
 // `autonovi corpus`: networks nobody tuned the planner on (issue 10).
 //
 //   autonovi corpus generate --out DIR [--seed S] [--count N]
-//   autonovi corpus run DIR [--jobs N] [--out OUT] [--drivers autonovi,sumo] [--cases N]
+//   autonovi corpus run DIR [--jobs N] [--out OUT] [--drivers autonovi,sumo] [--cases N] [--no-fcd]
 //                   [--executor local|slurm] [--slurm-partition P] [--slurm-time T] ...
 //   autonovi corpus report OUT
 //
@@ -50,6 +50,7 @@ struct CorpusArgs {
   int jobs = 1;
   int first_cases = 0;
   std::vector<std::string> drivers = {"autonovi", "sumo"};
+  bool no_fcd = false;
   ExecutorOptions executor;
   // report
   std::string report_out;
@@ -144,6 +145,7 @@ int Run(const CorpusArgs& a) {
                        fmt::format("{}", c.end_s), "--vehicle", c.vehicle, "--driver", d, "--seed",
                        std::to_string(c.seed), "--out", run_dir, "--force"},
                       (fs::path(run_dir) / "stdout.log").string()});
+      if (a.no_fcd) todo.back().argv.push_back("--no-fcd");
       what.push_back(fmt::format("{} {}", c.name, d));
       dirs.push_back(run_dir);
     }
@@ -248,6 +250,9 @@ const CommandRegistrar kRegistrar(
       run->add_option("--drivers", a->drivers, "Drivers: autonovi, sumo")->delimiter(',')->capture_default_str();
       run->add_option("--cases", a->first_cases, "Only the first N cases (default all)");
       run->add_flag("--force", a->force, "Write into an existing directory that is not a corpus run's output");
+      run->add_flag("--no-fcd", a->no_fcd,
+                    "No fcd.xml in the runs (up to some 100 MB each; the corpus report does not read it, "
+                    "replay does)");
       AddExecutorOptions(*run, &a->executor);
       CLI::App* rep = app.add_subcommand("report", "Rewrite corpus.csv and corpus.md from the run directories");
       rep->add_option("out", a->report_out, "Output directory of `corpus run`")->required();

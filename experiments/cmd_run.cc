@@ -214,7 +214,7 @@ const CommandRegistrar kRegistrar(
                      "default derived from the route, printed and recorded in config.json");
       app.add_flag("--no-ssm", a->no_ssm, "Switch SUMO's SSM device (ssm.xml, the TTC cross-check) off");
       app.add_flag("--no-fcd", a->no_fcd,
-                   "Switch SUMO's floating-car data (fcd.xml, what replay shows) off: to measure its cost");
+                   "Switch SUMO's floating-car data (fcd.xml, what replay shows) off: to measure its cost or save disk");
       app.add_option("--step-profile", a->step_profile,
                      "Write the wall time of each part of the step loop to this JSON file (scripts/bench_cosim.sh)");
       app.add_option("--candidates", a->candidates,

@@ -48,7 +48,7 @@ const std::vector<RunDirFile>& RunDirFiles() {
       {"metrics.json", "experiments/runner.cc", "always",
        "the run's metrics, passed and verdict (checkpointed once per simulated second)"},
       {"summary.json", "bridge/session.cc", "always", "steps, end time, API calls, contact counts of the session"},
-      {"fcd.xml", "SUMO", "always", "SUMO's floating-car data: every actor's pose per step"},
+      {"fcd.xml", "SUMO", "unless --no-fcd (run, corpus run)", "SUMO's floating-car data: every actor's pose per step"},
       {"collisions.xml", "SUMO", "always", "SUMO's collision output"},
       {"ssm.xml", "SUMO", "unless --no-ssm", "SUMO's SSM device output (TTC, DRAC, PET of the ego)"},
       {"sumo.log", "SUMO", "always", "SUMO's messages and warnings"},

@@ -127,6 +127,22 @@ TEST(CorpusEndToEnd, GenerateRunReportResume) {
   EXPECT_EQ(Autonovi(fmt::format("corpus report '{}'", out.string()), root / "report.log"), 0)
       << Slurp(root / "report.log");
   EXPECT_EQ(Slurp(out / "corpus.md"), md);
+
+  // --no-fcd: the runs write no fcd.xml (SUMO's floating-car data, the
+  // largest output), and drive the same: the first case's metrics match.
+  const fs::path lean = root / "lean";
+  const int lean_rc = Autonovi(fmt::format("corpus run '{}' --cases 1 --drivers autonovi --no-fcd --out '{}'",
+                                           corpus.string(), lean.string()),
+                               root / "lean.log");
+  ASSERT_TRUE(lean_rc == 0 || lean_rc == 1) << Slurp(root / "lean.log");
+  const std::string first = fmt::format("{}-autonovi", cases.front().name);
+  EXPECT_FALSE(fs::exists(lean / "runs" / first / "fcd.xml"));
+  EXPECT_TRUE(fs::exists(out / "runs" / first / "fcd.xml"));
+  const auto with = nlohmann::json::parse(Slurp(out / "runs" / first / "metrics.json"));
+  const auto without = nlohmann::json::parse(Slurp(lean / "runs" / first / "metrics.json"));
+  EXPECT_EQ(without.value("completed", false), with.value("completed", false));
+  EXPECT_EQ(without.value("travel_time_s", -1.0), with.value("travel_time_s", -1.0));
+  EXPECT_EQ(without.value("collisions", -1), with.value("collisions", -1));
 }
 
 }  // namespace
