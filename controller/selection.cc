@@ -1,6 +1,7 @@
 #include "controller/selection.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -91,12 +92,31 @@ bool TooCloseToMovingTraffic(const SelectionInput& in, const SelectionConfig& co
                              const dynamics::KinematicState* tr, int num_samples) {
   const NeighborPrediction& pred = *in.prediction;
   const double ehl = 0.5 * in.ego_length_m, ehw = 0.5 * in.ego_width_m;
-  auto dist = [&](int n, int j) {
-    const PredictedPose& q = pred.poses_of(n)[j];
+  const double e_r = std::hypot(ehl, ehw);
+  // The ego's box per sample, once for every neighbour: on the stack up to
+  // kStackSamples (12.7 s at dt = 0.1 s), beyond that in a scratch that grows
+  // once per thread.
+  constexpr size_t kStackSamples = 128;
+  const size_t ns = static_cast<size_t>(std::max(0, num_samples));
+  std::array<double, 4 * kStackSamples> stack;
+  thread_local std::vector<double> heap;
+  if (ns > kStackSamples && heap.size() < 4 * ns) heap.resize(4 * ns);
+  double* ex = ns > kStackSamples ? heap.data() : stack.data();
+  double* ey = ex + ns;
+  double* ec = ey + ns;
+  double* es = ec + ns;
+  for (size_t j = 0; j < ns; ++j) {
     const Vec2 pe = in.checker->ego().BoxCenter(tr[j]);
+    ex[j] = pe.x();
+    ey[j] = pe.y();
+    ec[j] = std::cos(tr[j].heading_rad);
+    es[j] = std::sin(tr[j].heading_rad);
+  }
+  auto dist = [&](int n, size_t j) {
+    const PredictedPose& q = pred.poses_of(n)[j];
     const BoxPair b{q.cos_h, q.sin_h, 0.5 * pred.length_m(n), 0.5 * pred.width_m(n),
-                    std::cos(tr[j].heading_rad), std::sin(tr[j].heading_rad), ehl, ehw};
-    return BoxDistance(b, pe.x() - q.x_m, pe.y() - q.y_m);
+                    ec[j], es[j], ehl, ehw};
+    return BoxDistance(b, ex[j] - q.x_m, ey[j] - q.y_m);
   };
   for (int n = 0; n < pred.num_neighbors(); ++n) {
     // Moving traffic only: a swerve past a car stopped across the road is
@@ -104,10 +124,20 @@ bool TooCloseToMovingTraffic(const SelectionInput& in, const SelectionConfig& co
     if (pred.type(n) != NeighborType::kVehicle || !pred.follows_lane(n) ||
         pred.poses_of(n)[0].speed_mps < config.lane_change_clearance_min_speed_mps)
       continue;
-    const double d0 = dist(n, 0);
-    for (int j = 1; j < num_samples; ++j) {
+    // Each box lies within its circumscribed circle, so centres farther apart
+    // than the clearance plus both radii (and a micrometre for rounding) are
+    // boxes farther apart than the clearance: the exact distance is skipped.
+    const double far = config.lane_change_clearance_m + e_r + pred.radius_m(n) + 1e-6;
+    const double far2 = far * far;
+    const PredictedPose* q = pred.poses_of(n);
+    double d0 = -1.0;  // at sample 0, when first needed
+    for (size_t j = 1; j < ns; ++j) {
+      const double dx = ex[j] - q[j].x_m, dy = ey[j] - q[j].y_m;
+      if (dx * dx + dy * dy > far2) continue;
       const double d = dist(n, j);
-      if (d < config.lane_change_clearance_m && d < d0 - 0.05) return true;  // closing in
+      if (!(d < config.lane_change_clearance_m)) continue;
+      if (d0 < 0.0) d0 = dist(n, 0);
+      if (d < d0 - 0.05) return true;  // closing in
     }
   }
   return false;

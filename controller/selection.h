@@ -174,6 +174,10 @@ class CandidateSelector {
 bool CutsInFront(const SelectionInput& in, const SelectionConfig& config,
                  const dynamics::KinematicState* traj, int num_samples);
 // Comes closer than lane_change_clearance_m to a moving vehicle (closing in).
+// Samples whose box centres are farther apart than the clearance plus both
+// circumradii skip the exact distance (it exceeds the clearance); the ego's
+// box per sample is computed once for all neighbours. The result equals the
+// plain per-sample definition (selection_test ClearanceCullChangesNoResult).
 bool TooCloseToMovingTraffic(const SelectionInput& in, const SelectionConfig& config,
                              const dynamics::KinematicState* traj, int num_samples);
 

@@ -102,6 +102,61 @@ TEST(Selection, FollowerGapRanksACutInDown) {
   EXPECT_EQ(pruned.Select(s.Input(true), cfg, &pc), chosen);
 }
 
+// The plain definition of TooCloseToMovingTraffic: the exact box distance at
+// every sample, no cull.
+bool TooCloseByDefinition(const SelectionInput& in, const SelectionConfig& cfg,
+                          const dynamics::KinematicState* tr, int num_samples) {
+  const NeighborPrediction& pred = *in.prediction;
+  for (int n = 0; n < pred.num_neighbors(); ++n) {
+    if (pred.type(n) != NeighborType::kVehicle || !pred.follows_lane(n) ||
+        pred.poses_of(n)[0].speed_mps < cfg.lane_change_clearance_min_speed_mps)
+      continue;
+    auto dist = [&](int j) {
+      const PredictedPose& q = pred.poses_of(n)[j];
+      const Vec2 pe = in.checker->ego().BoxCenter(tr[j]);
+      const BoxPair b{q.cos_h, q.sin_h, 0.5 * pred.length_m(n), 0.5 * pred.width_m(n),
+                      std::cos(tr[j].heading_rad), std::sin(tr[j].heading_rad),
+                      0.5 * in.ego_length_m, 0.5 * in.ego_width_m};
+      return BoxDistance(b, pe.x() - q.x_m, pe.y() - q.y_m);
+    };
+    const double d0 = dist(0);
+    for (int j = 1; j < num_samples; ++j) {
+      const double d = dist(j);
+      if (d < cfg.lane_change_clearance_m && d < d0 - 0.05) return true;
+    }
+  }
+  return false;
+}
+
+// The circle cull of TooCloseToMovingTraffic skips only samples whose boxes
+// are farther apart than the clearance: over cars in the left lane from 30 m
+// behind to 30 m ahead, faster and slower than the ego, the result is the
+// plain definition's for every candidate, and both results occur.
+TEST(Selection, ClearanceCullChangesNoResult) {
+  int close = 0, clear = 0;
+  const LaneId left = testing::MakeStraightRoad(2, 600.0, 20.0).FindLane("in_1");
+  for (double dx = -30.0; dx <= 30.0; dx += 1.5) {
+    for (double v : {8.0, 14.0, 20.0}) {
+      Scene s;
+      s.neighbors.push_back(MakeNeighbor("c", NeighborType::kVehicle, Vec2(100.0 + dx, 4.8), 0.0, v,
+                                         4.5, 1.8, left));
+      s.neighbors.back().lane_s_m = 100.0 + dx;
+      s.Build();
+      SelectionConfig cfg;
+      const SelectionInput in = s.Input(false);
+      for (int c = 0; c < s.candidates.size(); ++c) {
+        const int ns = s.candidates.num_samples();
+        const bool want = TooCloseByDefinition(in, cfg, s.candidates.traj(c), ns);
+        EXPECT_EQ(TooCloseToMovingTraffic(in, cfg, s.candidates.traj(c), ns), want)
+            << "dx " << dx << " v " << v << " candidate " << c;
+        (want ? close : clear) += 1;
+      }
+    }
+  }
+  EXPECT_GT(close, 0);
+  EXPECT_GT(clear, 0);
+}
+
 TEST(Selection, WithoutAFollowerTheCutInIsNoLongerRankedDown) {
   Scene s;
   s.Build();
