@@ -91,7 +91,7 @@ namespace {
 // Sum over neighbours and samples of C_type exp(-d) for the pairs whose
 // bounding circles come within the type's reach (see cost.h). `sw` holds the
 // ego's footprint centres and the bounds of its box.
-double ProximitySum(const CostContext& cx, const EgoSweep& sw) {
+double ProximitySum(const CostContext& cx, const EgoSweep& sw, double stop_above) {
   const NeighborPrediction& pred = *cx.prediction;
   const double e_hl = 0.5 * cx.ego.length_m, e_hw = 0.5 * cx.ego.width_m;
   const double e_r = std::hypot(e_hl, e_hw);
@@ -129,6 +129,7 @@ double ProximitySum(const CostContext& cx, const EgoSweep& sw) {
       bp.es = sw.s[k];
       sum += c_type * std::exp(-BoxDistance(bp, dx, dy));
     }
+    if (sum > stop_above) return sum;
   }
   return sum;
 }
@@ -148,12 +149,18 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
 }
 
 double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj,
-                     int num_samples) {
+                     int num_samples, double stop_above) {
   if (cx.prediction == nullptr || cx.proximity == nullptr || cx.prediction->num_neighbors() == 0)
     return 0.0;
   thread_local EgoSweep sweep;  // scratch, reused: no allocation after warm-up
   sweep.Compute(cx.ego, traj, num_samples, 1, 0.5 * cx.ego.length_m, 0.5 * cx.ego.width_m, 0.0);
-  return ProximitySum(cx, sweep);
+  return ProximitySum(cx, sweep, stop_above);
+}
+
+double ProximityLimit(const CostTerms& t, double total) {
+  if (!(total < std::numeric_limits<double>::infinity())) return total;
+  const double rest = t.vel + t.drift + t.prog + t.accel + t.yawr + t.lane + t.mdist;
+  return total - rest - t.offroad + 1e-9 * (std::fabs(total) + rest + t.offroad);
 }
 
 double SpeedCostBound(const CostContext& cx, const double* speeds_mps, int num_samples) {

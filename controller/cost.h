@@ -40,6 +40,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "controller/behavior.h"
@@ -145,7 +146,17 @@ CostTerms EvaluateCost(const CostContext& cx, const dynamics::KinematicState* tr
 // c_prox alone. EvaluateCost = the first with prox set to the second.
 CostTerms EvaluateCostWithoutProximity(const CostContext& cx, const dynamics::KinematicState* traj,
                                        int num_samples);
-double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj, int num_samples);
+// With a finite stop_above the sum over neighbours stops once it exceeds
+// stop_above (checked after each neighbour): the value is then a partial sum,
+// above stop_above and never above the full term (a floating-point running
+// sum of non-negative terms never decreases), which is all a caller that
+// only needs to know the candidate loses asks for.
+double ProximityCost(const CostContext& cx, const dynamics::KinematicState* traj, int num_samples,
+                     double stop_above = std::numeric_limits<double>::infinity());
+// The largest c_prox with which t (its other terms) totals at most `total`,
+// plus a margin of 1e-9 relative that covers Sum()'s rounding: a prox above
+// it gives t.Sum() > total (infinity when total is).
+double ProximityLimit(const CostTerms& t, double total);
 // c_vel + c_accel from the speeds v_0..v_{num_samples-1} alone, summed exactly
 // as EvaluateCostWithoutProximity sums them: by monotone floating-point
 // addition it is never above that total (nor EvaluateCost's) for any

@@ -295,11 +295,13 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
   costs_.resize(static_cast<size_t>(nc));
   fates_.resize(static_cast<size_t>(nc));
   tier_.assign(static_cast<size_t>(nc), 0);
+  tier_known_.assign(static_cast<size_t>(nc), 0);
   stage_.assign(static_cast<size_t>(nc), kStageDone);
   deferred_.clear();
   deferred_.reserve(static_cast<size_t>(nc));
   heap_.clear();
   used_samples_ = num_samples;
+  incumbent_ = std::numeric_limits<double>::infinity();
   const double horizon = (num_samples - 1) * in.grid.dt_s;
   CostContext& cx = *in.cost;
   cx.target_displacement = in.arc->PointAt(in.guide_speed_mps * horizon) - in.start;
@@ -314,9 +316,8 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
     const HeapEntry e = heap_.back();
     heap_.pop_back();
     const size_t k = static_cast<size_t>(e.c);
-    Candidate& cand = cs[e.c];
     if (e.stage == 2) {  // evaluated: the argmin if tier 0, else set aside
-      if (Tier(in, config, e.c, num_samples) == 0) {
+      if ((tier_known_[k] ? tier_[k] : Tier(in, config, e.c, num_samples)) == 0) {
         fates_[k] = CandidateFate::kChosen;
         return e.c;
       }
@@ -327,27 +328,10 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
       cs.EnsureRollout(e.c);
       costs_[k] = EvaluateCostWithoutProximity(cx, cs.traj(e.c), num_samples);
       stage_[k] = 1;
-      heap_.push_back(HeapEntry{costs_[k].total, e.c, 1});
-      std::push_heap(heap_.begin(), heap_.end(), later);
+    } else if (!EvaluateFully(in, config, e.c, num_samples, counts)) {
       continue;
     }
-    if (!checked_[k]) {  // stage 1 -> 2
-      const std::int64_t t0 = StageClockNs(StageClock::kWall);  // per check: the cheap clock
-      cand.hit = in.checker->Check(cs.traj(e.c), num_samples);
-      counts->check_ms += StageMs(t0, StageClockNs(StageClock::kWall));
-      checked_[k] = 1;
-      ++counts->collision_checked;
-    }
-    stage_[k] = kStageDone;
-    if (Collides(cand, num_samples)) {
-      fates_[k] = CandidateFate::kCollides;
-      continue;
-    }
-    costs_[k].prox = ProximityCost(cx, cs.traj(e.c), num_samples);
-    costs_[k].total = costs_[k].Sum();
-    ++counts->costed;
-    ++counts->collision_free;
-    heap_.push_back(HeapEntry{costs_[k].total, e.c, 2});
+    heap_.push_back(HeapEntry{costs_[k].total, e.c, e.stage + 1});
     std::push_heap(heap_.begin(), heap_.end(), later);
   }
   const int chosen = ArgminDeferred();
@@ -357,6 +341,38 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
     ShareStandingCheck(cs, standing);
   }
   return chosen;
+}
+
+bool CandidateSelector::EvaluateFully(const SelectionInput& in, const SelectionConfig& config, int c,
+                                      int num_samples, SelectionCounts* counts) {
+  CandidateSet& cs = *in.candidates;
+  Candidate& cand = cs[c];
+  const size_t k = static_cast<size_t>(c);
+  if (!checked_[k]) {
+    const std::int64_t t0 = StageClockNs(StageClock::kWall);  // per check: the cheap clock
+    cand.hit = in.checker->Check(cs.traj(c), num_samples);
+    counts->check_ms += StageMs(t0, StageClockNs(StageClock::kWall));
+    checked_[k] = 1;
+    ++counts->collision_checked;
+  }
+  stage_[k] = kStageDone;
+  if (Collides(cand, num_samples)) {
+    fates_[k] = CandidateFate::kCollides;
+    return false;
+  }
+  CostTerms& t = costs_[k];
+  t.prox = ProximityCost(*in.cost, cs.traj(c), num_samples, ProximityLimit(t, incumbent_));
+  t.total = t.Sum();
+  ++counts->costed;
+  ++counts->collision_free;
+  // Above the incumbent (a tier-0 candidate): never the argmin, whatever its
+  // tier, and its c_prox may be a partial sum.
+  if (t.total > incumbent_) return false;
+  if (t.total < incumbent_) {
+    tier_known_[k] = 1;
+    if (Tier(in, config, c, num_samples) == 0) incumbent_ = t.total;
+  }
+  return true;
 }
 
 int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {

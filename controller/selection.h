@@ -39,7 +39,11 @@
 // making each a bound of the next. The entry with the smallest (bound, index)
 // is advanced one stage at a time; one coming out at the last stage with tier
 // 0 is the argmin. Others are set aside and, once every candidate is
-// evaluated, compared by the full key. Validators, tier and cost read only
+// evaluated, compared by the full key. The smallest total of a tier-0
+// candidate evaluated so far (the incumbent) bounds the argmin's: the sum of
+// c_prox stops once a candidate's total exceeds it (ProximityCost's
+// stop_above, ProximityLimit), and such a candidate is dropped, whatever its
+// tier. Validators, tier and cost read only
 // the poses and speeds of a trajectory, never its steering, so of candidates
 // whose rollouts are the same poses and speeds bit for bit only the first
 // enters (the others share its key but for a larger index). That is what a
@@ -150,6 +154,11 @@ class CandidateSelector {
                  SelectionCounts* counts);
   // Tier of candidate c (see the header); sets its fate when > 0.
   int Tier(const SelectionInput& in, const SelectionConfig& config, int c, int num_samples);
+  // SelectPruned's stage 1 -> 2 for candidate c: the collision check, then
+  // c_prox (stopped once the total exceeds the incumbent) and, below the
+  // incumbent, the tier. False: it collides or costs more than the incumbent.
+  bool EvaluateFully(const SelectionInput& in, const SelectionConfig& config, int c, int num_samples,
+                     SelectionCounts* counts);
   int ArgminDeferred();
   // SelectPruned's heap entries at stage 0; returns the first candidate that
   // stands still (-1: none), leaving out later ones with the same poses.
@@ -161,6 +170,8 @@ class CandidateSelector {
   std::vector<char> checked_;  // per candidate: hit is known
   std::vector<char> stage_;
   std::vector<int> tier_;
+  std::vector<char> tier_known_;  // per candidate: tier_ is computed (SelectPruned)
+  double incumbent_ = 0.0;  // smallest total of a tier-0 candidate evaluated (SelectPruned)
   std::vector<HeapEntry> heap_;
   std::vector<int> same_as_standing_;  // left out: the same poses as an earlier candidate
   std::vector<int> deferred_;
