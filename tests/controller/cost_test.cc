@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -392,6 +393,48 @@ TEST(CostProximity, NeighbourBeyondTheReachAddsNothing) {
   s.Predict();
   s.proximity[0] = s.cx.weights.ProximityFor(0.0);
   EXPECT_EQ(ProximityCost(s.cx, Cruise(s, 0.0).data(), kSamples), 0.0);
+}
+
+// With stop_above the sum stops after the first neighbour that takes it
+// above: two cars at 2 m (each 20 exp(-2) per sample) give the full sum
+// without a limit, one car's worth with a limit below that, and the full sum
+// when the limit is not reached.
+TEST(CostProximity, StopAboveEndsTheSumOnceExceeded) {
+  Scene s;
+  const double one = s.cx.weights.prox_vehicle * std::exp(-2.0) * kCosted;
+  s.neighbors = {
+      MakeNeighbor("ahead", NeighborType::kVehicle, Vec2(kX0 + 2.0 + 2.0 + 2.25, s.centre_y), 0.0, 0.0),
+      MakeNeighbor("behind", NeighborType::kVehicle, Vec2(kX0 - 2.0 - 2.0 - 2.25, s.centre_y), 0.0, 0.0)};
+  s.Predict();
+  const auto tr = Cruise(s, 0.0);
+  const double full = ProximityCost(s.cx, tr.data(), kSamples);
+  EXPECT_NEAR(full, 2.0 * one, 1e-9);
+  const double partial = ProximityCost(s.cx, tr.data(), kSamples, 0.5 * one);
+  EXPECT_NEAR(partial, one, 1e-9);
+  EXPECT_GT(partial, 0.5 * one);
+  EXPECT_EQ(ProximityCost(s.cx, tr.data(), kSamples, 3.0 * one), full);
+}
+
+// ProximityLimit: a c_prox above the limit totals above `total`, and the
+// limit is within 1e-6 relative of the exact difference.
+TEST(CostProximity, ProximityLimitBoundsTheTotal) {
+  CostTerms t;
+  t.vel = 113.25;
+  t.drift = 3.5;
+  t.prog = 2.75;
+  t.accel = 1.125;
+  t.yawr = 0.8;
+  t.offroad = 500.0;
+  const double rest = t.vel + t.drift + t.prog + t.accel + t.yawr + t.lane + t.mdist + t.offroad;
+  for (double total : {rest + 0.1, rest + 260.0, rest + 1e4}) {
+    const double limit = ProximityLimit(t, total);
+    EXPECT_NEAR(limit, total - rest, 1e-6 * total);
+    CostTerms above = t;
+    above.prox = std::nextafter(limit, 1e300);
+    EXPECT_GT(above.Sum(), total) << total;
+  }
+  EXPECT_EQ(ProximityLimit(t, std::numeric_limits<double>::infinity()),
+            std::numeric_limits<double>::infinity());
 }
 
 // C_type ranks the types: a pedestrian (1000) at the same box distance as a
