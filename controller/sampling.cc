@@ -80,6 +80,10 @@ const double* SeparableRollout::SpeedProfile(double speed_mps) {
   LastValue up, down;  // once the target is reached v repeats: A is not re-evaluated
   for (int i = 1; i <= k_; ++i) {
     const double vi = v[i - 1];
+    if (vi == v_t) {  // reached: a = +0 from here on, so v stays what vi + 0 gives
+      std::fill(v + i, v + k_ + 1, Clamp(vi + 0.0, 0.0, vmax));
+      break;
+    }
     const double a_need = (v_t - vi) / dt_;
     double a = a_need >= 0.0 ? std::min(a_need, up.Get(vi, [&] { return p_->A(vi, 1.0); }))
                              : std::max(a_need, down.Get(vi, [&] { return p_->A(vi, -1.0); }));
@@ -110,6 +114,13 @@ const double* SeparableRollout::SteerProfile(double steer_rad, const double** ta
   LastValue up, down, tangent;  // once the target is reached phi repeats
   for (int i = 1; i <= k_; ++i) {
     const double pi = phi[i - 1];
+    if (pi == phi_t) {  // reached: r = +0, so phi stays what pi + 0 gives, phi_mid with it
+      const double same = Clamp(pi + 0.0, -pmax, pmax);
+      const double t = tangent.Get(same, [&] { return std::tan(same); });
+      std::fill(phi + i, phi + k_ + 1, same);
+      std::fill(tn + i, tn + k_ + 1, t);
+      break;
+    }
     const double r_need = (phi_t - pi) / dt_;
     double r = r_need >= 0.0 ? std::min(r_need, up.Get(pi, [&] { return p_->Phi(pi, 1.0); }))
                              : std::max(r_need, down.Get(pi, [&] { return p_->Phi(pi, -1.0); }));
@@ -134,14 +145,17 @@ void SeparableRollout::Rollout(double speed_mps, double steer_rad, dynamics::Kin
   }
   double x = x0_.x_m, y = x0_.y_m, h = x0_.heading_rad;
   double ch = std::cos(h), sh = std::sin(h);  // (cos, sin)(theta_{i-1})
+  double last_half = std::numeric_limits<double>::quiet_NaN(), cd = 1.0, sd = 0.0;
   for (int i = 1; i <= k_; ++i) {
     const double vm = 0.5 * (v[i - 1] + v[i]);
     const double omega = vm * tn[i] * inv_l;
     const double half = 0.5 * omega * dt_;
     double cm, sm;  // (cos, sin)(theta_mid)
     if (std::fabs(half) <= kMaxSeriesStepRad) {
-      double cd, sd;
-      SmallAngleCosSin(half, &cd, &sd);
+      if (!(half == last_half)) {  // a constant yaw rate repeats the rotation
+        last_half = half;
+        SmallAngleCosSin(half, &cd, &sd);
+      }
       cm = cd * ch - sd * sh;
       sm = sd * ch + cd * sh;
       ch = cd * cm - sd * sm;
