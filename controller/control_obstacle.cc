@@ -151,12 +151,17 @@ void EgoSweep::Compute(const EgoShape& shape, const dynamics::KinematicState* tr
   std::fill(chunk_bounds.begin(), chunk_bounds.begin() + chunks, kEmptyBounds);
   n = num_samples;
   bounds = kEmptyBounds;
+  // A constant yaw rate repeats its heading step bit for bit while the
+  // heading stays in one binade, and the step's rotation with it.
+  double last_step = std::numeric_limits<double>::quiet_NaN(), cd = 1.0, sd = 0.0;
   for (int i = 0; i < num_samples; ++i) {
     const size_t k = static_cast<size_t>(i);
     const double step = i > 0 ? traj[i].heading_rad - traj[i - 1].heading_rad : kInf;
     if (std::fabs(step) <= kMaxSeriesStepRad) {
-      double cd, sd;
-      SmallAngleCosSin(step, &cd, &sd);
+      if (!(step == last_step)) {
+        last_step = step;
+        SmallAngleCosSin(step, &cd, &sd);
+      }
       c[k] = cd * c[k - 1] - sd * s[k - 1];
       s[k] = sd * c[k - 1] + cd * s[k - 1];
     } else {

@@ -7,8 +7,8 @@
 
 namespace autonovi {
 
-double WrapAngle(double a) {
-  if (a > -kPi && a <= kPi) return a;  // already wrapped (the common case)
+double WrapAngleOutside(double a) {
+  if (a > -kPi && a <= kPi) return a;
   a = std::fmod(a + kPi, 2.0 * kPi);
   if (a <= 0.0) a += 2.0 * kPi;
   return a - kPi;

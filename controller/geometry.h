@@ -18,8 +18,9 @@ using Vec2 = Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kGravity = 9.81;  // m/s^2
 
-// Wraps an angle to (-pi, pi].
-double WrapAngle(double a);
+// Wraps an angle to (-pi, pi]: inline where it is already (the common case).
+double WrapAngleOutside(double a);  // the fmod path, for |a| beyond (-pi, pi]
+inline double WrapAngle(double a) { return a > -kPi && a <= kPi ? a : WrapAngleOutside(a); }
 // Unit vector of a heading.
 inline Vec2 HeadingVector(double heading_rad) {
   return Vec2(std::cos(heading_rad), std::sin(heading_rad));
