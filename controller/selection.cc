@@ -380,6 +380,7 @@ int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {
   const CostContext& cx = *in.cost;
   int standing = -1;  // the first candidate whose rollout stands still
   same_as_standing_.clear();
+  speed_bounds_.clear();  // (speed profile, SpeedCostBound, stands still): once per profile
   for (int c = 0; c < cs.size(); ++c) {
     const Candidate& cand = cs[c];
     const size_t k = static_cast<size_t>(c);
@@ -388,7 +389,16 @@ int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {
     if (!cand.feasible || (checked_[k] && Collides(cand, num_samples))) continue;
     fates_[k] = CandidateFate::kValid;
     const double* speeds = cs.rollouts().SpeedProfile(cand.speed_mps);
-    if (StandsStill(speeds, num_samples, in.grid.dt_s)) {
+    const SpeedBound* sb = nullptr;
+    for (const SpeedBound& b : speed_bounds_) {
+      if (b.speeds == speeds) sb = &b;
+    }
+    if (sb == nullptr) {
+      speed_bounds_.push_back(SpeedBound{speeds, SpeedCostBound(cx, speeds, num_samples),
+                                         StandsStill(speeds, num_samples, in.grid.dt_s)});
+      sb = &speed_bounds_.back();
+    }
+    if (sb->stands_still) {
       cs.EnsureRollout(c);
       // The same poses as the first such candidate, so the same validators,
       // tier and cost, and a larger index: never the argmin (see the header).
@@ -399,7 +409,7 @@ int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {
       if (standing < 0) standing = c;
     }
     stage_[k] = 0;
-    heap_.push_back(HeapEntry{SpeedCostBound(cx, speeds, num_samples), c, 0});
+    heap_.push_back(HeapEntry{sb->bound, c, 0});
   }
   return standing;
 }

@@ -173,6 +173,12 @@ class CandidateSelector {
   std::vector<char> tier_known_;  // per candidate: tier_ is computed (SelectPruned)
   double incumbent_ = 0.0;  // smallest total of a tier-0 candidate evaluated (SelectPruned)
   std::vector<HeapEntry> heap_;
+  struct SpeedBound {
+    const double* speeds;  // a speed profile of the candidate set's rollouts
+    double bound;          // its SpeedCostBound
+    bool stands_still;
+  };
+  std::vector<SpeedBound> speed_bounds_;  // PushEntries' scratch
   std::vector<int> same_as_standing_;  // left out: the same poses as an earlier candidate
   std::vector<int> deferred_;
   int used_samples_ = 0;
