@@ -163,11 +163,38 @@ double ProximityLimit(const CostTerms& t, double total) {
   return total - rest - t.offroad + 1e-9 * (std::fabs(total) + rest + t.offroad);
 }
 
+namespace {
+
+// v'_i sample by sample (header): v' without a stop, else the braking curve
+// at the distance covered so far.
+class SpeedReference {
+ public:
+  explicit SpeedReference(const CostContext& cx)
+      : v_(cx.target_speed_mps), d_(cx.stop_distance_m), curve_(cx.stop_braking),
+        half_dt_(0.5 * cx.dt_s), stop_(std::isfinite(cx.stop_distance_m)) {}
+  double Next(double v_prev, double v_i) {
+    if (!stop_) return v_;
+    const double ref = std::min(v_, curve_.NextSpeed(d_ - s_, v_prev, 2.0 * half_dt_));
+    s_ += half_dt_ * (v_prev + v_i);
+    return ref;
+  }
+
+ private:
+  double v_, d_;
+  BrakingCurve curve_;
+  double half_dt_;
+  bool stop_;
+  double s_ = 0.0;
+};
+
+}  // namespace
+
 double SpeedCostBound(const CostContext& cx, const double* speeds_mps, int num_samples) {
   const double inv_dt = 1.0 / cx.dt_s;
   double vel = 0.0, accel = 0.0;
+  SpeedReference ref(cx);
   for (int i = 1; i < num_samples; ++i) {
-    const double dv = cx.target_speed_mps - speeds_mps[i];
+    const double dv = ref.Next(speeds_mps[i - 1], speeds_mps[i]) - speeds_mps[i];
     vel += dv * dv;
     accel += std::abs(speeds_mps[i] - speeds_mps[i - 1]) * inv_dt;
   }
@@ -186,10 +213,11 @@ CostTerms EvaluateCostWithoutProximity(const CostContext& cx, const dynamics::Ki
   const double margin = 0.5 * cx.ego.width_m - w.road_edge_tolerance_m;
   const double left_edge = lr.offset_m[2] + lr.half_width_m[2] - margin;
   const double right_edge = lr.offset_m[0] - lr.half_width_m[0] + margin;
+  SpeedReference ref(cx);
   for (int i = 1; i < num_samples; ++i) {
     const dynamics::KinematicState& s = traj[i];
     const Vec2 p(s.x_m, s.y_m);
-    const double dv = cx.target_speed_mps - s.speed_mps;
+    const double dv = ref.Next(traj[i - 1].speed_mps, s.speed_mps) - s.speed_mps;
     vel += dv * dv;
     double lat = 0.0;
     const int idx = lr.Locate(p, &hint, &lat);

@@ -3,7 +3,16 @@
 //
 //   C = sum_{i=1..I} c_path(i) + c_cmft(i) + c_mnvr(i) + c_prox(i)
 //
-//   c_path  = w_vel (v' - v_i)^2 + w_drift ||p_i - l_p||^2   (+ w_prog c_prog at i = I)
+//   c_path  = w_vel (v'_i - v_i)^2 + w_drift ||p_i - l_p||^2   (+ w_prog c_prog at i = I)
+//             v'_i = v' without a binding stop; with one d ahead (where the
+//             ego must be at rest) v'_i = min(v', NextSpeed(d - s_{i-1}, v_{i-1})),
+//             s_i the distance the candidate has covered by sample i
+//             (trapezoids of its speeds): the braking curve the guiding path
+//             caps v' with now, read where the candidate is (the stopping
+//             control of sampling.h steps at exactly this). Against a
+//             constant v' the candidate that brakes to rest at the point
+//             pays for every sample it is slower than v', and one creeping
+//             toward it at d / tau pays less;
 //             c_prog = ||p_tar - p_I,tar|| / ||p_tar||, p_tar the displacement that
 //             following the guiding arc at v' for the horizon gives, p_I,tar the
 //             projection of the final displacement p_I - p_0 onto p_tar; ||p_tar|| is
@@ -47,6 +56,7 @@
 #include "controller/control_obstacle.h"
 #include "controller/prediction.h"
 #include "controller/road_map.h"
+#include "controller/stop_point.h"
 
 namespace autonovi {
 
@@ -134,6 +144,10 @@ struct CostContext {
   EgoShape ego;                 // the real (uninflated) ego box (width also used for c_road)
   CostWeights weights;          // already scaled by the behaviour state
   double target_speed_mps = 0.0;  // v'
+  // The binding stop: the ego at rest this far ahead (+inf: none), and the
+  // braking curve v'_i follows to it.
+  double stop_distance_m = std::numeric_limits<double>::infinity();
+  BrakingCurve stop_braking;
   Vec2 target_displacement = Vec2::Zero();  // p_tar
   double dt_s = 0.1;
 };

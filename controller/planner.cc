@@ -88,7 +88,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   out->timing.sampling_ms = timer.Lap();
   out->timing.candidates = candidates_.size();
   // 7. Selection.
-  PrepareCost(sit, changing, target, weights);
+  PrepareCost(ego, sit, stop, changing, target, weights);
   const int chosen = Select(ego, stop, params, changing, prune, &timer, out);
   // 8. Feedback: path clear for the rules, the command, a lane change started by the choice.
   UpdatePathClear(snapshot, state, want_trace ? &out->trace.path : nullptr);
@@ -162,6 +162,7 @@ const StopPoint* Planner::ProposeStops(const WorldSnapshot& snapshot, const Situ
   in.front_s_m = snapshot.ego.lane_s_m + 0.5 * snapshot.ego.box.length_m;
   in.ego_speed_mps = snapshot.ego.speed_mps;
   in.horizon_s = config_.grid.horizon_s;
+  in.braking = Braking();
   ProposePedestrianStop(in, config_.pedestrian, neighbors_, state.pedestrian, &stops_);
   ProposeBlockerStop(in, config_.blocker, config_.prediction, neighbors_, &stops_);
   return Arbitrate(stops_);
@@ -187,6 +188,21 @@ BehaviorResult Planner::Behave(const WorldSnapshot& snapshot, const dynamics::Ki
   bin.chose_to_stay = state.chose_to_stay;
   bin.no_feasible_candidate = state.no_feasible_candidate;
   return StepBehavior(config_.behavior, bin, state.behavior);
+}
+
+BrakingCurve Planner::Braking() const {
+  return BrakingCurve{config_.rules.stop_decel_mps2, config_.grid.dt_s};
+}
+
+double Planner::StopRest(const StopPoint* stop, const dynamics::KinematicState& ego) const {
+  // The collision check keeps safety_margin_m from the virtual obstruction.
+  // The box's front corners reach (w / 2) |sin(heading error)| ahead of its
+  // front centre: kRestSlackM covers a heading error of 0.1 rad at a half
+  // width of 1 m (an ego ending a swerve or a lane change at the line).
+  const EgoShape shape{profile_.length_m, profile_.width_m, config_.box_ahead_of_com_m};
+  const Vec2 front = shape.BoxCenter(ego) + 0.5 * profile_.length_m * HeadingVector(ego.heading_rad);
+  constexpr double kRestSlackM = 0.1;
+  return RestDistance(map_, stop, front, config_.collision.safety_margin_m + kRestSlackM);
 }
 
 double Planner::SpeedCap(const StopPoint* stop, const BehaviorParams& params) const {
@@ -244,6 +260,8 @@ void Planner::Sample(const dynamics::KinematicState& ego, const PlannerState& st
   sin.dt_s = config_.grid.dt_s;
   sin.num_intervals = k_;
   sin.defer_rollouts = defer;
+  sin.stop_distance_m = StopRest(stop, ego);
+  sin.braking = Braking();
   SamplingBias bias;
   bias.steer_span_scale = params.lateral_sample_scale;
   bias.speed_span_scale = params.longitudinal_sample_scale;
@@ -259,7 +277,9 @@ void Planner::Sample(const dynamics::KinematicState& ego, const PlannerState& st
   SampleCandidates(sin, bias, profile_, config_.sampling, checker_, &candidates_);
 }
 
-void Planner::PrepareCost(const Situation& sit, bool changing, LaneId target, const CostWeights& weights) {
+void Planner::PrepareCost(const dynamics::KinematicState& ego, const Situation& sit,
+                          const StopPoint* stop, bool changing, LaneId target,
+                          const CostWeights& weights) {
   BuildLaneReference(map_, seq_, sit.ego_pos.s_m, config_.lane_reference_behind_m,
                      profile_.max_speed_mps * config_.grid.horizon_s + 10.0,
                      config_.lane_reference_step_m, config_.route.vclass, &lane_ref_);
@@ -290,6 +310,8 @@ void Planner::PrepareCost(const Situation& sit, bool changing, LaneId target, co
   cost_cx_.ego = EgoShape{profile_.length_m, profile_.width_m, config_.box_ahead_of_com_m};
   cost_cx_.weights = weights;
   cost_cx_.target_speed_mps = guide_.target_speed_mps;
+  cost_cx_.stop_distance_m = StopRest(stop, ego);
+  cost_cx_.stop_braking = Braking();
   cost_cx_.dt_s = config_.grid.dt_s;
 }
 
@@ -365,7 +387,8 @@ void Planner::Commit(const dynamics::KinematicState& ego, int chosen, PlannerSta
   } else {
     const Candidate& c = candidates_[chosen];
     const int used = selector_.used_samples();
-    out->target_speed_mps = c.speed_mps;
+    out->target_speed_mps = CommandSpeed(c, candidates_.traj(chosen));
+    out->target_accel_mps2 = CommandAccel(c, candidates_.traj(chosen), k_, config_.grid.dt_s);
     out->target_steer_rad = c.steer_rad;
     out->source = c.source;
     out->cost = selector_.costs()[static_cast<size_t>(chosen)];
@@ -413,6 +436,7 @@ void Planner::Emergency(const dynamics::KinematicState& ego, PlanResult* out) {
   v = std::min(v, ego.speed_mps);
   out->emergency = true;
   out->target_speed_mps = v;
+  out->target_accel_mps2 = 0.0;
   out->target_steer_rad = ego.steer_rad;
   out->source = CandidateSource::kEmergency;
   out->cost = CostTerms{};
@@ -448,6 +472,7 @@ void Planner::FillTrace(const Situation& sit, const PlannerState& state, PlanRes
     const Candidate& cand = candidates_[c];
     CandidateTrace& ct = tr.candidates[static_cast<size_t>(c)];
     ct.speed_mps = cand.speed_mps;
+    ct.stop_distance_m = cand.stop_distance_m;
     ct.steer_rad = cand.steer_rad;
     ct.source = cand.source;
     ct.fate = used > 0 ? selector_.fates()[static_cast<size_t>(c)] : CandidateFate::kCollides;

@@ -107,6 +107,7 @@ struct PlannerState {
 
 struct CandidateTrace {
   double speed_mps = 0.0;
+  double stop_distance_m = std::numeric_limits<double>::infinity();  // Candidate::stop_distance_m
   double steer_rad = 0.0;
   CandidateSource source = CandidateSource::kGrid;
   CandidateFate fate = CandidateFate::kInfeasible;
@@ -180,6 +181,7 @@ struct PlanTrace {
 
 struct PlanResult {
   double target_speed_mps = 0.0;   // v' of the chosen candidate
+  double target_accel_mps2 = 0.0;  // its planned acceleration there (CommandAccel)
   double target_steer_rad = 0.0;   // phi'
   BehaviorState behavior = BehaviorState::kLaneFollow;
   const char* behavior_reason = "";  // a string literal
@@ -240,13 +242,17 @@ class Planner {
   BehaviorResult Behave(const WorldSnapshot& snapshot, const dynamics::KinematicState& ego,
                         const Situation& sit, const StopPoint* stop, PlannerState& state) const;
   double SpeedCap(const StopPoint* stop, const BehaviorParams& params) const;
+  BrakingCurve Braking() const;                   // every stop's braking curve
+  // Where the ego must be at rest for the binding stop (RestDistance).
+  double StopRest(const StopPoint* stop, const dynamics::KinematicState& ego) const;
   void Guide(const dynamics::KinematicState& ego, const Situation& sit, bool changing,
              LaneId target, double cap, PlanResult* out);
   CostWeights BuildWorld(const dynamics::KinematicState& ego, const StopPoint* stop,
                          const BehaviorParams& params);
   void Sample(const dynamics::KinematicState& ego, const PlannerState& state, const StopPoint* stop,
               const BehaviorParams& params, double cap, bool defer);
-  void PrepareCost(const Situation& sit, bool changing, LaneId target, const CostWeights& weights);
+  void PrepareCost(const dynamics::KinematicState& ego, const Situation& sit, const StopPoint* stop,
+                   bool changing, LaneId target, const CostWeights& weights);
   int Select(const dynamics::KinematicState& ego, const StopPoint* stop, const BehaviorParams& params,
              bool changing, bool prune, StageTimer* timer, PlanResult* out);
   void UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state, PathClearTrace* trace) const;

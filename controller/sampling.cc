@@ -12,6 +12,7 @@ const char* ToString(CandidateSource s) {
     case CandidateSource::kGrid: return "grid";
     case CandidateSource::kPrevious: return "previous";
     case CandidateSource::kEmergency: return "emergency";
+    case CandidateSource::kStop: return "stop";
   }
   return "grid";
 }
@@ -31,13 +32,33 @@ int CandidateSet::Add(const Candidate& c) {
   return static_cast<int>(cands_.size()) - 1;
 }
 
+double StopTarget(double target_mps, double stop_distance_m, const BrakingCurve& curve,
+                  double covered_m, double v_mps, double dt_s) {
+  if (!std::isfinite(stop_distance_m)) return target_mps;
+  return std::min(target_mps, curve.NextSpeed(stop_distance_m - covered_m, v_mps, dt_s));
+}
+
 void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_rad, double dt_s,
              int num_intervals, const dynamics::DynamicsProfile& profile,
-             dynamics::KinematicState* out) {
+             dynamics::KinematicState* out, double stop_distance_m, const BrakingCurve& curve) {
   out[0] = x0;
+  double covered = 0.0;
   for (int i = 1; i <= num_intervals; ++i) {
-    out[i] = dynamics::EvolveToward(out[i - 1], speed_mps, steer_rad, dt_s, profile);
+    const double v = out[i - 1].speed_mps;
+    const double v_t = StopTarget(speed_mps, stop_distance_m, curve, covered, v, dt_s);
+    out[i] = dynamics::EvolveToward(out[i - 1], v_t, steer_rad, dt_s, profile);
+    covered += 0.5 * dt_s * (v + out[i].speed_mps);
   }
+}
+
+double CommandSpeed(const Candidate& c, const dynamics::KinematicState* traj) {
+  return std::isfinite(c.stop_distance_m) && c.rolled_out ? traj[1].speed_mps : c.speed_mps;
+}
+
+double CommandAccel(const Candidate& c, const dynamics::KinematicState* traj, int num_intervals,
+                    double dt_s) {
+  if (!std::isfinite(c.stop_distance_m) || !c.rolled_out || num_intervals < 2 || !(dt_s > 0.0)) return 0.0;
+  return (traj[2].speed_mps - traj[1].speed_mps) / dt_s;
 }
 
 void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, int num_intervals,
@@ -47,6 +68,7 @@ void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, in
   k_ = num_intervals;
   p_ = profile;
   speed_keys_.clear();
+  stop_keys_.clear();
   speed_rows_.clear();
   steer_keys_.clear();
   steer_rows_.clear();
@@ -54,6 +76,7 @@ void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, in
   const size_t keys = static_cast<size_t>(std::max(0, max_keys));
   const size_t row = static_cast<size_t>(std::max(0, num_intervals) + 1);
   speed_keys_.reserve(keys);
+  stop_keys_.reserve(keys);
   steer_keys_.reserve(keys);
   speed_rows_.reserve(keys * row);
   steer_rows_.reserve(keys * row);
@@ -65,22 +88,30 @@ double Clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi
 using dynamics::LastValue;
 }  // namespace
 
-const double* SeparableRollout::SpeedProfile(double speed_mps) {
+const double* SeparableRollout::SpeedProfile(double speed_mps, double stop_distance_m) {
   const size_t row = static_cast<size_t>(k_ + 1);
+  const bool stop = std::isfinite(stop_distance_m);
   for (size_t j = 0; j < speed_keys_.size(); ++j) {
-    if (speed_keys_[j] == speed_mps) return speed_rows_.data() + j * row;
+    if (speed_keys_[j] == speed_mps && (stop ? stop_keys_[j] == stop_distance_m : !std::isfinite(stop_keys_[j])))
+      return speed_rows_.data() + j * row;
   }
   speed_keys_.push_back(speed_mps);
+  stop_keys_.push_back(stop_distance_m);
   speed_rows_.resize(speed_keys_.size() * row);
   double* v = speed_rows_.data() + (speed_keys_.size() - 1) * row;
-  // Speed half of dynamics::EvolveToward (deadbeat within A's envelope).
+  // Speed half of dynamics::EvolveToward (deadbeat within A's envelope)
+  // toward StopTarget, as the plain Rollout steps it.
   const double vmax = p_->max_speed_mps;
-  const double v_t = Clamp(speed_mps, 0.0, vmax);
+  double v_t = Clamp(speed_mps, 0.0, vmax);
   v[0] = x0_.speed_mps;
+  double covered = 0.0;
   LastValue up, down;  // once the target is reached v repeats: A is not re-evaluated
   for (int i = 1; i <= k_; ++i) {
     const double vi = v[i - 1];
-    if (vi == v_t) {  // reached: a = +0 from here on, so v stays what vi + 0 gives
+    if (stop) {
+      if (i > 1) covered += 0.5 * dt_ * (v[i - 2] + vi);
+      v_t = Clamp(StopTarget(speed_mps, stop_distance_m, curve_, covered, vi, dt_), 0.0, vmax);
+    } else if (vi == v_t) {  // reached: a = +0 from here on, so v stays what vi + 0 gives
       std::fill(v + i, v + k_ + 1, Clamp(vi + 0.0, 0.0, vmax));
       break;
     }
@@ -133,8 +164,9 @@ const double* SeparableRollout::SteerProfile(double steer_rad, const double** ta
   return phi;
 }
 
-void SeparableRollout::Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out) {
-  const double* v = SpeedProfile(speed_mps);
+void SeparableRollout::Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out,
+                               double stop_distance_m) {
+  const double* v = SpeedProfile(speed_mps, stop_distance_m);
   const double* tn = nullptr;
   const double* phi = SteerProfile(steer_rad, &tn);
   const double inv_l = 1.0 / std::max(p_->wheelbase_m, 1e-9);
@@ -324,6 +356,22 @@ void AddWide(const Context& cx, int count) {
   }
 }
 
+// 5. The stopping control (header): at rest stop_distance_m ahead.
+bool WantsStopCandidate(const SamplingInput& in) {
+  return in.stop_distance_m > 0.0 && std::isfinite(in.stop_distance_m) && in.guide_speed_mps > 0.0;
+}
+
+void AddStopCandidate(const Context& cx) {
+  Candidate c;
+  c.speed_mps = std::clamp(cx.in.guide_speed_mps, 0.0, std::min(cx.bias.max_speed_mps, cx.profile.max_speed_mps));
+  c.stop_distance_m = cx.in.stop_distance_m;
+  c.steer_rad = std::clamp(cx.in.guide_steer_rad, -cx.profile.max_steer_rad, cx.profile.max_steer_rad);
+  c.source = CandidateSource::kStop;
+  c.feasible = cx.out->feasibility().Feasible(c.speed_mps, c.steer_rad);
+  const int idx = cx.out->Add(c);
+  if (!cx.in.defer_rollouts) cx.out->EnsureRollout(idx);
+}
+
 }  // namespace
 
 void CandidateSet::PopBack() { cands_.pop_back(); }
@@ -331,7 +379,7 @@ void CandidateSet::PopBack() { cands_.pop_back(); }
 void CandidateSet::EnsureRollout(int c) {
   Candidate& cand = cands_[static_cast<size_t>(c)];
   if (!cand.feasible || cand.rolled_out) return;
-  rollouts_.Rollout(cand.speed_mps, cand.steer_rad, traj(c));
+  rollouts_.Rollout(cand.speed_mps, cand.steer_rad, traj(c), cand.stop_distance_m);
   cand.rolled_out = true;
 }
 
@@ -341,6 +389,7 @@ void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
   const int total = std::max(1, config.candidate_count);
   out->Reset(in.num_intervals + 1, total + 2);
   out->rollouts().Reset(in.ego, in.dt_s, in.num_intervals, &profile, total + 2);
+  out->rollouts().set_braking(in.braking);
   out->feasibility().Reset(&profile, in.ego, Horizon(in), total + 2);
   const Context cx{in, bias, profile, config, out};
   AddGuideCandidate(cx, checker);
@@ -348,10 +397,12 @@ void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
                                                     : config.previous_fraction;
   const int n_prev =
       in.has_previous ? std::clamp(static_cast<int>(std::lround(total * frac)), 0, total - 1) : 0;
-  const int n_wide = std::clamp(WideCount(cx), 0, std::max(0, total - 1 - n_prev - 1));
-  AddGrid(cx, total - 1 - n_prev - n_wide);
+  const int n_stop = WantsStopCandidate(in) && total - 1 - n_prev >= 2 ? 1 : 0;
+  const int n_wide = std::clamp(WideCount(cx), 0, std::max(0, total - 1 - n_prev - n_stop - 1));
+  AddGrid(cx, total - 1 - n_prev - n_stop - n_wide);
   AddPrevious(cx, n_prev);
   if (n_wide > 0) AddWide(cx, n_wide);
+  if (n_stop > 0) AddStopCandidate(cx);
 }
 
 }  // namespace autonovi

@@ -11,7 +11,17 @@
 //      (clamped), phi = atan(L kappa); the behaviour state scales and biases it;
 //   3. a small grid around the previous step's solution (v_{t-1}, phi_{t-1});
 //   4. a few wide-steer candidates (swerves, braking and steering combined) out
-//      to the profile's lateral limit a_lat,max / v^2 when that exceeds the grid.
+//      to the profile's lateral limit a_lat,max / v^2 when that exceeds the grid;
+//   5. with a stop point binding (SamplingInput::stop_distance_m), the stopping
+//      control: target v' at phi', capped at every step by the braking curve
+//      to rest d ahead (BrakingCurve::NextSpeed of the distance left), so the
+//      ego drives on at v', brakes at b and comes to rest d ahead. Every
+//      other candidate holds a constant target over the horizon, and one that
+//      stays clear of a stop d ahead has v_c <= d / tau: alone they re-impose
+//      the creep the paper's d / tau cap gives (d decays as exp(-t / tau),
+//      about 10 s for the last metres). S judges it as the constant v'
+//      candidate: its target is never above v', so its speeds never exceed
+//      that candidate's, nor its lateral accelerations.
 // Each candidate is discarded when S (profile.Feasible) rejects it; otherwise it
 // is forward-integrated with q at the sample times t_i = i dt, i = 0..K.
 #pragma once
@@ -21,6 +31,7 @@
 #include <vector>
 
 #include "controller/control_obstacle.h"
+#include "controller/stop_point.h"
 #include "dynamics/profile.h"
 
 namespace autonovi {
@@ -57,11 +68,14 @@ struct SamplingBias {
   double max_speed_mps = std::numeric_limits<double>::infinity();  // hard cap (rules, waiting)
 };
 
-enum class CandidateSource : std::uint8_t { kGuide, kGrid, kPrevious, kEmergency };
+enum class CandidateSource : std::uint8_t { kGuide, kGrid, kPrevious, kEmergency, kStop };
 const char* ToString(CandidateSource s);
 
 struct Candidate {
   double speed_mps = 0.0;   // v_c
+  // +inf: v_c is the target at every step; finite (the stopping control):
+  // the target is capped by the braking curve to rest this far ahead (StopTarget).
+  double stop_distance_m = std::numeric_limits<double>::infinity();
   double steer_rad = 0.0;   // phi_c
   CandidateSource source = CandidateSource::kGrid;
   bool feasible = false;    // S(u_c, X)
@@ -69,10 +83,31 @@ struct Candidate {
   CollisionHit hit;         // first collision within the full horizon
 };
 
-// Forward-integrates q from x0: out[0] = x0, out[i] = q(out[i-1], u, dt).
+// A candidate's speed target for the step after speed v, with `covered_m`
+// driven since sample 0: v_c, capped for a stopping control by
+// curve.NextSpeed(stop_distance_m - covered_m, v, dt).
+double StopTarget(double target_mps, double stop_distance_m, const BrakingCurve& curve,
+                  double covered_m, double v_mps, double dt_s);
+
+// Forward-integrates q from x0: out[0] = x0, out[i] = q(out[i-1], u_i, dt)
+// with u_i = (StopTarget(v_c, ...) from state i-1, phi_c); the distance
+// covered is summed by trapezoids of the speeds.
 void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_rad, double dt_s,
              int num_intervals, const dynamics::DynamicsProfile& profile,
-             dynamics::KinematicState* out);
+             dynamics::KinematicState* out,
+             double stop_distance_m = std::numeric_limits<double>::infinity(),
+             const BrakingCurve& curve = BrakingCurve{});
+
+// The speed command the trackers follow for candidate c with trajectory
+// `traj`: v_c, or for a stopping control the speed its profile reaches after
+// one dt (the target of its first step).
+double CommandSpeed(const Candidate& c, const dynamics::KinematicState* traj);
+// The acceleration that command carries (the speed loop's feed-forward): for
+// a stopping control the profile's acceleration over its second step, where
+// the trackers are headed once at the command; 0 for a set-point v_c, which
+// the rollout reaches and then holds.
+double CommandAccel(const Candidate& c, const dynamics::KinematicState* traj, int num_intervals,
+                    double dt_s);
 
 // The same rollouts for many controls from one start state, separably.
 // dynamics::EvolveToward steps the speed by the deadbeat acceleration
@@ -95,11 +130,14 @@ class SeparableRollout {
   // speeds and steerings (no allocation once that many have been seen).
   void Reset(const dynamics::KinematicState& x0, double dt_s, int num_intervals,
              const dynamics::DynamicsProfile* profile, int max_keys = 0);
-  void Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out);
+  void Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out,
+               double stop_distance_m = std::numeric_limits<double>::infinity());
+  void set_braking(const BrakingCurve& curve) { curve_ = curve; }
   int num_speed_profiles() const { return static_cast<int>(speed_keys_.size()); }
   int num_steer_profiles() const { return static_cast<int>(steer_keys_.size()); }
-  // v_0..v_K: the speeds of every Rollout toward this target speed.
-  const double* SpeedProfile(double speed_mps);
+  // v_0..v_K: the speeds of every Rollout toward this target speed (and stop).
+  const double* SpeedProfile(double speed_mps,
+                             double stop_distance_m = std::numeric_limits<double>::infinity());
 
  private:
   const double* SteerProfile(double steer_rad, const double** tan_mid);  // phi_0..phi_K
@@ -107,7 +145,8 @@ class SeparableRollout {
   double dt_ = 0.1;
   int k_ = 0;
   const dynamics::DynamicsProfile* p_ = nullptr;
-  std::vector<double> speed_keys_, speed_rows_;   // rows of K + 1
+  BrakingCurve curve_;
+  std::vector<double> speed_keys_, stop_keys_, speed_rows_;   // rows of K + 1
   std::vector<double> steer_keys_, steer_rows_, tan_rows_;  // rows of K + 1
 };
 
@@ -153,6 +192,10 @@ struct SamplingInput {
   // rollout (rolled_out false) for CandidateSet::EnsureRollout on demand; the
   // guide candidate is always rolled out (its projection checks collisions).
   bool defer_rollouts = false;
+  // Distance from the ego to where it must be at rest (the binding stop
+  // point, less what the collision check keeps clear ahead): +inf without one.
+  double stop_distance_m = std::numeric_limits<double>::infinity();
+  BrakingCurve braking;           // of the stopping control (stop_point.h)
 };
 
 // Fills `out` with the candidates (feasibility decided, feasible ones rolled

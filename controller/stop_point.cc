@@ -1,6 +1,9 @@
 #include "controller/stop_point.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace autonovi {
 
@@ -32,14 +35,34 @@ const StopPoint* Arbitrate(const StopList& stops) {
   return best;
 }
 
+double BrakingCurve::SpeedWithin(double distance_m) const {
+  if (!(decel_mps2 > 0.0) || !(reaction_s >= 0.0) || !std::isfinite(distance_m)) {
+    throw std::invalid_argument("stop_point: the braking curve needs a finite distance, b > 0 and t_r >= 0");
+  }
+  if (!(distance_m > 0.0)) return 0.0;
+  const double b = decel_mps2, t = reaction_s;
+  return b * (std::sqrt(t * t + 2.0 * distance_m / b) - t);
+}
+
+double RestDistance(const RoadMap& map, const StopPoint* stop, const Vec2& front,
+                    double clearance_m) {
+  if (stop == nullptr) return std::numeric_limits<double>::infinity();
+  if (stop->occupant == StopOccupant::kObject || stop->lane == kNone) return stop->distance_m;
+  const double s = std::min(stop->wall_s_m, map.lane_length(stop->lane));
+  const Vec2 face = map.PointOnLane(stop->lane, s);
+  const double h = map.HeadingOnLane(stop->lane, s);
+  const double ahead = (face - front).dot(Vec2(std::cos(h), std::sin(h)));
+  return std::min(stop->distance_m, ahead - clearance_m);
+}
+
 StopPoint MakeStop(const RoadMap& map, LaneId lane, double s_m, double distance_m,
-                   double horizon_s, RuleReason reason) {
+                   const BrakingCurve& braking, RuleReason reason) {
   StopPoint p;
   p.lane = lane;
   p.s_m = s_m;
   p.wall_s_m = s_m;
   p.distance_m = distance_m;
-  p.speed_cap_mps = std::max(distance_m, 0.0) / horizon_s;
+  p.speed_cap_mps = braking.SpeedWithin(distance_m);
   p.reason = reason;
   if (lane != kNone) p.point = map.PointOnLane(lane, std::min(s_m, map.lane_length(lane)));
   return p;

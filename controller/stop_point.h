@@ -8,10 +8,17 @@
 // trace.
 //
 // The rule that binds: every proposed point must be respected, and a point
-// d metres ahead caps v' at d / tau (paper, "Traffic Rules": "v' is set to
-// the speed that will reach the stopping point at tau seconds"), so the
-// binding point is the one asking the lowest speed cap; on a tie the nearer
-// one (it is reached first), then the one proposed first.
+// d metres ahead caps v' at the braking curve (BrakingCurve): the speed from
+// which a driver who holds it for one planning step and then brakes at the
+// comfortable b (TrafficRuleConfig::stop_decel_mps2) comes to rest within d.
+// The binding point is the one asking the lowest speed cap; on a tie the
+// nearer one (it is reached first), then the one proposed first.
+// The paper caps v' at d / tau ("the speed that will reach the stopping point
+// at tau seconds"). Applied at every update that is v = d / tau, so d decays
+// as exp(-t / tau) and the ego never arrives: from 3 m/s the full stop a stop
+// sign asks (0.1 m/s) took tau ln 30, about 10 s, at every stop sign of the
+// city. On the braking curve the ego decelerates at b and stops at the point
+// in about v / b (traffic_rules_test RedStopsBeforeTheLineOnTheBrakingCurve).
 #pragma once
 
 #include <array>
@@ -78,6 +85,27 @@ struct StopPoint {
   double WallDistance() const { return distance_m + (wall_s_m - s_m); }
 };
 
+// The braking curve: the speed v from which holding v for the reaction time
+// t_r (the command stands until the next planning update) and then braking
+// at b comes to rest within d,
+//   v t_r + v^2 / (2 b) = d,  v = b (sqrt(t_r^2 + 2 d / b) - t_r)  (0 for d <= 0).
+// With t_r one update, a speed on it applied until the next update never
+// passes the point (it covers v t_r <= d); near the point v ~ d / t_r, so the
+// last metres close at the update rate, not at tau.
+struct BrakingCurve {
+  double decel_mps2 = 2.5;  // b
+  double reaction_s = 0.1;  // t_r: the planning step
+  // Throws std::invalid_argument unless d is finite, b > 0 and t_r >= 0.
+  double SpeedWithin(double distance_m) const;
+  // The speed for the step after one at v with `remaining_m` left to the
+  // rest point: SpeedWithin of what is left once the half of this step's
+  // trapezoid that v commits (v dt / 2) is taken off, so stepping at it and
+  // summing the distance by trapezoids never passes the point.
+  double NextSpeed(double remaining_m, double v_mps, double dt_s) const {
+    return SpeedWithin(remaining_m - 0.5 * v_mps * dt_s);
+  }
+};
+
 // A small fixed-capacity list of proposals (no allocation per update).
 class StopList {
  public:
@@ -104,8 +132,18 @@ class StopList {
 const StopPoint* Arbitrate(const StopList& stops);
 
 // A stop at arc length s_m on `lane`, distance_m ahead of the ego front,
-// capped at d / tau (d clamped at 0), with the virtual obstruction at s_m.
+// capped by the braking curve at d, with the virtual obstruction at s_m.
 StopPoint MakeStop(const RoadMap& map, LaneId lane, double s_m, double distance_m,
-                   double horizon_s, RuleReason reason);
+                   const BrakingCurve& braking, RuleReason reason);
+// Where the ego must be at rest for `stop` (nullptr: +inf), from its front
+// bumper at `front` heading along `heading_rad`: the stop point, and for a
+// line stop no farther than its virtual obstruction less clearance_m (what
+// the collision check keeps clear of an obstruction:
+// CollisionConfig::safety_margin_m). The obstruction's distance is measured
+// from the planner's own pose, along the lane's heading there, not taken from
+// distance_m: the sensed arc length of the front may differ from it by the
+// simulator's rounding of the pose.
+double RestDistance(const RoadMap& map, const StopPoint* stop, const Vec2& front,
+                    double clearance_m);
 
 }  // namespace autonovi

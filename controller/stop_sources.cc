@@ -116,7 +116,7 @@ void ProposePedestrianStop(const StopSourceInput& in, const PedestrianStopConfig
   // the ego stopped, or no longer ahead on the lane sequence.
   if (!latched_seen) state.id.clear();
   if (best.lane == kNone) return;
-  stops->push_back(MakeStop(map, best.lane, std::max(0.0, best.s), best.d, in.horizon_s,
+  stops->push_back(MakeStop(map, best.lane, std::max(0.0, best.s), best.d, in.braking,
                             RuleReason::kPedestrian));
 }
 
@@ -187,7 +187,7 @@ void ProposeBlockerStop(const StopSourceInput& in, const BlockerStopConfig& cfg,
     }
   }
   if (best_lane == kNone) return;
-  StopPoint p = MakeStop(*in.map, best_lane, std::max(0.0, best_s), best_d, in.horizon_s,
+  StopPoint p = MakeStop(*in.map, best_lane, std::max(0.0, best_s), best_d, in.braking,
                          RuleReason::kBlocked);
   p.occupant = StopOccupant::kObject;
   stops->push_back(p);

@@ -82,6 +82,7 @@ struct StopSourceInput {
   double front_s_m = 0.0;                      // ego front on lanes->front()
   double ego_speed_mps = 0.0;
   double horizon_s = 3.0;                      // tau
+  BrakingCurve braking;                        // every stop's cap (stop_point.h)
 };
 
 // The pedestrian stop (if any) is appended to `stops`; updates the latch.

@@ -6,13 +6,6 @@
 
 namespace autonovi {
 
-double SpeedToReachStop(double distance_m, double horizon_s) {
-  if (!(horizon_s > 0.0) || !std::isfinite(distance_m)) {
-    throw std::invalid_argument("traffic_rules: SpeedToReachStop needs finite distance and tau > 0");
-  }
-  return std::max(distance_m, 0.0) / horizon_s;
-}
-
 double RequiredDecel(double speed_mps, double distance_m) {
   if (speed_mps <= 0.0) return 0.0;
   if (distance_m <= 0.0) return kNoSpeedCap;
@@ -118,19 +111,17 @@ struct Ctx {
   RuleReason note = RuleReason::kNoRule;  // what the rules saw when nothing stops the ego (log)
   bool standing_at_wrong_lane = false;    // this update (TrafficRuleState::wrong_lane_standing_since_s)
 
-  double tau() const { return in.grid.horizon_s; }
   bool any_stop() const { return !out.stops.empty(); }
   // The binding proposal so far (nullptr: none).
   const StopPoint* binding() const { return Arbitrate(out.stops); }
 };
 
 // Proposes the stop at a line `line_distance_m` ahead on `lane` (the stop
-// point stop_margin_m before it), capped at d / tau.
+// point stop_margin_m before it), capped by the braking curve.
 StopPoint& CapToStop(Ctx& c, LaneId lane, double line_distance_m, RuleReason reason) {
   const double d = line_distance_m - c.cfg.stop_margin_m;
   const double s = lane != kNone ? std::max(0.0, c.map.StopLineS(lane) - c.cfg.stop_margin_m) : 0.0;
-  SpeedToReachStop(d, c.tau());  // checks d and tau
-  c.out.stops.push_back(MakeStop(c.map, lane, s, d, c.tau(), reason));
+  c.out.stops.push_back(MakeStop(c.map, lane, s, d, BrakingCurve{c.cfg.stop_decel_mps2, c.in.grid.dt_s}, reason));
   return c.out.stops.back_mut();
 }
 

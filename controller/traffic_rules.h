@@ -5,8 +5,8 @@
 // guiding path's target speed (v' = min(speed limit, sqrt(mu r g), v_rule)):
 //   * red (and red-yellow): stop before the stop line. With d the distance
 //     from the ego's front bumper to the stop point (stop line minus
-//     stop_margin_m), v_rule = max(d, 0) / tau: "v' is set to the speed that
-//     will reach the stopping point at tau seconds". Green removes the cap.
+//     stop_margin_m), v_rule is the braking curve sqrt(2 b max(d, 0))
+//     (stop_point.h says why not the paper's d / tau). Green removes the cap.
 //   * yellow: stop as for red when the required deceleration v^2 / (2 d) is at
 //     most comfortable_decel_mps2, else proceed. The decision is latched for
 //     that light until it changes away from yellow.
@@ -93,8 +93,13 @@ constexpr double kNoSpeedCap = std::numeric_limits<double>::infinity();
 struct TrafficRuleConfig {
   // The front bumper stops this far before the line: the line stays visible
   // and a crossing's edge is not touched (pinned by traffic_rules_test
-  // RedStopsBeforeTheLineWithSpeedReachingItAtTau).
+  // RedStopsBeforeTheLineOnTheBrakingCurve).
   double stop_margin_m = 1.0;
+  // b of every stop point's braking curve (stop_point.h): comfortable
+  // braking, the guiding path's preview_decel_mps2, below the 3.4 m/s^2 that
+  // stopping-sight-distance design assumes of drivers (AASHTO) and within
+  // the comfort bound of -4.05 m/s^2. The stop sources take it from here.
+  double stop_decel_mps2 = 2.5;
   // Yellow: stop when v^2 / (2 d) needs at most this; 3 m/s^2 is the
   // deceleration traffic engineering assumes for the yellow interval (ITE:
   // 10 ft/s^2, about 3 m/s^2).
@@ -189,7 +194,7 @@ struct TrafficRuleInputs {
   // snapshot.junction->connection, else the approach lane's straight (or first)
   // connection.
   ConnectionId connection = kNone;
-  PlanningGrid grid;  // tau: a stop d ahead caps v' at d / tau
+  PlanningGrid grid;  // dt: the braking curve's reaction time (stop_point.h)
 };
 
 struct TrafficRuleResult {
@@ -210,8 +215,6 @@ struct TrafficRuleResult {
   int queue_position = -1;           // all-way: vehicles ahead of the ego in the queue
 };
 
-// Speed that reaches a point d metres ahead in tau seconds: max(d, 0) / tau.
-double SpeedToReachStop(double distance_m, double horizon_s);
 // Deceleration needed to stop within d from speed v: v^2 / (2 d) (+inf for d <= 0, v > 0).
 double RequiredDecel(double speed_mps, double distance_m);
 

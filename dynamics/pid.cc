@@ -17,10 +17,10 @@ double Pid::Update(double target, double measured, double dt_s, double feedforwa
   if (s.has_prev && dt_s > 0.0) deriv = -(measured - s.prev_measurement) / dt_s;
   s.prev_measurement = measured;
   s.has_prev = true;
+  const bool in_band = g_.integral_band <= 0.0 || std::fabs(e) <= g_.integral_band;
   const double u_unsat = feedforward + g_.kp * e + g_.ki * s.integral + g_.kd * deriv;
   const double u = Clamp(u_unsat, g_.out_min, g_.out_max);
   const bool pushing_sat = (u_unsat > g_.out_max && e > 0.0) || (u_unsat < g_.out_min && e < 0.0);
-  const bool in_band = g_.integral_band <= 0.0 || std::fabs(e) <= g_.integral_band;
   if (dt_s > 0.0 && in_band && !pushing_sat)
     s.integral = Clamp(s.integral + e * dt_s, -g_.integral_limit, g_.integral_limit);
   return u;
@@ -64,11 +64,13 @@ SpeedController::SpeedController(const VehicleParams& params, const DynamicsProf
       brake_max_(Clamp(profile.brake_pedal_max, 0.0, 1.0)),
       pid_(gains) {}
 
-// a_des = PID(v', v); F = m a_des + drag(v) + roll(v);
+// a_des = a' + PID(v', v); F = m a_des + drag(v) + roll(v);
 // u_t = F / min(F_drive, P / v) when F >= 0, F / F_brake otherwise.
-double SpeedController::Update(double target, double speed, double dt_s, PidState& st) const {
+double SpeedController::Update(double target, double speed, double dt_s, PidState& st,
+                               double accel_mps2) const {
   const double v = std::max(0.0, speed);
-  const double a_des = pid_.Update(target, v, dt_s, 0.0, st);
+  if (target <= pid_.gains().integral_band && st.integral > 0.0) st.integral = 0.0;
+  const double a_des = pid_.Update(target, v, dt_s, std::isfinite(accel_mps2) ? accel_mps2 : 0.0, st);
   const double resist = 0.5 * PhysicsConfig{}.air_density_kgpm3 * p_.drag_area_m2 * v * v +
                         p_.rolling_resistance * p_.mass_kg * kGravityMps2 * std::min(1.0, v / 0.1);
   // Holding still: brake rather than fight rolling resistance.

@@ -58,8 +58,17 @@ class SpeedController {
   SpeedController(const VehicleParams& params, const DynamicsProfile& profile);
   SpeedController(const VehicleParams& params, const DynamicsProfile& profile,
                   const PidGains& gains);
-  // Throttle/brake u_t for the physics model.
-  double Update(double target_speed_mps, double speed_mps, double dt_s, PidState& state) const;
+  // Throttle/brake u_t for the physics model. A target within the integral
+  // band of 0 is a stop: a positive integral (the drive-side residual learnt
+  // cruising against drag) is dropped, as it only holds the car against the
+  // brake (it held +1.1 m/s^2 and let a car coast into a standing one at
+  // 0.4 m/s; pid_test ANearStopTargetDropsTheDriveSideIntegral).
+  // accel_mps2 is the planned
+  // acceleration at the target (feed-forward into a_des): a P loop alone
+  // tracks a speed ramp of slope a with a lag of a / kp (1.25 m/s for a
+  // 2.5 m/s^2 stop at kp = 2), which a planned stop cannot afford.
+  double Update(double target_speed_mps, double speed_mps, double dt_s, PidState& state,
+                double accel_mps2 = 0.0) const;
 
  private:
   VehicleParams p_;

@@ -105,7 +105,7 @@ void PlanTraceWriter::Write(const RoadMap& map, double time_s, const dynamics::K
   nlohmann::json cands = nlohmann::json::array();
   for (const CandidateTrace& c : tr.candidates) {
     const CostTerms& t = c.cost;
-    nlohmann::json cj{{"speed_mps", c.speed_mps}, {"steer_rad", c.steer_rad},
+    nlohmann::json cj{{"speed_mps", c.speed_mps}, {"stop_distance_m", std::isfinite(c.stop_distance_m) ? nlohmann::json(c.stop_distance_m) : nlohmann::json(nullptr)}, {"steer_rad", c.steer_rad},
                       {"source", ToString(c.source)}, {"fate", ToString(c.fate)},
                       {"hit", c.hit_neighbor}, {"hit_time_s", c.hit_time_s},
                       {"cost", {{"vel", t.vel}, {"drift", t.drift}, {"prog", t.prog}, {"accel", t.accel},

@@ -407,7 +407,7 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
       bridge::ScopedStepPart timed(prof, bridge::StepPart::kControl);
       for (int i = 0; i < n_sub; ++i) {
         const double h = dt / n_sub;
-        u_t = speed_ctl.Update(plan.target_speed_mps, physics.speed_mps(), h, speed_pid);
+        u_t = speed_ctl.Update(plan.target_speed_mps, physics.speed_mps(), h, speed_pid, plan.target_accel_mps2);
         u_phi = steer_ctl.Update(plan.target_steer_rad, physics.state().steer_rad, h, steer_pid);
         physics.Step(u_t, u_phi, h);
       }

@@ -137,6 +137,38 @@ TEST(CostPath, SpeedDeficitCostsItsSquarePerCostedSample) {
   EXPECT_NEAR(Cost(s, Cruise(s, kTargetSpeed + 2.0)).vel, 1.5 * 4.0 * kCosted, 1e-9);
 }
 
+// With a binding stop d ahead, v'_i is the braking curve where the candidate
+// is: a candidate braking along it to rest at d pays no c_vel, and one
+// creeping at the d / tau that keeps a constant target clear of the point
+// pays for being slower than the curve lets it be.
+TEST(CostPath, WithAStopTheReferenceIsTheBrakingCurveWhereTheCandidateIs) {
+  Scene s;
+  s.cx.stop_distance_m = 8.0;
+  s.cx.stop_braking = BrakingCurve{2.5, kDt};
+  // Speeds stepped exactly as the stopping control steps them.
+  std::vector<double> v(kSamples);
+  v[0] = s.cx.stop_braking.SpeedWithin(8.0);
+  double covered = 0.0;
+  for (int i = 1; i < kSamples; ++i) {
+    v[i] = std::min(kTargetSpeed, s.cx.stop_braking.NextSpeed(8.0 - covered, v[i - 1], kDt));
+    covered += 0.5 * kDt * (v[i - 1] + v[i]);
+  }
+  EXPECT_LE(covered, 8.0 + 1e-9);
+  std::vector<double> x(kSamples, kX0);
+  for (int i = 1; i < kSamples; ++i) x[i] = x[i - 1] + 0.5 * kDt * (v[i - 1] + v[i]);
+  const auto on_curve = Along(s, [&](int i) { return x[i]; }, [](int) { return 0.0; }, [&](int i) { return v[i]; });
+  EXPECT_NEAR(Cost(s, on_curve).vel, 0.0, 1e-12);
+  const double creep = 8.0 / (kDt * kIntervals);
+  const CostTerms c = Cost(s, Cruise(s, creep));
+  EXPECT_GT(c.vel, 10.0);
+  // Without the stop the same creep pays the full (v' - v)^2.
+  s.cx.stop_distance_m = std::numeric_limits<double>::infinity();
+  EXPECT_NEAR(Cost(s, Cruise(s, creep)).vel, (kTargetSpeed - creep) * (kTargetSpeed - creep) * kCosted, 1e-9);
+  // The speed bound the pruning relies on follows the same reference.
+  s.cx.stop_distance_m = 8.0;
+  EXPECT_EQ(SpeedCostBound(s.cx, v.data(), kSamples), Cost(s, on_curve).vel + Cost(s, on_curve).accel);
+}
+
 // c_drift = w_drift ||p_i - l_p||^2 per costed sample: squared, not absolute,
 // on either side, and sample 0 is not costed.
 TEST(CostPath, DriftIsTheSquaredOffsetFromTheCentreLine) {

@@ -166,6 +166,37 @@ TEST(Planner, RedLightStopsBeforeTheLineGreenMovesOff) {
   EXPECT_GT(sim.ego.speed_mps, 2.0);
 }
 
+// A stop is made on the braking curve (stop_point.h): the ego keeps its speed
+// until the curve asks it to brake, brakes at about b and stands at the line
+// within about v / b. The paper's d / tau cap took tau ln(v / 0.1), 14 s
+// from 12 m/s, for the same stop, and the last 2 m alone about 10 s.
+TEST(Planner, RedLightStopIsMadeOnTheBrakingCurveNotByCreeping) {
+  Sim sim(MakeStraightRoad(1, 300.0, 13.89));
+  sim.ego = MakeEgo(140.0, 1.6, 0.0, 12.0);
+  const LaneId lane = sim.map.FindLane("in_0");
+  int braking = -1, stopped = -1;
+  for (int i = 0; i < 250 && stopped < 0; ++i) {
+    SignalAhead s;
+    s.tls_id = "J";
+    s.lane = lane;
+    s.state = SignalState::kRed;
+    s.distance_m = 300.0 - (sim.ego.x_m + 0.5 * sim.profile.length_m);
+    sim.snap.signal = s;
+    const double v = sim.ego.speed_mps;
+    sim.Step();
+    ASSERT_LT(sim.ego.x_m + 0.5 * sim.profile.length_m, 300.0) << "crossed the line at step " << i;
+    if (braking < 0 && sim.ego.speed_mps < v - 0.05) braking = i;
+    if (sim.ego.speed_mps < 0.1) stopped = i;
+  }
+  ASSERT_GE(braking, 0);
+  ASSERT_GE(stopped, 0) << "no full stop in 25 s";
+  const double brake_s = 0.1 * (stopped - braking);
+  EXPECT_LT(brake_s, 13.89 / 2.5 + 1.5);  // at most v / b from the top speed, plus the last metres
+  // At rest just short of the line: the stop margin (1 m), the collision
+  // check's clearance from the virtual wall and the planner's slack.
+  EXPECT_GT(sim.ego.x_m + 0.5 * sim.profile.length_m, 300.0 - 1.6);
+}
+
 // Standing at the end of a wrong lane with less road left than it takes to
 // steer out of it (traffic_rules.h, wrong_lane_min_room_m): the lane change
 // can no longer release the wrong-lane stop, so the ego drives on through its

@@ -68,6 +68,38 @@ TEST(SeparableRollout, MatchesEvolveTowardStepByStep) {
   EXPECT_LT(worst_v, 1e-12);
 }
 
+// The stopping control's profile (a target capped by the braking curve at
+// the distance covered) is also computed once per (target, stop distance)
+// and equals the step-by-step rollout.
+TEST(SeparableRollout, StoppingProfilesMatchEvolveToward) {
+  const dynamics::DynamicsProfile p = testing::TestProfile();
+  const BrakingCurve curve{2.5, 0.1};
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> v0(0.0, 20.0), s0(-0.2, 0.2), d0(0.05, 80.0);
+  SeparableRollout sep;
+  std::vector<KinematicState> ref(31), fast(31);
+  double worst = 0.0;
+  for (int trial = 0; trial < 40; ++trial) {
+    KinematicState x0;
+    x0.heading_rad = 0.1 * trial;
+    x0.speed_mps = v0(rng);
+    x0.steer_rad = s0(rng);
+    sep.Reset(x0, 0.1, 30, &p);
+    sep.set_braking(curve);
+    const double d = d0(rng), v = x0.speed_mps + 3.0;
+    for (double stop : {d, d, std::numeric_limits<double>::infinity()}) {
+      Rollout(x0, v, 0.05, 0.1, 30, p, ref.data(), stop, curve);
+      sep.Rollout(v, 0.05, fast.data(), stop);
+      for (int i = 0; i <= 30; ++i) {
+        worst = std::max({worst, std::abs(ref[i].x_m - fast[i].x_m), std::abs(ref[i].y_m - fast[i].y_m),
+                          std::abs(ref[i].speed_mps - fast[i].speed_mps)});
+      }
+    }
+    EXPECT_EQ(sep.num_speed_profiles(), 2);  // the repeated stop reuses its profile
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
 BoxPair RandomPair(std::mt19937& rng, double* dx, double* dy) {
   std::uniform_real_distribution<double> ang(-3.2, 3.2), len(0.3, 12.0), wid(0.3, 3.0),
       off(-12.0, 12.0);

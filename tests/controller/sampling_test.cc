@@ -418,7 +418,73 @@ TEST(SamplingFeasibility, DeferredRolloutsWaitForEnsureRollout) {
   EXPECT_GT(deferred, 10);
 }
 
+// The stopping control (header item 5): v' capped by the braking curve to
+// rest d ahead. From 6 m/s with 10 m left it holds v' until the curve
+// (7.8 m), then brakes at about b and stands at most d on, within the 3 s
+// horizon; without a stop it is not there.
+TEST(SamplingStop, TheStoppingControlDrivesOnThenBrakesToRestAtTheStopDistance) {
+  Scene s;
+  s.in.ego = testing::MakeEgo(0.0, 0.0, 0.0, 6.0);
+  s.in.guide_speed_mps = 6.0;
+  s.Sample();
+  EXPECT_EQ(s.Count(CandidateSource::kStop), 0);
+  s.in.stop_distance_m = 10.0;
+  s.in.braking = BrakingCurve{2.5, 0.1};
+  s.Sample();
+  ASSERT_EQ(s.Count(CandidateSource::kStop), 1);
+  EXPECT_EQ(s.out.size(), s.config.candidate_count);  // taken out of the grid's share
+  int c = 0;
+  while (s.out[c].source != CandidateSource::kStop) ++c;
+  ASSERT_TRUE(s.out[c].feasible);
+  ASSERT_TRUE(s.out[c].rolled_out);
+  EXPECT_DOUBLE_EQ(s.out[c].stop_distance_m, 10.0);
+  const KinematicState* tr = s.out.traj(c);
+  double covered = 0.0, hardest = 0.0;
+  for (int i = 1; i <= s.in.num_intervals; ++i) {
+    covered += 0.5 * s.in.dt_s * (tr[i - 1].speed_mps + tr[i].speed_mps);
+    hardest = std::min(hardest, (tr[i].speed_mps - tr[i - 1].speed_mps) / s.in.dt_s);
+    EXPECT_LE(tr[i].speed_mps, 6.0 + 1e-9);
+  }
+  EXPECT_LE(covered, 10.0 + 1e-9);
+  EXPECT_GT(covered, 9.9);                       // it arrives: no creep short of the point
+  EXPECT_LT(tr[s.in.num_intervals].speed_mps, 0.1);  // a full stop (TrafficRuleConfig::stopped_speed_mps)
+  EXPECT_GT(tr[3].speed_mps, 5.9);               // holds v' until the curve asks it to brake
+  EXPECT_GT(hardest, -3.5);                      // about b, not a deadbeat stop
+  EXPECT_LT(hardest, -2.0);
+  // The command is the speed after one step; the trackers get its acceleration.
+  EXPECT_DOUBLE_EQ(CommandSpeed(s.out[c], tr), tr[1].speed_mps);
+  EXPECT_DOUBLE_EQ(CommandAccel(s.out[c], tr, s.in.num_intervals, s.in.dt_s),
+                   (tr[2].speed_mps - tr[1].speed_mps) / s.in.dt_s);
+  // The plain rollout with the same stop gives the same trajectory.
+  std::vector<KinematicState> ref(31);
+  Rollout(s.in.ego, s.out[c].speed_mps, s.out[c].steer_rad, 0.1, 30, s.profile, ref.data(), 10.0,
+          s.in.braking);
+  EXPECT_LT(MaxDifference(tr, ref.data(), 31), 1e-9);
+  // A set-point candidate's command is its target, with no acceleration.
+  EXPECT_DOUBLE_EQ(CommandSpeed(s.out[0], s.out.traj(0)), s.out[0].speed_mps);
+  EXPECT_DOUBLE_EQ(CommandAccel(s.out[0], s.out.traj(0), s.in.num_intervals, s.in.dt_s), 0.0);
+}
+
+// Close to the point and slow, the paper's d / tau creep: a constant target
+// that stays short of 2 m over 3 s is at most 0.67 m/s. The stopping control
+// instead closes the 2 m and stands.
+TEST(SamplingStop, CloseToThePointTheStoppingControlStillArrives) {
+  Scene s;
+  s.in.ego = testing::MakeEgo(0.0, 0.0, 0.0, 0.5);
+  s.in.guide_speed_mps = BrakingCurve{}.SpeedWithin(2.0);
+  s.in.stop_distance_m = 2.0;
+  s.Sample();
+  int c = 0;
+  while (s.out[c].source != CandidateSource::kStop) ++c;
+  const KinematicState* tr = s.out.traj(c);
+  const double ahead = tr[s.in.num_intervals].x_m - tr[0].x_m;
+  EXPECT_LE(ahead, 2.0 + 1e-9);
+  EXPECT_GT(ahead, 1.9);
+  EXPECT_LT(tr[s.in.num_intervals].speed_mps, 0.05);
+}
+
 TEST(SamplingNames, CandidateSources) {
+  EXPECT_STREQ(ToString(CandidateSource::kStop), "stop");
   EXPECT_STREQ(ToString(CandidateSource::kGuide), "guide");
   EXPECT_STREQ(ToString(CandidateSource::kGrid), "grid");
   EXPECT_STREQ(ToString(CandidateSource::kPrevious), "previous");

@@ -38,7 +38,7 @@ TEST(PedestrianStop, CrossingPedestrianIsAStopGapShortOfHim) {
   EXPECT_EQ(p.occupant, StopOccupant::kLine);  // a virtual wall at the point
   EXPECT_NEAR(p.s_m, 70.0 - 0.25 - cfg.gap_m, 1e-6);
   EXPECT_NEAR(p.distance_m, 70.0 - 0.25 - cfg.gap_m - 22.0, 1e-6);
-  EXPECT_NEAR(p.speed_cap_mps, p.distance_m / 3.0, 1e-9);
+  EXPECT_NEAR(p.speed_cap_mps, BrakingCurve{}.SpeedWithin(p.distance_m), 1e-9);
   EXPECT_EQ(st.id, "p");  // latched
 }
 

@@ -67,6 +67,7 @@ class Rules : public ::testing::Test {
     return ApplyTrafficRules(map_, cfg_, w, in, state_);
   }
 
+  BrakingCurve Curve() const { return BrakingCurve{cfg_.stop_decel_mps2, grid_.dt_s}; }
   RoadMap map_;
   TrafficRuleConfig cfg_;
   PlanningGrid grid_;
@@ -74,14 +75,11 @@ class Rules : public ::testing::Test {
 };
 
 TEST_F(Rules, ClosedFormHelpers) {
-  EXPECT_DOUBLE_EQ(SpeedToReachStop(30.0, 3.0), 10.0);
-  EXPECT_DOUBLE_EQ(SpeedToReachStop(-2.0, 3.0), 0.0);
-  EXPECT_THROW(SpeedToReachStop(1.0, 0.0), std::invalid_argument);
   EXPECT_DOUBLE_EQ(RequiredDecel(10.0, 25.0), 2.0);
   EXPECT_TRUE(std::isinf(RequiredDecel(1.0, 0.0)));
 }
 
-TEST_F(Rules, RedStopsBeforeTheLineWithSpeedReachingItAtTau) {
+TEST_F(Rules, RedStopsBeforeTheLineOnTheBrakingCurve) {
   UseMap(JunctionType::kTrafficLight);
   WorldSnapshot w = Snap("W_in_0", 50.0, 10.0, 0.0);
   AddSignal(w, SignalState::kRed);
@@ -90,20 +88,30 @@ TEST_F(Rules, RedStopsBeforeTheLineWithSpeedReachingItAtTau) {
   EXPECT_EQ(r.reason, RuleReason::kRedLight);
   const double d = 100.0 - 52.0 - cfg_.stop_margin_m;  // front bumper to the stop point
   EXPECT_NEAR(r.stop_distance_m, d, 1e-9);
-  EXPECT_NEAR(r.v_rule_mps * grid_.horizon_s, d, 1e-9);  // reaches the stop point at tau
+  EXPECT_NEAR(r.v_rule_mps, Curve().SpeedWithin(d), 1e-9);  // brakes at b to the stop point
   EXPECT_NEAR(r.stop_point.x(), -10.0 - cfg_.stop_margin_m, 1e-9);
   // Closed loop with perfect speed tracking: the front never passes the stop
   // point and the ego ends up stopped just before it.
+  // Once braking it arrives in about v / b (5.6 s from 13.89 m/s at
+  // 2.5 m/s^2), where the paper's d / tau took tau ln(v / 0.1), 15 s, to
+  // reach the full stop.
   double s = 50.0, v = 10.0;
-  for (int k = 0; k < 1200; ++k) {
-    w = Snap("W_in_0", s, v, 0.05 * k);
+  int arrived = -1, braking = -1;
+  for (int k = 0; k < 200; ++k) {
+    w = Snap("W_in_0", s, v, grid_.dt_s * k);
     AddSignal(w, SignalState::kRed);
     r = Apply(w);
     v = std::min(13.89, r.v_rule_mps);
-    s += v * 0.05;
+    s += v * grid_.dt_s;
     ASSERT_LE(s + 0.5 * kEgoLength, 100.0 - cfg_.stop_margin_m + 1e-9);
+    if (braking < 0 && v < 13.89) braking = k;
+    if (arrived < 0 && v < cfg_.stopped_speed_mps) arrived = k;
   }
   EXPECT_LT(v, cfg_.stopped_speed_mps);
+  ASSERT_GE(braking, 0);
+  const double brake_s = (arrived - braking) * grid_.dt_s;
+  EXPECT_GT(brake_s, 13.89 / cfg_.stop_decel_mps2 - 0.5);
+  EXPECT_LT(brake_s, 13.89 / cfg_.stop_decel_mps2 + 1.0);
   EXPECT_NEAR(s + 0.5 * kEgoLength, 100.0 - cfg_.stop_margin_m, 0.3);
   // Green: the cap is gone.
   w = Snap("W_in_0", s, v, 60.0);
@@ -122,7 +130,7 @@ TEST_F(Rules, YellowStopsWhenComfortableElseProceeds) {
   TrafficRuleResult r = Apply(w);
   EXPECT_TRUE(r.must_stop);
   EXPECT_EQ(r.reason, RuleReason::kYellowStop);
-  EXPECT_NEAR(r.v_rule_mps, 47.0 / 3.0, 1e-9);
+  EXPECT_NEAR(r.v_rule_mps, Curve().SpeedWithin(47.0), 1e-9);
   // Light changes to red and back to yellow at another approach later: fresh decision.
   w = Snap("W_in_0", 50.0, 10.0, 0.1);
   AddSignal(w, SignalState::kRed);
@@ -150,7 +158,7 @@ TEST_F(Rules, StopSignFullStopThenGoWhenClear) {
   TrafficRuleResult r = Apply(at(60.0, 8.0, 0.0), true);
   EXPECT_TRUE(r.must_stop);
   EXPECT_EQ(r.reason, RuleReason::kStopSign);
-  EXPECT_NEAR(r.v_rule_mps, (100.0 - 62.0 - 1.0) / 3.0, 1e-9);
+  EXPECT_NEAR(r.v_rule_mps, Curve().SpeedWithin(100.0 - 62.0 - 1.0), 1e-9);
   // Rolling slowly over the stop point is not a full stop, even with a clear path.
   r = Apply(at(96.8, 0.5, 5.0), true);
   EXPECT_TRUE(r.must_stop);
@@ -361,7 +369,7 @@ TEST_F(Rules, YieldHoldsWhileOncomingTrafficIsNearAndReleasesAfter) {
   EXPECT_TRUE(r.must_stop);
   EXPECT_EQ(r.reason, RuleReason::kYield);
   EXPECT_NEAR(r.yield.max_speed_mps, r.v_rule_mps, 1e-12);
-  EXPECT_NEAR(r.v_rule_mps, (100.0 - 72.0 - 1.0) / 3.0, 1e-9);
+  EXPECT_NEAR(r.v_rule_mps, Curve().SpeedWithin(100.0 - 72.0 - 1.0), 1e-9);
   // Stopped at the line, oncoming car inside the junction: hold.
   w = at(96.8, 0.0, 3.0);
   w.neighbors = {Car("onc", Via("E_in_1", "W_out_1"), 6.0, 12.0)};
@@ -465,7 +473,7 @@ TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge) {
   EXPECT_TRUE(r.must_stop);
   EXPECT_FALSE(r.hold);
   EXPECT_EQ(r.reason, RuleReason::kWrongLane);
-  EXPECT_NEAR(r.v_rule_mps, hold / grid_.horizon_s, 1e-9);
+  EXPECT_NEAR(r.v_rule_mps, Curve().SpeedWithin(hold), 1e-9);
   EXPECT_NEAR(r.stop_distance_m, hold, 1e-9);
   EXPECT_NEAR(r.stop_s_m, 50.0 + 0.5 * kEgoLength + hold, 1e-9);
   EXPECT_EQ(r.stop_lane, map_.FindLane("W_in_1"));
@@ -488,12 +496,13 @@ TEST_F(Rules, WrongLaneStopsShortWithMergeRoomThenCreepsOnKeepingRoomToMerge) {
   r = apply(w);
   EXPECT_TRUE(r.must_stop);
   EXPECT_EQ(r.reason, RuleReason::kWrongLane);
-  EXPECT_LT(r.v_rule_mps, 0.5);
+  EXPECT_LT(r.stop_distance_m, 1.5);  // the hold point, not the creep point 12 m on
+  EXPECT_NEAR(r.v_rule_mps, Curve().SpeedWithin(r.stop_distance_m), 1e-9);
   // Near the lane end: the stop point is the lane end, never the junction.
   w = Snap("W_in_1", len - 6.0, 1.0, 3.0);
   r = apply(w);
   EXPECT_TRUE(r.must_stop);
-  EXPECT_LE(r.v_rule_mps, (FrontToLine(w) - cfg_.stop_margin_m) / grid_.horizon_s + 1e-9);
+  EXPECT_LE(r.v_rule_mps, Curve().SpeedWithin(FrontToLine(w) - cfg_.stop_margin_m) + 1e-9);
   // On a source lane, or with the rule off: nothing.
   EXPECT_FALSE(apply(Snap("W_in_0", 50.0, 13.0, 4.0)).must_stop);
   cfg_.wrong_lane_rule = false;

@@ -13,7 +13,7 @@ using testing::MakeNeighbor;
 TEST(WorldModel, LineStopGetsAWallAtItsWallPoint) {
   const RoadMap map = testing::MakeStraightRoad(1, 200.0);
   const LaneId l = map.FindLane("in_0");
-  StopPoint p = MakeStop(map, l, 150.0, 30.0, 3.0, RuleReason::kWrongLane);
+  StopPoint p = MakeStop(map, l, 150.0, 30.0, BrakingCurve{}, RuleReason::kWrongLane);
   p.wall_s_m = 190.0;  // a wrong-lane stop: the wall at the lane end
   std::vector<Neighbor> nbs;
   std::vector<char> no_prox;
@@ -29,13 +29,13 @@ TEST(WorldModel, LineStopGetsAWallAtItsWallPoint) {
 TEST(WorldModel, ObjectStopAndPassedStopGetNoWall) {
   const RoadMap map = testing::MakeStraightRoad(1, 200.0);
   const LaneId l = map.FindLane("in_0");
-  StopPoint p = MakeStop(map, l, 150.0, 30.0, 3.0, RuleReason::kBlocked);
+  StopPoint p = MakeStop(map, l, 150.0, 30.0, BrakingCurve{}, RuleReason::kBlocked);
   p.occupant = StopOccupant::kObject;
   std::vector<Neighbor> nbs;
   std::vector<char> no_prox;
   AddVirtualObstacles(map, WorldModelConfig{}, PredictionConfig{}, 0.0, &p, &nbs, &no_prox);
   EXPECT_TRUE(nbs.empty());
-  StopPoint passed = MakeStop(map, l, 150.0, 0.1, 3.0, RuleReason::kRedLight);
+  StopPoint passed = MakeStop(map, l, 150.0, 0.1, BrakingCurve{}, RuleReason::kRedLight);
   AddVirtualObstacles(map, WorldModelConfig{}, PredictionConfig{}, 0.0, &passed, &nbs, &no_prox);
   EXPECT_TRUE(nbs.empty());
 }

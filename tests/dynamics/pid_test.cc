@@ -62,6 +62,29 @@ TEST(Pid, ClampsAndDoesNotWindUpWhileSaturated) {
   EXPECT_DOUBLE_EQ(b.integral, 0.05);  // clamped
 }
 
+// A target within the integral band of 0 is a stop: the drive-side integral
+// learnt cruising is dropped (it would hold the car against the brake); a
+// cruising target keeps it.
+TEST(SpeedControllerTest, ANearStopTargetDropsTheDriveSideIntegral) {
+  const VehicleParams& vp = VehicleByName("hatchback");
+  const DynamicsProfile prof = ProfileFor("hatchback", 1.0, kProfileDir);
+  PhysicsModel m(vp, 1.0);
+  m.Reset(KinematicState{0, 0, 0, 15.0, 0});
+  const SpeedController speed(vp, prof);
+  PidState st;
+  for (int i = 0; i < 600; ++i) m.Step(speed.Update(15.0, m.speed_mps(), 0.05, st), 0.0, 0.05);
+  ASSERT_GT(st.integral, 0.0);  // learnt against drag and rolling resistance
+  PidState cruise = st;
+  speed.Update(15.0, 14.9, 0.05, cruise);
+  EXPECT_GT(cruise.integral, st.integral);
+  PidState fresh = st;
+  fresh.integral = 0.0;
+  const double u_fresh = speed.Update(0.01, 1.0, 0.05, fresh);
+  const double u = speed.Update(0.01, 1.0, 0.05, st);
+  EXPECT_DOUBLE_EQ(u, u_fresh);
+  EXPECT_LT(u, 0.0);  // brakes
+}
+
 struct StepMetrics {
   double overshoot = 0.0;      // beyond the target, in the direction of the step
   double settling_s = 0.0;     // last time outside the band
