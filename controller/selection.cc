@@ -143,6 +143,29 @@ bool TooCloseToMovingTraffic(const SelectionInput& in, const SelectionConfig& co
   return false;
 }
 
+bool FollowerKeepsGap(const SelectionConfig& config, double gap_m, double follower_speed_mps,
+                      const dynamics::KinematicState* ego, int num_samples, double dt_s) {
+  auto ego_speed = [&](int j) { return std::max(0.0, ego[j].speed_mps); };
+  double gap = gap_m;
+  double vf = std::max(0.0, follower_speed_mps);
+  auto keeps = [&] { return gap >= config.follower_gap_m + config.follower_headway_s * vf; };
+  if (!keeps()) return false;
+  const double ve_last = num_samples > 0 ? ego_speed(num_samples - 1) : 0.0;
+  // After the horizon the ego holds its last speed; the follower is no faster
+  // within vf / b steps of braking.
+  const int after = static_cast<int>(std::ceil(vf / (config.follower_decel_mps2 * dt_s))) + 1;
+  for (int j = 1; j < num_samples + after; ++j) {
+    const double ve = j < num_samples ? ego_speed(j) : ve_last;
+    if (j >= num_samples && vf <= ve) break;
+    const double vf_next = vf > ve ? std::max(ve, vf - config.follower_decel_mps2 * dt_s) : vf;
+    const double ve_prev = ego_speed(std::min(j, num_samples) - 1);
+    gap += 0.5 * ((ve_prev + ve) - (vf + vf_next)) * dt_s;
+    vf = vf_next;
+    if (!keeps()) return false;
+  }
+  return true;
+}
+
 bool CutsInFront(const SelectionInput& in, const SelectionConfig& config,
                  const dynamics::KinematicState* tr, int num_samples) {
   const LaneReference& ref = *in.lanes;
@@ -163,13 +186,14 @@ bool CutsInFront(const SelectionInput& in, const SelectionConfig& config,
       const PredictedPose& q = pred.poses_of(n)[i];
       const Vec2 pn(q.x_m, q.y_m);
       const double ahead = (pe - pn).dot(h);
-      if (ahead <= 0.0 || ahead > config.follower_range_m) continue;  // ahead: the collision check's
+      if (ahead <= 0.0) continue;  // ahead: the collision check's
       int hn = ref.ego_index;
       double lat_n = 0.0;
       if (ref.Locate(pn, &hn, &lat_n) != idx) continue;
       const double gap = ahead - 0.5 * (in.ego_length_m + pred.length_m(n));
-      const double need = config.follower_gap_m + config.follower_headway_s * std::max(0.0, q.speed_mps);
-      if (gap < need) return true;
+      if (!FollowerKeepsGap(config, gap, q.speed_mps, tr + i, num_samples - i, in.grid.dt_s)) {
+        return true;
+      }
     }
     return false;
   }

@@ -13,10 +13,22 @@
 //   1. kLaneChangeBlocked: it crosses a lane boundary in a behaviour state
 //      that forbids lane changes (turning, waiting) -- allowed only if
 //      nothing else is free;
-//   2. kFollowerGap: it enters another lane ahead of a vehicle there closer
-//      than follower_gap_m + follower_headway_s * v_follower (the follower
-//      must not have to brake for the cut-in: a time gap of the kind traffic
-//      codes ask for, plus a standstill gap), or while entering another lane
+//   2. kFollowerGap: it enters another lane ahead of a vehicle there that
+//      could not stay behind it (FollowerKeepsGap): from the entry sample
+//      the follower, at its predicted speed, brakes at no more than
+//      follower_decel_mps2 whenever it is faster than the ego, while the ego
+//      drives the candidate's speeds (and holds the last one after the
+//      horizon), and the box gap must stay at least follower_gap_m +
+//      follower_headway_s * v_f(t) (a standstill gap and a time gap of the
+//      kind traffic codes ask for) until the follower is no faster. At equal
+//      speeds that is the standstill gap plus the time gap; a follower
+//      closing in needs the distance it closes while braking to the ego's
+//      speed on top (a merge at 8 m/s ahead of a car at 21 m/s passed a
+//      plain 2.5 m + 0.5 s check at 13 m and ended in the car's bonnet),
+//      and an ego that speeds up while it merges asks less of it (from a
+//      standstill into a queue moving at 5 m/s: 6.1 m if the ego stood, 5.7 m
+//      if it pulls away at 2 m/s^2). Or
+//      while entering another lane
 //      (or anywhere during a lane change) comes closer than
 //      lane_change_clearance_m to a moving vehicle: a lane change is a
 //      choice, and is made with room;
@@ -79,7 +91,12 @@ struct SelectionConfig {
   // (pinned by selection_test FollowerGapRanksACutInDown).
   double follower_gap_m = 2.5;
   double follower_headway_s = 0.5;
-  double follower_range_m = 60.0;  // followers farther back are not affected
+  // What a cut-in may ask of a faster follower: braking within the comfort
+  // bound the project holds its own driving to (nuPlan's longitudinal
+  // -4.05 m/s^2, issue "Comfortable driving"); pinned by selection_test
+  // AFasterFollowerNeedsRoomToBrakeToTheEgosSpeed. (At the ITE's 3 m/s^2 the
+  // ego found no gap in a queue discharging at 5-6 m/s: dense_turn.)
+  double follower_decel_mps2 = 4.05;
   // Box-to-box clearance from moving vehicles while entering another lane:
   // the collision margins let a lane change pass a car diagonally at ~0.6 m.
   double lane_change_clearance_m = 1.2;
@@ -190,6 +207,11 @@ class CandidateSelector {
 // entering (SelectionConfig).
 bool CutsInFront(const SelectionInput& in, const SelectionConfig& config,
                  const dynamics::KinematicState* traj, int num_samples);
+// True when a follower `gap_m` (box to box) behind the ego at
+// `follower_speed_mps` keeps its gap while the ego drives the speeds of `ego`
+// (num_samples samples dt_s apart, the last held): the header's item 2.
+bool FollowerKeepsGap(const SelectionConfig& config, double gap_m, double follower_speed_mps,
+                      const dynamics::KinematicState* ego, int num_samples, double dt_s);
 // Comes closer than lane_change_clearance_m to a moving vehicle (closing in).
 // Samples whose box centres are farther apart than the clearance plus both
 // circumradii skip the exact distance (it exceeds the clearance); the ego's

@@ -102,6 +102,52 @@ TEST(Selection, FollowerGapRanksACutInDown) {
   EXPECT_EQ(pruned.Select(s.Input(true), cfg, &pc), chosen);
 }
 
+// The follower brakes at no more than b_f = 4.05 m/s^2 while faster than the
+// ego and keeps 2.5 m + 0.5 s * v_f(t) throughout. At equal speeds that is
+// the plain 2.5 m + 0.5 s * v; behind an ego that stands, a follower at 5 m/s
+// closes 2.58 m before its time gap stops shrinking faster than its speed (at
+// v_f = t_h b_f = 2.03 m/s): 2.58 + 2.5 + 1.01 = 6.09 m; an ego pulling away
+// at 2 m/s^2 asks 5 + max_t (2.975 t - 3.025 t^2) = 5.73 m; 8 m/s ahead of a
+// car at 21 m/s needs far more than the 13 m that ended in a collision.
+TEST(Selection, AFasterFollowerNeedsRoomToBrakeToTheEgosSpeed) {
+  SelectionConfig cfg;
+  const double dt = 0.1;
+  auto speeds = [&](double v0, double a) {
+    std::vector<dynamics::KinematicState> v(31);
+    for (int i = 0; i <= 30; ++i) v[static_cast<size_t>(i)].speed_mps = std::max(0.0, v0 + a * dt * i);
+    return v;
+  };
+  auto keeps = [&](double gap, double vf, const std::vector<dynamics::KinematicState>& ve) {
+    return FollowerKeepsGap(cfg, gap, vf, ve.data(), static_cast<int>(ve.size()), dt);
+  };
+  EXPECT_TRUE(keeps(9.55, 14.0, speeds(14.0, 0.0)));
+  EXPECT_FALSE(keeps(9.45, 14.0, speeds(14.0, 0.0)));
+  EXPECT_TRUE(keeps(6.15, 5.0, speeds(0.0, 0.0)));
+  EXPECT_FALSE(keeps(6.03, 5.0, speeds(0.0, 0.0)));
+  EXPECT_TRUE(keeps(5.80, 5.0, speeds(0.0, 2.0)));
+  EXPECT_FALSE(keeps(5.65, 5.0, speeds(0.0, 2.0)));
+  EXPECT_FALSE(keeps(13.0, 21.0, speeds(8.0, 0.0)));
+  EXPECT_FALSE(keeps(13.0, 21.0, speeds(8.0, 2.0)));
+  // A slower follower falls back: the standstill and time gap only.
+  EXPECT_TRUE(keeps(7.55, 10.0, speeds(14.0, 0.0)));
+  EXPECT_FALSE(keeps(7.45, 10.0, speeds(14.0, 0.0)));
+  // In a scene: a car 25 m back in the left lane at 24 m/s against the ego's
+  // 14 m/s, collision-free over the horizon, is still a cut-in.
+  Scene s;
+  const LaneId left = s.map.FindLane("in_1");
+  s.neighbors.push_back(MakeNeighbor("f", NeighborType::kVehicle, Vec2(75.0, 4.8), 0.0, 24.0, 4.5, 1.8, left));
+  s.neighbors.back().lane_s_m = 75.0;
+  s.Build();
+  const SelectionInput in = s.Input(false);
+  EXPECT_TRUE(CutsInFront(in, cfg, s.candidates.traj(2), s.candidates.num_samples()));
+  // At the ego's speed it is not.
+  Scene same;
+  same.neighbors.push_back(MakeNeighbor("f", NeighborType::kVehicle, Vec2(75.0, 4.8), 0.0, 14.0, 4.5, 1.8, left));
+  same.neighbors.back().lane_s_m = 75.0;
+  same.Build();
+  EXPECT_FALSE(CutsInFront(same.Input(false), cfg, same.candidates.traj(2), same.candidates.num_samples()));
+}
+
 // The plain definition of TooCloseToMovingTraffic: the exact box distance at
 // every sample, no cull.
 bool TooCloseByDefinition(const SelectionInput& in, const SelectionConfig& cfg,
