@@ -53,7 +53,10 @@ std::optional<SignalAhead> SignalFromRaw(const RoadMap& map, const RawStep& raw)
   s.state = ParseSignalState(t.state);
   s.distance_m = t.dist_m;
   auto it = raw.lights.find(t.id);
-  if (it != raw.lights.end()) s.time_to_switch_s = std::max(0.0, it->second.next_switch_s - raw.time_s);
+  if (it != raw.lights.end()) {
+    s.time_to_switch_s = std::max(0.0, it->second.next_switch_s - raw.time_s);
+    s.program_state = it->second.state;
+  }
   for (const Connection& c : map.connections()) {
     if (c.tl_id == t.id && c.link_index == t.link_index) {
       s.lane = c.from_lane;

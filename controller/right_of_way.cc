@@ -200,6 +200,17 @@ std::vector<FoePath> YieldFoes(const RoadMap& map, ConnectionId ego_c) {
   return foes;
 }
 
+double ClosedFor(const RoadMap& map, ConnectionId c, const SignalAhead& signal) {
+  if (c == kNone) return 0.0;
+  const Connection& con = map.connection(c);
+  if (con.tl_id != signal.tls_id || con.link_index < 0 ||
+      static_cast<size_t>(con.link_index) >= signal.program_state.size()) {
+    return 0.0;
+  }
+  const char state = signal.program_state[static_cast<size_t>(con.link_index)];
+  return state == 'r' || state == 'u' ? std::max(0.0, signal.time_to_switch_s) : 0.0;
+}
+
 double ThroughSpeed(const RoadMap& map, ConnectionId c, double lateral_accel_mps2) {
   constexpr double kChordM = 4.0, kStepM = 1.0;  // the guiding path's curve preview (guiding_path.h)
   const std::vector<LaneId> via = map.ViaChain(c);
@@ -254,6 +265,15 @@ double ArrivalTime(const RoadMap& map, const GapAcceptanceConfig& cfg, const Foe
   return dist >= -(cfg.inside_zone_m + n.box.length_m) ? -1.0 : kNever;  // in it, or past it
 }
 
+// A foe facing red that stops before its line (see the header).
+bool StopsForRed(const RoadMap& map, const GapAcceptanceConfig& cfg, const FoePath& f, const Neighbor& n,
+                 double gap_s) {
+  if (f.closed_for_s < gap_s || n.lane != f.approach_lane) return false;
+  const double to_line = map.lane_length(n.lane) - (n.lane_s_m + 0.5 * n.box.length_m);
+  const double v = std::max(0.0, n.speed_mps);
+  return to_line >= 0.0 && v * v <= 2.0 * cfg.foe_stop_decel_mps2 * to_line;
+}
+
 }  // namespace
 
 bool GapAccepted(const RoadMap& map, const GapAcceptanceConfig& cfg, const YieldRequest& yield,
@@ -264,6 +284,7 @@ bool GapAccepted(const RoadMap& map, const GapAcceptanceConfig& cfg, const Yield
     for (const Neighbor& n : neighbors) {
       const bool pedestrian = n.type == NeighborType::kPedestrian;
       if (pedestrian != f.crossing || n.type == NeighborType::kObstruction) continue;
+      if (StopsForRed(map, cfg, f, n, t_clear)) continue;
       const double t = ArrivalTime(map, cfg, f, n);
       if (t > t_clear) continue;
       if (why != nullptr) *why = GapRefusal{n.id, f.via.empty() ? kNone : f.via.front(), t, t_clear};

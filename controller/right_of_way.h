@@ -38,6 +38,13 @@
 // With the ego at the line (v0 = 0, d_e ~ 15 m for a left turn, a = 2 m/s^2)
 // this asks for a gap of ~4.9 s, close to the 4.1-7.1 s critical headways of
 // the US Highway Capacity Manual for turns across or into priority traffic.
+// A foe facing red does not come (SUMO's MSLink::opened: a red link is
+// closed). At a signal, a foe whose link shows red ('r') or red-yellow ('u')
+// for at least the gap t_e + t_r (the light's time to its next phase change,
+// FoePath::closed_for_s) is left out when it can still stop before its line
+// at foe_stop_decel_mps2, v^2 / (2 b) <= its distance to the line: b = 3 m/s^2,
+// the deceleration the ITE yellow-interval formula assumes a driver accepts.
+// One that cannot (it runs the red), or one already past its line, stays a foe.
 #pragma once
 
 #include <limits>
@@ -60,6 +67,7 @@ struct FoePath {
   double ego_conflict_s_m = 0.0;       // ego's arc length along its via from its stop line
   bool merge = false;                  // shares the destination lane instead of crossing
   bool crossing = false;               // a pedestrian crossing
+  double closed_for_s = 0.0;           // its link shows red at least this long (0: open or unknown)
 };
 
 // Region and lanes the planner must see clear before it may enter.
@@ -80,6 +88,12 @@ bool HasJunctionLogic(const RoadMap& map, ConnectionId c);
 // (vehicles and pedestrian crossings), with their conflict points.
 std::vector<FoePath> YieldFoes(const RoadMap& map, ConnectionId ego_connection);
 
+// How long the foe link `c` stays closed by the light `signal` (the ego's
+// next light, whose state string covers every link of its program): its time
+// to switch when c's state is red or red-yellow, 0 when it is open or c is
+// not one of that light's links.
+double ClosedFor(const RoadMap& map, ConnectionId c, const SignalAhead& signal);
+
 // Foe connections of `ego_connection` by geometry alone (no logic): connections
 // from other approach edges (lanes open to passenger cars or bicycles, not
 // sidewalks) onto normal edges, whose via lanes cross the ego's via lanes, or
@@ -94,6 +108,7 @@ struct GapAcceptanceConfig {
   double min_foe_speed_mps = 0.1;   // a standing foe still "arrives" (after d / 0.1 s)
   double inside_zone_m = 3.0;       // a foe within this (plus its length) past its
                                     // conflict point is still in the conflict area
+  double foe_stop_decel_mps2 = 3.0; // a red foe that can stop at this does (see the header)
 };
 
 // The ego as it approaches the conflict areas.

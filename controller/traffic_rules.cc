@@ -185,6 +185,9 @@ void FillYield(Ctx& c, const Approach& a, const std::vector<FoePath>& foes) {
   y.junction = a.junction;
   y.ego_connection = a.connection;
   y.foes = foes;
+  if (c.snap.signal) {
+    for (FoePath& f : y.foes) f.closed_for_s = ClosedFor(c.map, f.connection, *c.snap.signal);
+  }
   y.foe_lanes.clear();
   auto add = [&](LaneId l) {
     if (std::find(y.foe_lanes.begin(), y.foe_lanes.end(), l) == y.foe_lanes.end()) y.foe_lanes.push_back(l);

@@ -44,6 +44,7 @@ struct SignalAhead {
   double time_to_switch_s = 0.0;  // until the light's next phase change
   double distance_m = 0.0;        // along the route from the ego's front to the stop line
   LaneId lane = kNone;            // lane that ends at the stop line
+  std::string program_state;      // the light's whole state string (one char per link index)
 };
 
 // Next junction on the ego's route.

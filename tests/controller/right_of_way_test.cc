@@ -132,7 +132,7 @@ TEST_F(RightOfWay, SignalMajorGreenIsOpenMinorGreenYields) {
   WorldSnapshot w = Snap("W_in_1", 60.0, 10.0, 0.0);
   AddJunction(w, "N_out_1");
   const double line = map_.lane_length(w.ego.lane) - (60.0 + 0.5 * kEgoLength);
-  w.signal = SignalAhead{"C", 0, SignalState::kGreenPriority, 5.0, line, w.ego.lane};
+  w.signal = SignalAhead{"C", 0, SignalState::kGreenPriority, 5.0, line, w.ego.lane, ""};
   TrafficRuleResult r = Apply(w);
   EXPECT_FALSE(r.has_yield);  // 'G': the link has priority
   EXPECT_FALSE(r.must_stop);
@@ -141,6 +141,48 @@ TEST_F(RightOfWay, SignalMajorGreenIsOpenMinorGreenYields) {
   ASSERT_TRUE(r.has_yield);  // 'g': yields to the foes its logic names
   for (const FoePath& f : r.yield.foes) EXPECT_EQ(ArmOf(map_, f.connection), "E");
   EXPECT_TRUE(r.must_stop);
+}
+
+// A minor-green left turn yields to oncoming traffic, which at a signal may
+// face red (a protected phase ending, or a program giving 'g' against red):
+// a foe that can stop for its red at 3 m/s^2 does not come, one that cannot
+// (too close and fast) still does, and a red ending before the ego clears
+// protects nothing.
+TEST_F(RightOfWay, AFoeThatStopsForItsRedLeavesTheGapOpen) {
+  UseMap(JunctionType::kTrafficLight, PriorityYields);
+  WorldSnapshot w = Snap("W_in_1", 60.0, 0.0, 0.0);
+  AddJunction(w, "N_out_1");
+  const double line = map_.lane_length(w.ego.lane) - (60.0 + 0.5 * kEgoLength);
+  const ConnectionId oncoming = Con("E_in_0", "W_out_0");
+  std::string lights(map_.connections().size(), 'r');
+  lights[static_cast<size_t>(map_.connection(Con("W_in_1", "N_out_1")).link_index)] = 'g';
+  w.signal = SignalAhead{"C", map_.connection(Con("W_in_1", "N_out_1")).link_index, SignalState::kGreenMinor,
+                         30.0, line, w.ego.lane, lights};
+  const TrafficRuleResult r = Apply(w);
+  ASSERT_TRUE(r.has_yield);
+  const FoePath* f = nullptr;
+  for (const FoePath& p : r.yield.foes) {
+    if (p.connection == oncoming) f = &p;
+  }
+  ASSERT_NE(f, nullptr);
+  EXPECT_DOUBLE_EQ(f->closed_for_s, 30.0);
+  EXPECT_DOUBLE_EQ(ClosedFor(map_, oncoming, *w.signal), 30.0);
+  const EgoAtJunction ego{r.yield.ego_line_distance_m, 0.0, kEgoLength};
+  const double len = map_.lane_length(map_.FindLane("E_in_0"));
+  // 30 m before its line at 12 m/s: stops within 24 m at 3 m/s^2.
+  const Neighbor stops = Car("stops", "E_in_0", len - 30.0 - 2.25, 12.0);
+  EXPECT_TRUE(GapAccepted(map_, cfg_.gap, r.yield, {stops}, ego));
+  // 15 m before it at 12 m/s: needs 4.8 m/s^2, so it is taken to run the red.
+  const Neighbor runs = Car("runs", "E_in_0", len - 15.0 - 2.25, 12.0);
+  EXPECT_FALSE(GapAccepted(map_, cfg_.gap, r.yield, {runs}, ego));
+  // The same foe that stops, but the red ends in 1 s: it comes on green.
+  YieldRequest short_red = r.yield;
+  for (FoePath& p : short_red.foes) p.closed_for_s = std::min(p.closed_for_s, 1.0);
+  EXPECT_FALSE(GapAccepted(map_, cfg_.gap, short_red, {stops}, ego));
+  // Open (green) for the foe: the ego yields as before.
+  lights[static_cast<size_t>(map_.connection(oncoming).link_index)] = 'G';
+  w.signal->program_state = lights;
+  EXPECT_DOUBLE_EQ(ClosedFor(map_, oncoming, *w.signal), 0.0);
 }
 
 TEST_F(RightOfWay, StopSignWaitsForAGapInTheMajorRoad) {

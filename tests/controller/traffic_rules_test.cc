@@ -31,7 +31,7 @@ class Rules : public ::testing::Test {
     return map_.lane_length(w.ego.lane) - (w.ego.lane_s_m + 0.5 * kEgoLength);
   }
   void AddSignal(WorldSnapshot& w, SignalState s) const {
-    w.signal = SignalAhead{"C", 0, s, 5.0, FrontToLine(w), w.ego.lane};
+    w.signal = SignalAhead{"C", 0, s, 5.0, FrontToLine(w), w.ego.lane, ""};
   }
   void AddJunction(WorldSnapshot& w, const std::string& to_lane, bool priority) const {
     JunctionAhead j;

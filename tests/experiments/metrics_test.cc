@@ -429,7 +429,7 @@ TEST(MetricsTest, SampleFromSnapshotCopiesWhatMetricsNeed) {
   n.box = Box(20, 3, 0, 0.5, 0.5);
   n.velocity = Vec2(0, -1);
   w.neighbors = {n};
-  w.signal = SignalAhead{"tl", 2, SignalState::kRed, 4.0, 30.0, lid};
+  w.signal = SignalAhead{"tl", 2, SignalState::kRed, 4.0, 30.0, lid, ""};
   JunctionAhead j;
   j.sumo_id = "J";
   j.type = JunctionType::kAllwayStop;
