@@ -65,6 +65,15 @@ bool ContactAtInsertion(const EnteredThisStep& entered, const std::string& other
   return entered.ego || std::find(entered.ids.begin(), entered.ids.end(), other_id) != entered.ids.end();
 }
 
+void FirstSeen::Observe(double time_s, const std::vector<Neighbor>& neighbors) {
+  for (const Neighbor& n : neighbors) first_s_.emplace(n.id, time_s);
+}
+
+bool FirstSeen::AppearedWithin(const std::string& id, double time_s, double window_s) const {
+  const auto it = first_s_.find(id);
+  return it == first_s_.end() || time_s - it->second < window_s;
+}
+
 CollisionCategory ClassifyContact(const OrientedBox& ego, const Vec2& ego_velocity_centre, const OrientedBox& other,
                                   const Vec2& other_velocity_centre, bool at_insertion, double road_heading_rad,
                                   const BodyMotion* ego_motion, const BodyMotion* other_motion) {

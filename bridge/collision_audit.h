@@ -27,7 +27,15 @@
 //                 insertion check (MSLane::isInsertionSuccess) looks along the
 //                 lane only, so it inserts a car at the start of a lane that the
 //                 ego's body covers while the ego, turned off that lane, is
-//                 behind the new car's lane position;
+//                 behind the new car's lane position. Nor does it avoid one
+//                 that appeared next to it less than a perception-reaction
+//                 time (kAppearanceReactionS = 1 s, the gap acceptance's t_r)
+//                 before the contact: the other was first seen (FirstSeen)
+//                 within that time. SUMO inserts a car into a lane the ego's
+//                 body straddles while SUMO places the ego on the lane of its
+//                 centre (a car at 23 m/s inserted 8 m behind an ego that is
+//                 changing lanes); nothing can enter the 100 m sensing radius
+//                 and reach the ego within 1 s;
 //   rear_ended    the ego's rear face is struck while the ego is stopped or
 //                 closes slower than the other (c_ego <= c_other);
 //   ego_at_fault  the ego is moving and c_ego > c_other (a standing other is
@@ -61,6 +69,21 @@ struct EnteredThisStep {
 // The at_insertion rule, the one place it is decided (the audit and
 // experiments/metrics both ask it): the ego or `other_id` entered this step.
 bool ContactAtInsertion(const EnteredThisStep& entered, const std::string& other_id);
+
+// See the header's at_insertion.
+constexpr double kAppearanceReactionS = 1.0;
+
+// When each actor was first among the ego's neighbours.
+class FirstSeen {
+ public:
+  // Records the neighbours of the step at time_s not seen before.
+  void Observe(double time_s, const std::vector<Neighbor>& neighbors);
+  // True when `id` was first seen less than window_s before time_s (or never).
+  bool AppearedWithin(const std::string& id, double time_s, double window_s) const;
+
+ private:
+  std::unordered_map<std::string, double> first_s_;
+};
 
 // Category of a contact between the ego (box, velocity) and another actor.
 // at_insertion: ContactAtInsertion for this pair.

@@ -126,6 +126,7 @@ struct Session::Impl {
   std::unique_ptr<SumoBackend> sumo;
   std::unique_ptr<Perception> perception;
   CollisionAudit audit;
+  FirstSeen first_seen;  // the at_insertion rule's appearance time
   CsvWriter ego_log, audit_log, sumo_log;
   RunConfig run_config;  // config.json
 
@@ -260,6 +261,12 @@ void Session::Impl::ReadEntered(const OrientedBox& ego_box) {
   entered = sumo->DepartedIds();
   const std::vector<std::string> persons = sumo->DepartedPersonIds();
   entered.insert(entered.end(), persons.begin(), persons.end());
+  for (const Neighbor& n : snapshot.neighbors) {
+    if (first_seen.AppearedWithin(n.id, raw.time_s, kAppearanceReactionS) &&
+        std::find(entered.begin(), entered.end(), n.id) == entered.end()) {
+      entered.push_back(n.id);
+    }
+  }
 }
 
 void Session::Impl::ReadAndAudit() {
@@ -288,6 +295,7 @@ void Session::Impl::ReadAndAudit() {
     if (snapshot.ego.lane != kNone) {
       road = map->HeadingOnLane(snapshot.ego.lane, map->Project(snapshot.ego.lane, pose.center).s_m);
     }
+    first_seen.Observe(raw.time_s, snapshot.neighbors);
     ReadEntered(box);
     hits = audit.Check(raw.time_s, box, pose.speed_mps, snapshot.neighbors, EnteredThisStep{first_ego_step, entered},
                        road);

@@ -246,10 +246,12 @@ class Session {
   long api_calls() const;    // SUMO API calls so far (all kinds)
   bool has_ego() const;
   const std::vector<AuditHit>& audit_hits() const;        // this step
-  // Actors SUMO inserted this step (its departed vehicles and persons), read
-  // on the steps where an actor touches the ego (empty on the others): every
-  // actor in contact with the ego that entered the simulation this step is in
-  // it. The collision categories' at_insertion rule (ContactAtInsertion).
+  // Actors SUMO inserted this step (its departed vehicles and persons), and
+  // the neighbours first seen less than kAppearanceReactionS ago, read on the
+  // steps where an actor touches the ego (empty on the others): every actor in
+  // contact with the ego that entered the simulation this step, or appeared
+  // next to it within a reaction time, is in it. The collision categories'
+  // at_insertion rule (ContactAtInsertion, collision_audit.h).
   const std::vector<std::string>& entered_ids() const;
   const std::vector<SumoCollision>& sumo_collisions() const;  // this step
   long audit_contacts() const;  // distinct ego contacts so far

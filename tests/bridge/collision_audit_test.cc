@@ -141,6 +141,25 @@ TEST(CollisionAudit, TheSameContactWithAnActorNotInsertedThisStepIsTheEgos) {
             CollisionCategory::kEgoAtFault);
 }
 
+// An actor counts as appearing for one reaction time after it is first among
+// the neighbours; leaving the sensing range and coming back does not renew it.
+TEST(FirstSeen, AnActorAppearsForOneReactionTimeAfterItIsFirstSeen) {
+  FirstSeen seen;
+  Neighbor a;
+  a.id = "car346";
+  Neighbor b;
+  b.id = "car1";
+  EXPECT_TRUE(seen.AppearedWithin("car346", 210.0, kAppearanceReactionS));  // never seen
+  seen.Observe(200.0, {b});
+  seen.Observe(210.2, {a, b});
+  EXPECT_TRUE(seen.AppearedWithin("car346", 210.5, kAppearanceReactionS));
+  EXPECT_TRUE(seen.AppearedWithin("car346", 211.15, kAppearanceReactionS));
+  EXPECT_FALSE(seen.AppearedWithin("car346", 211.25, kAppearanceReactionS));
+  EXPECT_FALSE(seen.AppearedWithin("car1", 210.5, kAppearanceReactionS));
+  seen.Observe(215.0, {a});  // gone and back: still first seen at 210.2
+  EXPECT_FALSE(seen.AppearedWithin("car346", 215.0, kAppearanceReactionS));
+}
+
 TEST(ContactAtInsertion, TheEgoOrTheOtherEnteredThisStep) {
   EXPECT_TRUE(ContactAtInsertion(EnteredThisStep{true, {}}, "car1"));
   EXPECT_TRUE(ContactAtInsertion(EnteredThisStep{false, {"car0", "car1"}}, "car1"));
