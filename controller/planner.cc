@@ -154,6 +154,7 @@ const StopPoint* Planner::ProposeStops(const WorldSnapshot& snapshot, const Situ
   rin.path_clear = state.path_clear;  // from the previous update
   rin.connection = sit.connection;
   rin.grid = config_.grid;
+  if (sit.connection != kNone) rin.through_speed_mps = ThroughSpeed(map_, sit.connection, profile_.LateralAccelLimit());
   rules_ = ApplyTrafficRules(map_, config_.rules, snapshot, rin, state.rules);
   stops_ = rules_.stops;
   StopSourceInput in;

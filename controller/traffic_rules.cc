@@ -12,6 +12,16 @@ double RequiredDecel(double speed_mps, double distance_m) {
   return speed_mps * speed_mps / (2.0 * distance_m);
 }
 
+double YellowArrival(double v0, double d, double vj, double b) {
+  if (d <= 0.0) return 0.0;
+  v0 = std::max(0.0, v0);
+  if (v0 <= vj) return v0 > 0.0 ? d / v0 : std::numeric_limits<double>::infinity();
+  vj = std::max(0.0, vj);
+  const double d_brake = (v0 * v0 - vj * vj) / (2.0 * b);
+  if (d_brake <= d) return (d - d_brake) / v0 + (v0 - vj) / b;
+  return 2.0 * d / (v0 + vj);
+}
+
 namespace {
 
 std::vector<LaneId> IncomingLanes(const RoadMap& map, JunctionId j) {
@@ -138,10 +148,15 @@ void SignalRule(Ctx& c) {
     case SignalState::kRedYellow: CapToStop(c, s.lane, s.distance_m, RuleReason::kRedLight); return;
     case SignalState::kYellow: {
       if (!same_light) {
-        const double a_req = RequiredDecel(c.snap.ego.speed_mps, s.distance_m - c.cfg.stop_margin_m);
+        const double v = c.snap.ego.speed_mps;
+        const double a_req = RequiredDecel(v, s.distance_m - c.cfg.stop_margin_m);
+        const bool through_here = c.in.connection != kNone && c.map.connection(c.in.connection).from_lane == s.lane;
+        const double vj = through_here ? c.in.through_speed_mps : std::numeric_limits<double>::infinity();
+        const bool red_first = s.time_to_switch_s > 0.0 &&
+                               YellowArrival(v, s.distance_m, vj, c.cfg.stop_decel_mps2) > s.time_to_switch_s;
         c.state.yellow_tls = s.tls_id;
         c.state.yellow_link = s.link_index;
-        c.state.yellow_stop = a_req <= c.cfg.comfortable_decel_mps2;
+        c.state.yellow_stop = a_req <= c.cfg.comfortable_decel_mps2 || red_first;
       }
       if (c.state.yellow_stop) {
         CapToStop(c, s.lane, s.distance_m, RuleReason::kYellowStop);

@@ -8,8 +8,16 @@
 //     stop_margin_m), v_rule is the braking curve sqrt(2 b max(d, 0))
 //     (stop_point.h says why not the paper's d / tau). Green removes the cap.
 //   * yellow: stop as for red when the required deceleration v^2 / (2 d) is at
-//     most comfortable_decel_mps2, else proceed. The decision is latched for
-//     that light until it changes away from yellow.
+//     most comfortable_decel_mps2, or when the ego would not reach the line
+//     before the light turns red (YellowArrival: it holds its speed, then
+//     brakes at stop_decel_mps2 to its through speed v_j at the line, the
+//     speed its guiding path will hold it to in the junction; the yellow
+//     lasts the light's time to its next switch): going on yellow is only
+//     lawful while the line is crossed on yellow (slowing from 21 m/s to a
+//     left turn at 4 m/s, the last 60 m take 4.8 s, against SUMO's 3 s
+//     yellow). Without the light's switch time the arrival is not asked.
+//     Else proceed. The decision is latched for that light until it changes
+//     away from yellow.
 //   * stop sign (JunctionType::kPriorityStop with the ego not having priority,
 //     or link state 's'): stop as for red until a full stop (speed <
 //     stopped_speed_mps within stop_zone_m of the stop point), then hold at 0
@@ -195,6 +203,9 @@ struct TrafficRuleInputs {
   // connection.
   ConnectionId connection = kNone;
   PlanningGrid grid;  // dt: the braking curve's reaction time (stop_point.h)
+  // v_j of `connection` (right_of_way.h ThroughSpeed, the ego's own lateral
+  // limit): the yellow rule's arrival. +inf: not slowed.
+  double through_speed_mps = std::numeric_limits<double>::infinity();
 };
 
 struct TrafficRuleResult {
@@ -217,6 +228,10 @@ struct TrafficRuleResult {
 
 // Deceleration needed to stop within d from speed v: v^2 / (2 d) (+inf for d <= 0, v > 0).
 double RequiredDecel(double speed_mps, double distance_m);
+// Time for the ego at v0 to reach a line d ahead when it holds v0 and then
+// brakes at b so as to arrive at v_j (no braking when v0 <= v_j; when d is too
+// short for b, it brakes harder: the mean of v0 and v_j).
+double YellowArrival(double speed_mps, double distance_m, double through_speed_mps, double decel_mps2);
 
 // Lane changes from `lane` to the nearest lane of its edge with a connection
 // onto the destination edge of `connection` (0: `lane` has one, or `lane` is

@@ -148,6 +148,35 @@ TEST_F(Rules, YellowStopsWhenComfortableElseProceeds) {
   EXPECT_FALSE(Apply(w).must_stop);
 }
 
+// Going on yellow is lawful only while the line is crossed before red. At
+// 21 m/s, 40 m from the line (5.7 m/s^2 to stop: more than comfortable), a
+// straight through at speed crosses in 1.9 s, inside a 3 s yellow: go. The
+// same approach to a left turn taken at 4 m/s arrives after 3.2 s, on red:
+// stop (and the brake is harder than comfortable).
+TEST_F(Rules, YellowGoesOnlyWhenTheLineIsReachedBeforeRed) {
+  UseMap(JunctionType::kTrafficLight);
+  const double len = map_.lane_length(map_.FindLane("W_in_1"));
+  auto decide = [&](const std::string& to, double through_speed, double t) {
+    WorldSnapshot w = Snap("W_in_1", len - 40.0 - 0.5 * kEgoLength, 21.0, t);
+    w.signal = SignalAhead{"C", 0, SignalState::kYellow, 3.0, FrontToLine(w), w.ego.lane, ""};
+    TrafficRuleInputs in;
+    in.grid = grid_;
+    in.connection = map_.FindConnection(w.ego.lane, map_.FindLane(to));
+    in.through_speed_mps = through_speed;
+    TrafficRuleState fresh;
+    return ApplyTrafficRules(map_, cfg_, w, in, fresh);
+  };
+  EXPECT_NEAR(YellowArrival(21.0, 40.0, 4.0, 2.5), 80.0 / 25.0, 1e-12);
+  EXPECT_NEAR(YellowArrival(21.0, 40.0, 1e9, 2.5), 40.0 / 21.0, 1e-12);
+  EXPECT_NEAR(YellowArrival(10.0, 100.0, 4.0, 2.5), (100.0 - 16.8) / 10.0 + 6.0 / 2.5, 1e-12);
+  const TrafficRuleResult straight = decide("E_out_1", std::numeric_limits<double>::infinity(), 0.0);
+  EXPECT_FALSE(straight.must_stop);
+  EXPECT_EQ(straight.reason, RuleReason::kYellowGo);
+  const TrafficRuleResult left = decide("N_out_1", 4.0, 0.0);
+  EXPECT_TRUE(left.must_stop);
+  EXPECT_EQ(left.reason, RuleReason::kYellowStop);
+}
+
 TEST_F(Rules, StopSignFullStopThenGoWhenClear) {
   UseMap(JunctionType::kPriorityStop);
   auto at = [&](double s, double v, double t) {
