@@ -66,12 +66,22 @@ bool ContactAtInsertion(const EnteredThisStep& entered, const std::string& other
 }
 
 void FirstSeen::Observe(double time_s, const std::vector<Neighbor>& neighbors) {
-  for (const Neighbor& n : neighbors) first_s_.emplace(n.id, time_s);
+  for (const Neighbor& n : neighbors) {
+    const auto [it, inserted] = seen_.try_emplace(n.id, Seen{time_s, time_s, n.box.center, n.speed_mps});
+    Seen& s = it->second;
+    if (!inserted) {
+      const double reach = std::max(s.last_speed_mps, n.speed_mps) * (time_s - s.last_s);
+      if ((n.box.center - s.last_position).norm() > reach + kJumpM) s.appeared_s = time_s;
+      s.last_s = time_s;
+      s.last_position = n.box.center;
+      s.last_speed_mps = n.speed_mps;
+    }
+  }
 }
 
 bool FirstSeen::AppearedWithin(const std::string& id, double time_s, double window_s) const {
-  const auto it = first_s_.find(id);
-  return it == first_s_.end() || time_s - it->second < window_s;
+  const auto it = seen_.find(id);
+  return it == seen_.end() || time_s - it->second.appeared_s < window_s;
 }
 
 CollisionCategory ClassifyContact(const OrientedBox& ego, const Vec2& ego_velocity_centre, const OrientedBox& other,

@@ -30,12 +30,18 @@
 //                 behind the new car's lane position. Nor does it avoid one
 //                 that appeared next to it less than a perception-reaction
 //                 time (kAppearanceReactionS = 1 s, the gap acceptance's t_r)
-//                 before the contact: the other was first seen (FirstSeen)
-//                 within that time. SUMO inserts a car into a lane the ego's
-//                 body straddles while SUMO places the ego on the lane of its
-//                 centre (a car at 23 m/s inserted 8 m behind an ego that is
-//                 changing lanes); nothing can enter the 100 m sensing radius
-//                 and reach the ego within 1 s;
+//                 before the contact (FirstSeen): the other was first seen
+//                 within that time, or it jumped there, moving more than its
+//                 speed allows between two steps by over kJumpM = 1 m (SUMO
+//                 changes lanes by moving a car a lane width, >= 2.5 m, within
+//                 one step; a body at speed v moves v dt, and 1 m is well
+//                 above the reported positions' rounding). SUMO inserts a car
+//                 into a lane the ego's body straddles while SUMO places the
+//                 ego on the lane of its centre (a car at 23 m/s inserted 8 m
+//                 behind an ego that is changing lanes), and moves a car on a
+//                 junction's internal lane sideways onto the lane next to the
+//                 ego's, beside it (a two-lane roundabout entry); nothing can
+//                 enter the 100 m sensing radius and reach the ego within 1 s;
 //   rear_ended    the ego's rear face is struck while the ego is stopped or
 //                 closes slower than the other (c_ego <= c_other);
 //   ego_at_fault  the ego is moving and c_ego > c_other (a standing other is
@@ -72,17 +78,26 @@ bool ContactAtInsertion(const EnteredThisStep& entered, const std::string& other
 
 // See the header's at_insertion.
 constexpr double kAppearanceReactionS = 1.0;
+constexpr double kJumpM = 1.0;
 
-// When each actor was first among the ego's neighbours.
+// When each actor last appeared among the ego's neighbours: first seen, or
+// moved more than its speed allows (the header's at_insertion).
 class FirstSeen {
  public:
-  // Records the neighbours of the step at time_s not seen before.
+  // Records the neighbours of the step at time_s: new ones, and those that
+  // jumped since they were last seen.
   void Observe(double time_s, const std::vector<Neighbor>& neighbors);
-  // True when `id` was first seen less than window_s before time_s (or never).
+  // True when `id` appeared less than window_s before time_s (or was never seen).
   bool AppearedWithin(const std::string& id, double time_s, double window_s) const;
 
  private:
-  std::unordered_map<std::string, double> first_s_;
+  struct Seen {
+    double appeared_s = 0.0;
+    double last_s = 0.0;
+    Vec2 last_position = Vec2::Zero();
+    double last_speed_mps = 0.0;
+  };
+  std::unordered_map<std::string, Seen> seen_;
 };
 
 // Category of a contact between the ego (box, velocity) and another actor.

@@ -160,6 +160,28 @@ TEST(FirstSeen, AnActorAppearsForOneReactionTimeAfterItIsFirstSeen) {
   EXPECT_FALSE(seen.AppearedWithin("car346", 215.0, kAppearanceReactionS));
 }
 
+// A car that moves more than its speed allows between two steps (SUMO's lane
+// change: a lane width sideways within one step) appears where it lands; one
+// that drives on at its speed does not.
+TEST(FirstSeen, AJumpOfALaneWidthIsAnAppearance) {
+  FirstSeen seen;
+  Neighbor car;
+  car.id = "car72";
+  car.speed_mps = 8.85;
+  car.box = OrientedBox{Vec2(349.0, 302.0), -1.3, 5.0, 1.8};
+  seen.Observe(180.0, {car});
+  for (int i = 1; i <= 30; ++i) {  // 1.5 s of driving at 8.85 m/s along -y
+    car.box.center.y() -= 8.85 * 0.05;
+    seen.Observe(180.0 + 0.05 * i, {car});
+  }
+  EXPECT_FALSE(seen.AppearedWithin("car72", 181.5, kAppearanceReactionS));
+  car.box.center.x() -= 3.2;  // the lane change
+  car.box.center.y() -= 8.85 * 0.05;
+  seen.Observe(181.55, {car});
+  EXPECT_TRUE(seen.AppearedWithin("car72", 181.65, kAppearanceReactionS));
+  EXPECT_FALSE(seen.AppearedWithin("car72", 182.6, kAppearanceReactionS));
+}
+
 TEST(ContactAtInsertion, TheEgoOrTheOtherEnteredThisStep) {
   EXPECT_TRUE(ContactAtInsertion(EnteredThisStep{true, {}}, "car1"));
   EXPECT_TRUE(ContactAtInsertion(EnteredThisStep{false, {"car0", "car1"}}, "car1"));
