@@ -41,7 +41,11 @@
 //                 behind an ego that is changing lanes), and moves a car on a
 //                 junction's internal lane sideways onto the lane next to the
 //                 ego's, beside it (a two-lane roundabout entry); nothing can
-//                 enter the 100 m sensing radius and reach the ego within 1 s;
+//                 enter the 100 m sensing radius and reach the ego within 1 s.
+//                 Every actor around the ego at the ego's own first step is
+//                 first seen there, so a contact within the ego's first
+//                 second is at_insertion too: the ego, inserted into running
+//                 traffic, has had no reaction time either;
 //   rear_ended    the ego's rear face is struck while the ego is stopped or
 //                 closes slower than the other (c_ego <= c_other);
 //   ego_at_fault  the ego is moving and c_ego > c_other (a standing other is

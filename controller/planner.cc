@@ -148,13 +148,18 @@ bool Planner::Perceive(const WorldSnapshot& snapshot, const dynamics::KinematicS
   return true;
 }
 
+double Planner::ThroughSpeedOf(ConnectionId c) const {
+  if (c != through_.connection) through_ = {c, ThroughSpeed(map_, c, profile_.LateralAccelLimit())};
+  return through_.speed_mps;
+}
+
 const StopPoint* Planner::ProposeStops(const WorldSnapshot& snapshot, const Situation& sit,
                                        PlannerState& state) {
   TrafficRuleInputs rin;
   rin.path_clear = state.path_clear;  // from the previous update
   rin.connection = sit.connection;
   rin.grid = config_.grid;
-  if (sit.connection != kNone) rin.through_speed_mps = ThroughSpeed(map_, sit.connection, profile_.LateralAccelLimit());
+  if (sit.connection != kNone) rin.through_speed_mps = ThroughSpeedOf(sit.connection);
   rules_ = ApplyTrafficRules(map_, config_.rules, snapshot, rin, state.rules);
   stops_ = rules_.stops;
   StopSourceInput in;
@@ -370,7 +375,7 @@ void Planner::UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state
     ego.speed_mps = snapshot.ego.speed_mps;
     ego.length_m = profile_.length_m;
     if (rules_.yield.ego_connection != kNone)
-      ego.through_speed_mps = ThroughSpeed(map_, rules_.yield.ego_connection, profile_.LateralAccelLimit());
+      ego.through_speed_mps = ThroughSpeedOf(rules_.yield.ego_connection);
     state.path_clear = GapAccepted(map_, config_.rules.gap, rules_.yield, snapshot.neighbors, ego,
                                    trace != nullptr ? &refusal : nullptr);  // the id copied for the trace only
   }

@@ -256,6 +256,11 @@ class Planner {
   int Select(const dynamics::KinematicState& ego, const StopPoint* stop, const BehaviorParams& params,
              bool changing, bool prune, StageTimer* timer, PlanResult* out);
   void UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state, PathClearTrace* trace) const;
+  // ThroughSpeed of connection c for this vehicle: a pure function of the map
+  // and the profile, so the last connection's value is kept (the route's
+  // connection changes once per junction; the yellow rule and the gap
+  // acceptance both ask for it every update).
+  double ThroughSpeedOf(ConnectionId c) const;
   void Commit(const dynamics::KinematicState& ego, int chosen, PlannerState& state, PlanResult* out);
   void StartLaneChange(const Situation& sit, int chosen, bool changing, bool allow,
                        PlannerState& state, PlanResult* out);
@@ -282,6 +287,11 @@ class Planner {
   LaneReference lane_ref_;
   CostContext cost_cx_;
   std::vector<Vec2> traj_points_;
+  struct ThroughSpeedMemo {
+    ConnectionId connection = kNone;
+    double speed_mps = 0.0;
+  };
+  mutable ThroughSpeedMemo through_;
 };
 
 }  // namespace autonovi

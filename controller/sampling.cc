@@ -116,7 +116,7 @@ const double* SeparableRollout::SpeedProfile(double speed_mps, double stop_dista
       break;
     }
     const double a_need = (v_t - vi) / dt_;
-    double a = a_need >= 0.0 ? std::min(a_need, up.Get(vi, [&] { return p_->A(vi, 1.0); }))
+    double a = a_need >= 0.0 ? std::min(a_need, up.Get(vi, [&] { return p_->RideAccel(vi); }))
                              : std::max(a_need, down.Get(vi, [&] { return p_->A(vi, -1.0); }));
     if (!std::isfinite(a)) a = 0.0;
     v[i] = Clamp(vi + a * dt_, 0.0, vmax);

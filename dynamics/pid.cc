@@ -54,6 +54,15 @@ ControlGains GainsFor(const std::string& vehicle) {
   return g;
 }
 
+namespace {
+// The speed loop's acceleration demand stays within the closed loop's ride
+// envelope (DynamicsProfile::drive_accel_max_mps2), which q models.
+PidGains RideGains(PidGains g, const DynamicsProfile& profile) {
+  g.out_max = std::min(g.out_max, std::max(0.0, profile.drive_accel_max_mps2));
+  return g;
+}
+}  // namespace
+
 SpeedController::SpeedController(const VehicleParams& params, const DynamicsProfile& profile)
     : SpeedController(params, profile, GainsFor(params.name).speed) {}
 
@@ -62,7 +71,7 @@ SpeedController::SpeedController(const VehicleParams& params, const DynamicsProf
     : p_(params),
       throttle_max_(Clamp(profile.throttle_pedal_max, 0.0, 1.0)),
       brake_max_(Clamp(profile.brake_pedal_max, 0.0, 1.0)),
-      pid_(gains) {}
+      pid_(RideGains(gains, profile)) {}
 
 // a_des = a' + PID(v', v); F = m a_des + drag(v) + roll(v);
 // u_t = F / min(F_drive, P / v) when F >= 0, F / F_brake otherwise.

@@ -84,6 +84,10 @@ double DynamicsProfile::A(double v_mps, double u_t) const {
   return u * std::max(0.0, max_brake.Eval(v_mps));
 }
 
+double DynamicsProfile::RideAccel(double v_mps) const {
+  return std::min(A(v_mps, 1.0), std::max(0.0, drive_accel_max_mps2));
+}
+
 // Phi(phi, u_s): steering rate (rad/s). The fitted steer_rate(|phi|) is the
 // rate available moving away from the centre (it falls towards the lock);
 // moving back towards the centre the actuator has its full rate steer_rate(0).
@@ -149,7 +153,7 @@ bool DynamicsProfile::Feasible(const KinematicState& x, double target_speed_mps,
   double v = x.speed_mps, phi = x.steer_rad;
   for (int i = 0; i < kSteps; ++i) {
     const double a_step = (v_t - v) / dt;
-    double a = a_step >= 0.0 ? std::min(a_step, A(v, 1.0)) : std::max(a_step, A(v, -1.0));
+    double a = a_step >= 0.0 ? std::min(a_step, RideAccel(v)) : std::max(a_step, A(v, -1.0));
     const double r_need = (phi_t - phi) / dt;
     double r = r_need >= 0.0 ? std::min(r_need, Phi(phi, 1.0)) : std::max(r_need, Phi(phi, -1.0));
     if (!std::isfinite(a)) a = 0.0;
@@ -195,7 +199,7 @@ const SeparableFeasibility::Half& SeparableFeasibility::SpeedHalf(double v1) {
   LastValue up, down;  // v repeats once the target is reached
   for (int i = 0; i < kSteps; ++i) {
     const double a_step = (v_t - v) / dt;
-    double a = a_step >= 0.0 ? std::min(a_step, up.Get(v, [&] { return p.A(v, 1.0); }))
+    double a = a_step >= 0.0 ? std::min(a_step, up.Get(v, [&] { return p.RideAccel(v); }))
                              : std::max(a_step, down.Get(v, [&] { return p.A(v, -1.0); }));
     if (!std::isfinite(a)) a = 0.0;
     v = Clamp(v + a * dt, 0.0, p.max_speed_mps);
@@ -290,7 +294,7 @@ KinematicState EvolveToward(const KinematicState& x, double target_speed_mps,
   const double v_t = Clamp(target_speed_mps, 0.0, p.max_speed_mps);
   const double phi_t = Clamp(target_steer_rad, -p.max_steer_rad, p.max_steer_rad);
   const double a_need = (v_t - x.speed_mps) / dt_s;
-  const double a = a_need >= 0.0 ? std::min(a_need, p.A(x.speed_mps, 1.0))
+  const double a = a_need >= 0.0 ? std::min(a_need, p.RideAccel(x.speed_mps))
                                  : std::max(a_need, p.A(x.speed_mps, -1.0));
   const double r_need = (phi_t - x.steer_rad) / dt_s;
   const double r = r_need >= 0.0 ? std::min(r_need, p.Phi(x.steer_rad, 1.0))

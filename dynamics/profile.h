@@ -31,6 +31,13 @@ struct KinematicState {
   double steer_rad = 0.0;  // road-wheel angle phi
 };
 
+// The speed loop's acceleration bound when speeding up: nuPlan's comfort bound
+// for longitudinal acceleration, 2.40 m/s^2, less 0.2 m/s^2 for the tracker's
+// error (the physics ego reaches the demand within 0.06 m/s^2 from below; the
+// integral and the force model's mismatch could push it the other way).
+// Pinned by pid_test SpeedingUpStaysWithinTheComfortBound.
+inline constexpr double kRideAccelMps2 = 2.2;
+
 struct DynamicsProfile {
   std::string vehicle;          // "hatchback" | "sports" | "suv"
   double mu = 1.0;              // road friction the profile was fitted for
@@ -58,6 +65,15 @@ struct DynamicsProfile {
   // (no wheel spin / no lock-up). The PID clamps its output to these.
   double throttle_pedal_max = 1.0;
   double brake_pedal_max = 1.0;
+  // The ride envelope of the closed loop (issue "Comfortable driving"): the
+  // speed loop demands at most this acceleration when speeding up, so q
+  // (EvolveToward, the rollouts, S's closed-loop states) speeds up at
+  // RideAccel(v) = min(A(v, +1), drive_accel_max_mps2). Braking keeps the full
+  // envelope A(v, -1): an emergency stop stays as hard as the tyres allow.
+  // +inf (the default, the paper's closed loop): the whole throttle envelope;
+  // `autonovi run --ride` sets kRideAccelMps2. Not a fitted quantity: not
+  // stored in profile files.
+  double drive_accel_max_mps2 = std::numeric_limits<double>::infinity();
 
   // mu * lateral_grip * g (m/s^2): the lateral acceleration limit used by
   // MaxSpeedForRadius, MaxSteerForSpeed and Feasible.
@@ -65,6 +81,8 @@ struct DynamicsProfile {
 
   // A(v, u_t): longitudinal acceleration, u_t in [-1, 1].
   double A(double v_mps, double u_t) const;
+  // The closed loop's speeding-up acceleration, min(A(v, +1), drive_accel_max_mps2).
+  double RideAccel(double v_mps) const;
   // Phi(phi, u_s): steering rate, u_s in [-1, 1] (sign gives direction).
   double Phi(double phi_rad, double u_s) const;
   // Lateral limit v = sqrt(mu r g) (paper eq. latslip).

@@ -1,7 +1,7 @@
 // `autonovi corpus`: networks nobody tuned the planner on (issue 10).
 //
 //   autonovi corpus generate --out DIR [--seed S] [--count N]
-//   autonovi corpus run DIR [--jobs N] [--out OUT] [--drivers autonovi,sumo] [--cases N] [--no-fcd]
+//   autonovi corpus run DIR [--jobs N] [--out OUT] [--drivers autonovi,sumo] [--cases N] [--no-fcd] [--ride]
 //                   [--executor local|slurm] [--slurm-partition P] [--slurm-time T] ...
 //   autonovi corpus report OUT
 //
@@ -51,6 +51,7 @@ struct CorpusArgs {
   int first_cases = 0;
   std::vector<std::string> drivers = {"autonovi", "sumo"};
   bool no_fcd = false;
+  bool ride = false;
   ExecutorOptions executor;
   // report
   std::string report_out;
@@ -146,6 +147,7 @@ int Run(const CorpusArgs& a) {
                        std::to_string(c.seed), "--out", run_dir, "--force"},
                       (fs::path(run_dir) / "stdout.log").string()});
       if (a.no_fcd) todo.back().argv.push_back("--no-fcd");
+      if (a.ride && d == "autonovi") todo.back().argv.push_back("--ride");
       what.push_back(fmt::format("{} {}", c.name, d));
       dirs.push_back(run_dir);
     }
@@ -253,6 +255,7 @@ const CommandRegistrar kRegistrar(
       run->add_flag("--no-fcd", a->no_fcd,
                     "No fcd.xml in the runs (up to some 100 MB each; the corpus report does not read it, "
                     "replay does)");
+      run->add_flag("--ride", a->ride, "AutonoVi runs with the ride envelope (autonovi run --ride)");
       AddExecutorOptions(*run, &a->executor);
       CLI::App* rep = app.add_subcommand("report", "Rewrite corpus.csv and corpus.md from the run directories");
       rep->add_option("out", a->report_out, "Output directory of `corpus run`")->required();

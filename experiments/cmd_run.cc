@@ -40,6 +40,7 @@ struct RunArgs {
   int control_substeps = 5;
   std::optional<int> candidates;  // default: the planner's
   bool full_evaluation = false;
+  bool ride = false;
   std::string plan_trace;  // FROM:TO
   bool cpu_timing = false;
   bool force = false;
@@ -167,6 +168,7 @@ int Run(const RunArgs& a) {
   o.control_substeps = a.control_substeps;
   o.candidates = a.candidates.value_or(0);
   o.full_evaluation = a.full_evaluation;
+  o.ride = a.ride;
   if (!a.plan_trace.empty()) o.plan_trace = ParsePlanTraceWindow("--plan-trace", a.plan_trace);
   o.cpu_timing = a.cpu_timing;
   if (a.end_s) o.end_time_s = *a.end_s;
@@ -219,6 +221,9 @@ const CommandRegistrar kRegistrar(
                      "Write the wall time of each part of the step loop to this JSON file (scripts/bench_cosim.sh)");
       app.add_option("--candidates", a->candidates,
                      "Candidate controls per planning update (default: the planner's, 150)");
+      app.add_flag("--ride", a->ride,
+                   "Speed up at no more than 2.2 m/s^2 (the ride envelope, within nuPlan's comfort bound) "
+                   "instead of the vehicle's whole throttle envelope");
       app.add_flag("--full-evaluation", a->full_evaluation,
                    "Check and cost every candidate each update (no branch and bound; same choice, "
                    "the paper's per-update work for timing)");

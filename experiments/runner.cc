@@ -249,6 +249,7 @@ bridge::SessionConfig MakeSessionConfig(const RunContext& cx) {
                 {"seed", cx.opt.seed},
                 {"candidates", cx.opt.candidates},
                 {"full_evaluation", cx.opt.full_evaluation},
+                {"ride", cx.opt.ride},
                 {"planner_clock", ToString(cx.opt.cpu_timing ? StageClock::kThreadCpu : StageClock::kWall)},
                 {"mu", cx.sc.mu},
                 {"end_time_s", cx.opt.end_time_s.value_or(cx.sc.end_time_s)},
@@ -330,8 +331,9 @@ bool AdvanceGoals(RunContext& cx, Planner* planner, PlannerState* state) {
 
 void RunAutonovi(RunContext& cx, double end_time_s) {
   bridge::Session& s = *cx.session;
-  const dynamics::DynamicsProfile profile =
+  dynamics::DynamicsProfile profile =
       dynamics::ProfileFor(cx.vehicle.name, cx.sc.mu, DataDir() + "/dynamics/profiles");
+  if (cx.opt.ride) profile.drive_accel_max_mps2 = dynamics::kRideAccelMps2;
   PlannerConfig pc;
   pc.box_ahead_of_com_m = cx.vehicle.box_center_ahead_of_com_m;
   if (cx.sc.ego.desired_speed_mps) pc.cruise_speed_mps = *cx.sc.ego.desired_speed_mps;

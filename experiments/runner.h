@@ -55,6 +55,11 @@ struct RunOptions {
   // Cost and check every candidate (PlannerConfig::prune_candidates off): the
   // paper's per-update work, for timing experiments. The choice is the same.
   bool full_evaluation = false;
+  // The ride envelope (dynamics::kRideAccelMps2, issue "Comfortable
+  // driving"): the ego speeds up at no more than 2.2 m/s^2 instead of its
+  // whole throttle envelope. Off by default: on the corpus it costs travel
+  // time (README "Ride envelope").
+  bool ride = false;
   // planner.csv's stage times in the planner thread's CPU time
   // (controller/stage_clock.h) instead of wall-clock time; config.json's
   // "planner_clock" says which. Sweeps set it: their timing figures should not

@@ -126,6 +126,46 @@ TEST_P(StepResponse, SpeedReachesTargetWithBoundedOvershootAndSettling) {
   EXPECT_LE(down.settling_s, 4.0);
 }
 
+// The ride envelope (kRideAccelMps2): speeding up from rest or from a cruise,
+// the physics ego's acceleration under the speed loop never exceeds nuPlan's
+// comfort bound of 2.40 m/s^2 (raw, before any smoothing), and it does use
+// the envelope (mean acceleration over the ramp at least 85 % of it).
+// Without it the same step goes beyond the bound.
+TEST_P(StepResponse, SpeedingUpStaysWithinTheComfortBound) {
+  const VehicleParams& vp = VehicleByName(GetParam());
+  DynamicsProfile prof = ProfileFor(GetParam(), 1.0, kProfileDir);
+  {
+    const SpeedController full(vp, prof);
+    PhysicsModel m(vp, 1.0);
+    PidState st;
+    double a_max = 0.0;
+    for (int i = 0; i < 40; ++i) {
+      m.Step(full.Update(20.0, m.speed_mps(), 0.05, st), 0.0, 0.05);
+      a_max = std::max(a_max, m.state().ax_mps2);
+    }
+    EXPECT_GT(a_max, 2.40) << "the whole throttle envelope";
+  }
+  prof.drive_accel_max_mps2 = kRideAccelMps2;
+  const SpeedController speed(vp, prof);
+  for (const double v0 : {0.0, 10.0}) {
+    PhysicsModel m(vp, 1.0);
+    m.Reset(KinematicState{0, 0, 0, v0, 0});
+    PidState st;
+    const double dt = 0.05, v1 = 20.0;
+    double a_max = 0.0, t_ramp = -1.0;
+    for (int i = 0; i * dt < 15.0; ++i) {
+      m.Step(speed.Update(v1, m.speed_mps(), dt, st), 0.0, dt);
+      a_max = std::max(a_max, m.state().ax_mps2);
+      if (t_ramp < 0.0 && m.speed_mps() >= v1 - 0.5) t_ramp = (i + 1) * dt;
+    }
+    std::printf("%s speed %.0f->%.0f: max accel %.3f m/s^2, %.2f s to within 0.5 m/s\n",
+                GetParam().c_str(), v0, v1, a_max, t_ramp);
+    EXPECT_LE(a_max, 2.40);
+    ASSERT_GT(t_ramp, 0.0);
+    EXPECT_GE((v1 - 0.5 - v0) / t_ramp, 0.85 * kRideAccelMps2);
+  }
+}
+
 TEST_P(StepResponse, SteeringReachesTargetWithBoundedOvershootAndSettling) {
   const VehicleParams& vp = VehicleByName(GetParam());
   PhysicsModel m(vp, 1.0);

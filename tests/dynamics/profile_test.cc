@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -165,6 +166,10 @@ TEST(Profile, EvolveTowardSaturatesThenSettles) {
   x = EvolveToward(x, 20.0, 0.3, 1.0, p);
   EXPECT_NEAR(x.speed_mps, 13.0, 1e-12);  // 3 m/s^2 for 1 s
   EXPECT_NEAR(x.steer_rad, 0.3, 1e-12);   // 0.5 rad/s is enough
+  DynamicsProfile ride = p;  // the ride envelope: min(A = 3, kRideAccelMps2)
+  ride.drive_accel_max_mps2 = kRideAccelMps2;
+  EXPECT_NEAR(EvolveToward(KinematicState{0.0, 0.0, 0.0, 10.0, 0.0}, 20.0, 0.0, 1.0, ride).speed_mps,
+              10.0 + kRideAccelMps2, 1e-12);
   for (int i = 0; i < 10; ++i) x = EvolveToward(x, 20.0, 0.3, 1.0, p);
   EXPECT_NEAR(x.speed_mps, 20.0, 1e-12);
   x = EvolveToward(x, 0.0, 0.0, 0.1, p);

@@ -14,8 +14,11 @@
 //   * city: all goals reached, no red-light or stop-sign violation, no collision,
 //     and it yields on permissive turns (stands for the traffic, then moves
 //     off without cutting in front of it).
+//   * bicycle:free with the ride envelope (RunOptions::ride): the smoothed
+//     longitudinal acceleration stays within 2.40 m/s^2, without it not.
 // One TEST per scenario x vehicle (gtest discovery: one process each).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -46,10 +49,12 @@ fs::path RunDir(const std::string& scenario, const std::string& vehicle) {
   return fs::path(AUTONOVI_TEST_TMP_DIR) / "scenario_maneuver" / (scenario + "-" + vehicle);
 }
 
-RunOutcome RunVariant(const std::string& scenario, const std::string& vehicle, const fs::path& dir) {
+RunOutcome RunVariant(const std::string& scenario, const std::string& vehicle, const fs::path& dir,
+                      bool ride = false) {
   fs::remove_all(dir);
   const Scenario sc = LoadScenario(scenario, DataDir());
   RunOptions opt;
+  opt.ride = ride;
   opt.vehicle = vehicle;
   opt.out_dir = dir.string();
   opt.quiet = true;
@@ -188,6 +193,39 @@ TEST(STurns, EveryVehicleCompletesAndTheSuvIsSlowestThroughTheCurves) {
   EXPECT_LT(runs["suv"].max_curve_speed_mps, runs["hatchback"].max_curve_speed_mps);
   EXPECT_LT(runs["suv"].max_curve_speed_mps, runs["sports"].max_curve_speed_mps);
 }
+
+}  // namespace
+}  // namespace autonovi::experiments
+
+namespace autonovi::experiments {
+namespace {
+
+// The ride envelope end to end (RunOptions::ride, `autonovi run --ride`): in
+// bicycle:free the ego speeds up from 12 to 16.7 m/s; with the envelope its
+// smoothed longitudinal acceleration (metrics.json comfort) stays within
+// nuPlan's 2.40 m/s^2 and no time is spent outside that bound in normal
+// driving, without it the whole throttle envelope goes beyond it.
+class RideEnvelope : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RideEnvelope, KeepsTheLongitudinalAccelerationWithinTheComfortBound) {
+  for (const bool ride : {false, true}) {
+    const fs::path dir = RunDir(ride ? "bicycle-ride" : "bicycle-full", GetParam());
+    const RunOutcome out = RunVariant("bicycle:free", GetParam(), dir, ride);
+    EXPECT_TRUE(out.completed) << dir;
+    EXPECT_EQ(out.metrics.collisions, 0);
+    std::ifstream in(dir / "metrics.json");
+    const nlohmann::json m = nlohmann::json::parse(in);
+    const nlohmann::json& lon = m.at("comfort").at("lon_accel_mps2");
+    if (ride) {
+      EXPECT_LE(lon.at("max").get<double>(), 2.40) << dir;
+      EXPECT_EQ(lon.at("outside_normal_s").get<double>(), 0.0) << dir;
+    } else {
+      EXPECT_GT(lon.at("max").get<double>(), 2.40) << dir;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Vehicles, RideEnvelope, ::testing::ValuesIn(kVehicles));
 
 }  // namespace
 }  // namespace autonovi::experiments
