@@ -51,7 +51,8 @@ class CsvWriter {
 //   2  metrics.json gains sumo_warnings, sumo_emergency_braking_warnings,
 //      min_ttc_actor, min_ttc_time_s, ssm_min_ttc_foe, ssm_min_ttc_time_s
 //      and comfort
-constexpr int kRunDirSchemaVersion = 2;
+//   3  config.json run_info gains ride (the ride envelope, --ride)
+constexpr int kRunDirSchemaVersion = 3;
 
 // Columns of ego_log.csv as the session writes it: these, then
 // SessionConfig::ego_log_extra_columns. (collisions.csv and
