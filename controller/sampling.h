@@ -111,7 +111,8 @@ double CommandAccel(const Candidate& c, const dynamics::KinematicState* traj, in
 
 // The same rollouts for many controls from one start state, separably.
 // dynamics::EvolveToward steps the speed by the deadbeat acceleration
-// a = clamp((v' - v) / dt, A(v, -1), A(v, +1)) and the steering by the rate
+// a = clamp((v' - v) / dt, A(v, -1), RideAccel(v)) (RideAccel = A(v, +1) unless
+// the ride envelope is on) and the steering by the rate
 // r = clamp((phi' - phi) / dt, Phi(phi, -1), Phi(phi, +1)): v_i depends on v'
 // alone and phi_i on phi' alone. So each distinct v' gets one speed profile
 // v_0..v_K, each distinct phi' one steering profile phi_0..phi_K with
