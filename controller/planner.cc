@@ -442,7 +442,9 @@ void Planner::Emergency(const dynamics::KinematicState& ego, PlanResult* out) {
   v = std::min(v, ego.speed_mps);
   out->emergency = true;
   out->target_speed_mps = v;
-  out->target_accel_mps2 = 0.0;
+  // The hardest brake: the vehicle's whole braking envelope as the speed
+  // loop's feed-forward (a P loop alone brakes at kp v, 3 m/s^2 at 2 m/s).
+  out->target_accel_mps2 = v < ego.speed_mps ? profile_.A(ego.speed_mps, -1.0) : 0.0;
   out->target_steer_rad = ego.steer_rad;
   out->source = CandidateSource::kEmergency;
   out->cost = CostTerms{};

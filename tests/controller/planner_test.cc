@@ -351,6 +351,31 @@ TEST(Planner, ChosenCandidateNeverCollidesWithPredictedNeighbours) {
   EXPECT_LT(emergencies, 40);
 }
 
+// The emergency stop (off every lane: nothing to follow) brakes as hard as
+// the vehicle can: its feed-forward is the profile's A(v, -1), not the speed
+// PID's kp v alone (3 m/s^2 at 2 m/s); standing, there is nothing to brake.
+TEST(Planner, TheEmergencyStopBrakesWithTheWholeEnvelope) {
+  const RoadMap map = MakeStraightRoad(1);
+  const auto profile = TestProfile();
+  Planner planner(map, profile);
+  for (const double v : {2.0, 8.0, 0.0}) {
+    PlannerState st;
+    WorldSnapshot snap;
+    const dynamics::KinematicState ego = MakeEgo(100.0, 60.0, 0.0, v);  // 60 m off the road
+    snap.ego.box = OrientedBox{Vec2(ego.x_m, ego.y_m), ego.heading_rad, profile.length_m, profile.width_m};
+    snap.ego.speed_mps = v;
+    const PlanResult r = planner.Plan(snap, ego, st);
+    ASSERT_TRUE(r.emergency) << v;
+    EXPECT_LT(r.target_speed_mps, v + 1e-9);
+    if (v > 0.0) {
+      EXPECT_DOUBLE_EQ(r.target_accel_mps2, profile.A(v, -1.0)) << v;
+      EXPECT_LT(r.target_accel_mps2, -4.05) << "beyond the comfort bound: an emergency";
+    } else {
+      EXPECT_EQ(r.target_accel_mps2, 0.0);
+    }
+  }
+}
+
 TEST(Planner, RejectsNonFiniteEgo) {
   const RoadMap map = MakeStraightRoad(1);
   Planner planner(map, TestProfile());
