@@ -395,6 +395,9 @@ void Planner::Commit(const dynamics::KinematicState& ego, int chosen, PlannerSta
     const int used = selector_.used_samples();
     out->target_speed_mps = CommandSpeed(c, candidates_.traj(chosen));
     out->target_accel_mps2 = CommandAccel(c, candidates_.traj(chosen), k_, config_.grid.dt_s);
+    out->max_decel_mps2 = c.brake == dynamics::BrakeEnvelope::kRide
+                              ? profile_.ride_decel_mps2
+                              : std::numeric_limits<double>::infinity();
     out->target_steer_rad = c.steer_rad;
     out->source = c.source;
     out->cost = selector_.costs()[static_cast<size_t>(chosen)];
@@ -445,6 +448,7 @@ void Planner::Emergency(const dynamics::KinematicState& ego, PlanResult* out) {
   // The hardest brake: the vehicle's whole braking envelope as the speed
   // loop's feed-forward (a P loop alone brakes at kp v, 3 m/s^2 at 2 m/s).
   out->target_accel_mps2 = v < ego.speed_mps ? profile_.A(ego.speed_mps, -1.0) : 0.0;
+  out->max_decel_mps2 = std::numeric_limits<double>::infinity();
   out->target_steer_rad = ego.steer_rad;
   out->source = CandidateSource::kEmergency;
   out->cost = CostTerms{};

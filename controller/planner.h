@@ -182,6 +182,10 @@ struct PlanTrace {
 struct PlanResult {
   double target_speed_mps = 0.0;   // v' of the chosen candidate
   double target_accel_mps2 = 0.0;  // its planned acceleration there (CommandAccel)
+  // The braking the speed loop may demand: the chosen candidate's envelope
+  // (DynamicsProfile::ride_decel_mps2 for the ride envelope, +inf for the
+  // vehicle's whole one, as in an emergency stop).
+  double max_decel_mps2 = std::numeric_limits<double>::infinity();
   double target_steer_rad = 0.0;   // phi'
   BehaviorState behavior = BehaviorState::kLaneFollow;
   const char* behavior_reason = "";  // a string literal

@@ -40,13 +40,14 @@ double StopTarget(double target_mps, double stop_distance_m, const BrakingCurve&
 
 void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_rad, double dt_s,
              int num_intervals, const dynamics::DynamicsProfile& profile,
-             dynamics::KinematicState* out, double stop_distance_m, const BrakingCurve& curve) {
+             dynamics::KinematicState* out, double stop_distance_m, const BrakingCurve& curve,
+             dynamics::BrakeEnvelope brake) {
   out[0] = x0;
   double covered = 0.0;
   for (int i = 1; i <= num_intervals; ++i) {
     const double v = out[i - 1].speed_mps;
     const double v_t = StopTarget(speed_mps, stop_distance_m, curve, covered, v, dt_s);
-    out[i] = dynamics::EvolveToward(out[i - 1], v_t, steer_rad, dt_s, profile);
+    out[i] = dynamics::EvolveToward(out[i - 1], v_t, steer_rad, dt_s, profile, brake);
     covered += 0.5 * dt_s * (v + out[i].speed_mps);
   }
 }
@@ -69,6 +70,7 @@ void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, in
   p_ = profile;
   speed_keys_.clear();
   stop_keys_.clear();
+  brake_keys_.clear();
   speed_rows_.clear();
   steer_keys_.clear();
   steer_rows_.clear();
@@ -77,6 +79,7 @@ void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, in
   const size_t row = static_cast<size_t>(std::max(0, num_intervals) + 1);
   speed_keys_.reserve(keys);
   stop_keys_.reserve(keys);
+  brake_keys_.reserve(keys);
   steer_keys_.reserve(keys);
   speed_rows_.reserve(keys * row);
   steer_rows_.reserve(keys * row);
@@ -85,18 +88,22 @@ void SeparableRollout::Reset(const dynamics::KinematicState& x0, double dt_s, in
 
 namespace {
 double Clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+using dynamics::BrakeEnvelope;
 using dynamics::LastValue;
 }  // namespace
 
-const double* SeparableRollout::SpeedProfile(double speed_mps, double stop_distance_m) {
+const double* SeparableRollout::SpeedProfile(double speed_mps, double stop_distance_m,
+                                             dynamics::BrakeEnvelope brake) {
   const size_t row = static_cast<size_t>(k_ + 1);
   const bool stop = std::isfinite(stop_distance_m);
   for (size_t j = 0; j < speed_keys_.size(); ++j) {
-    if (speed_keys_[j] == speed_mps && (stop ? stop_keys_[j] == stop_distance_m : !std::isfinite(stop_keys_[j])))
+    if (speed_keys_[j] == speed_mps && brake_keys_[j] == brake &&
+        (stop ? stop_keys_[j] == stop_distance_m : !std::isfinite(stop_keys_[j])))
       return speed_rows_.data() + j * row;
   }
   speed_keys_.push_back(speed_mps);
   stop_keys_.push_back(stop_distance_m);
+  brake_keys_.push_back(brake);
   speed_rows_.resize(speed_keys_.size() * row);
   double* v = speed_rows_.data() + (speed_keys_.size() - 1) * row;
   // Speed half of dynamics::EvolveToward (deadbeat within A's envelope)
@@ -117,7 +124,7 @@ const double* SeparableRollout::SpeedProfile(double speed_mps, double stop_dista
     }
     const double a_need = (v_t - vi) / dt_;
     double a = a_need >= 0.0 ? std::min(a_need, up.Get(vi, [&] { return p_->RideAccel(vi); }))
-                             : std::max(a_need, down.Get(vi, [&] { return p_->A(vi, -1.0); }));
+                             : std::max(a_need, down.Get(vi, [&] { return p_->BrakeAccel(vi, brake); }));
     if (!std::isfinite(a)) a = 0.0;
     v[i] = Clamp(vi + a * dt_, 0.0, vmax);
   }
@@ -165,8 +172,8 @@ const double* SeparableRollout::SteerProfile(double steer_rad, const double** ta
 }
 
 void SeparableRollout::Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out,
-                               double stop_distance_m) {
-  const double* v = SpeedProfile(speed_mps, stop_distance_m);
+                               double stop_distance_m, dynamics::BrakeEnvelope brake) {
+  const double* v = SpeedProfile(speed_mps, stop_distance_m, brake);
   const double* tn = nullptr;
   const double* phi = SteerProfile(steer_rad, &tn);
   const double inv_l = 1.0 / std::max(p_->wheelbase_m, 1e-9);
@@ -229,12 +236,13 @@ struct Context {
 double Horizon(const SamplingInput& in) { return in.dt_s * in.num_intervals; }
 
 // Adds a candidate, decides S and rolls it out when feasible.
-int AddCandidate(const Context& cx, double v, double phi, CandidateSource src) {
+int AddCandidate(const Context& cx, double v, double phi, CandidateSource src, BrakeEnvelope brake) {
   Candidate c;
   c.speed_mps = std::clamp(v, 0.0, std::min(cx.bias.max_speed_mps, cx.profile.max_speed_mps));
   c.steer_rad = std::clamp(phi, -cx.profile.max_steer_rad, cx.profile.max_steer_rad);
   c.source = src;
-  c.feasible = cx.out->feasibility().Feasible(c.speed_mps, c.steer_rad);
+  c.brake = brake;
+  c.feasible = cx.out->feasibility().Feasible(c.speed_mps, c.steer_rad, brake);
   const int idx = cx.out->Add(c);
   if (!cx.in.defer_rollouts) cx.out->EnsureRollout(idx);
   return idx;
@@ -249,14 +257,16 @@ double SteerAt(const Context& cx, double dkappa) {
   return std::clamp(phi, cx.in.guide_steer_rad - lim, cx.in.guide_steer_rad + lim);
 }
 
-// 1. Largest collision-free speed at phi' by forward projection, v' down to 0.
-void AddGuideCandidate(const Context& cx, const CollisionChecker& checker) {
+// 1. Largest collision-free speed at phi' by forward projection, v' down to 0,
+// braking within `brake`. Returns whether it is collision-free.
+bool AddGuideCandidate(const Context& cx, const CollisionChecker& checker, BrakeEnvelope brake) {
   const int steps = std::max(1, cx.config.guide_speed_steps);
   const double v0 = std::min(cx.in.guide_speed_mps, cx.bias.max_speed_mps);
   const double phi = cx.in.guide_steer_rad;
   const int idx = cx.out->Add(Candidate{});
   Candidate best;
   best.source = CandidateSource::kGuide;
+  best.brake = brake;
   best.speed_mps = std::max(0.0, v0);
   best.steer_rad = phi;
   int best_sample = -1;  // latest first collision among feasible trials (if none is free)
@@ -265,9 +275,9 @@ void AddGuideCandidate(const Context& cx, const CollisionChecker& checker) {
   const int scratch = cx.out->Add(Candidate{});
   for (int j = 0; j <= steps; ++j) {
     const double v = std::max(0.0, v0 * (1.0 - static_cast<double>(j) / steps));
-    if (!cx.out->feasibility().Feasible(v, phi)) continue;
+    if (!cx.out->feasibility().Feasible(v, phi, brake)) continue;
     dynamics::KinematicState* tr = cx.out->traj(scratch);
-    cx.out->rollouts().Rollout(v, phi, tr);
+    cx.out->rollouts().Rollout(v, phi, tr, std::numeric_limits<double>::infinity(), brake);
     const CollisionHit hit = checker.Check(tr, n);
     const int first = hit.collides() ? hit.sample : n;
     if (first > best_sample) {
@@ -283,6 +293,7 @@ void AddGuideCandidate(const Context& cx, const CollisionChecker& checker) {
   (*cx.out)[idx] = best;
   // Drop the scratch slot (it is the last one).
   cx.out->PopBack();
+  return best.feasible && !best.hit.collides();
 }
 
 // 2. Even grid around (v', phi').
@@ -300,7 +311,7 @@ void AddGrid(const Context& cx, int count) {
     const int iv = k % n_v, is = k / n_v;
     const double v = n_v > 1 ? v_lo + (v_hi - v_lo) * iv / (n_v - 1) : cx.in.guide_speed_mps;
     const double dk = n_s > 1 ? -span + 2.0 * span * is / (n_s - 1) : 0.0;
-    AddCandidate(cx, v, SteerAt(cx, dk), CandidateSource::kGrid);
+    AddCandidate(cx, v, SteerAt(cx, dk), CandidateSource::kGrid, BrakeEnvelope::kRide);
   }
 }
 
@@ -321,7 +332,7 @@ void AddPrevious(const Context& cx, int count) {
     double phi = std::atan(L * (kappa_prev + off));
     const double lim = cx.bias.max_steer_offset_rad;
     phi = std::clamp(phi, cx.in.guide_steer_rad - lim, cx.in.guide_steer_rad + lim);
-    AddCandidate(cx, v, phi, CandidateSource::kPrevious);
+    AddCandidate(cx, v, phi, CandidateSource::kPrevious, BrakeEnvelope::kRide);
   }
 }
 
@@ -350,7 +361,7 @@ void AddWide(const Context& cx, int count) {
     for (double f : cx.config.wide_steer_fractions) {
       for (double side : {-1.0, 1.0}) {
         if (count-- <= 0) return;
-        AddCandidate(cx, v, SteerAt(cx, side * f * span), CandidateSource::kGrid);
+        AddCandidate(cx, v, SteerAt(cx, side * f * span), CandidateSource::kGrid, BrakeEnvelope::kFull);
       }
     }
   }
@@ -367,7 +378,8 @@ void AddStopCandidate(const Context& cx) {
   c.stop_distance_m = cx.in.stop_distance_m;
   c.steer_rad = std::clamp(cx.in.guide_steer_rad, -cx.profile.max_steer_rad, cx.profile.max_steer_rad);
   c.source = CandidateSource::kStop;
-  c.feasible = cx.out->feasibility().Feasible(c.speed_mps, c.steer_rad);
+  c.brake = BrakeEnvelope::kFull;
+  c.feasible = cx.out->feasibility().Feasible(c.speed_mps, c.steer_rad, c.brake);
   const int idx = cx.out->Add(c);
   if (!cx.in.defer_rollouts) cx.out->EnsureRollout(idx);
 }
@@ -379,7 +391,7 @@ void CandidateSet::PopBack() { cands_.pop_back(); }
 void CandidateSet::EnsureRollout(int c) {
   Candidate& cand = cands_[static_cast<size_t>(c)];
   if (!cand.feasible || cand.rolled_out) return;
-  rollouts_.Rollout(cand.speed_mps, cand.steer_rad, traj(c), cand.stop_distance_m);
+  rollouts_.Rollout(cand.speed_mps, cand.steer_rad, traj(c), cand.stop_distance_m, cand.brake);
   cand.rolled_out = true;
 }
 
@@ -392,7 +404,11 @@ void SampleCandidates(const SamplingInput& in, const SamplingBias& bias,
   out->rollouts().set_braking(in.braking);
   out->feasibility().Reset(&profile, in.ego, Horizon(in), total + 2);
   const Context cx{in, bias, profile, config, out};
-  AddGuideCandidate(cx, checker);
+  // The guide in the ride envelope; when no speed brakes clear of every
+  // obstacle within it, the same search with the vehicle's whole envelope.
+  const bool ride_differs = std::isfinite(profile.ride_decel_mps2);
+  if (!AddGuideCandidate(cx, checker, BrakeEnvelope::kRide) && ride_differs)
+    AddGuideCandidate(cx, checker, BrakeEnvelope::kFull);
   const double frac = bias.previous_fraction >= 0.0 ? bias.previous_fraction
                                                     : config.previous_fraction;
   const int n_prev =

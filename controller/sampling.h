@@ -24,6 +24,25 @@
 //      that candidate's, nor its lateral accelerations.
 // Each candidate is discarded when S (profile.Feasible) rejects it; otherwise it
 // is forward-integrated with q at the sample times t_i = i dt, i = 0..K.
+//
+// Braking envelopes (issue "Comfortable driving", with the ride envelope on:
+// `--ride`; otherwise ride_decel_mps2 is +inf and both are the vehicle's).
+// q speeds up within DynamicsProfile::RideAccel. It brakes within one of
+// two envelopes, a candidate's `brake`:
+//   * kRide, at most ride_decel_mps2 (3.85 m/s^2, inside nuPlan's comfort
+//     bound): the grid (2.) and the previous-solution grid (3.), and the guide
+//     candidate (1.) searched within it;
+//   * kFull, the vehicle's A(v, -1): the swerves (4.), the stopping control
+//     (5., whose braking curve already bounds it once on the curve), and a
+//     second guide candidate searched within it when no speed brakes clear
+//     of every control obstacle within the ride envelope.
+// The full-envelope candidates are always there, so an obstacle that only
+// hard braking avoids is avoided over the whole horizon, not once the horizon
+// has shrunk to it. S and the rollouts use the candidate's envelope, and the
+// speed loop is held to the chosen one's (PlanResult::max_decel_mps2). Which
+// to take is the cost's: slowing at the ride bound keeps the speeds nearer
+// the reference (c_vel) and covers more road (c_prog) than slowing harder to
+// the same target, while c_accel (|vdot| summed) is the same for both.
 #pragma once
 
 #include <cstdint>
@@ -77,6 +96,9 @@ struct Candidate {
   // the target is capped by the braking curve to rest this far ahead (StopTarget).
   double stop_distance_m = std::numeric_limits<double>::infinity();
   double steer_rad = 0.0;   // phi_c
+  // Its braking (header "Braking envelopes"): the ride envelope or the
+  // vehicle's whole one; the speed loop is held to the same (PlanResult).
+  dynamics::BrakeEnvelope brake = dynamics::BrakeEnvelope::kFull;
   CandidateSource source = CandidateSource::kGrid;
   bool feasible = false;    // S(u_c, X)
   bool rolled_out = false;  // its trajectory is stored (CandidateSet::traj)
@@ -96,7 +118,8 @@ void Rollout(const dynamics::KinematicState& x0, double speed_mps, double steer_
              int num_intervals, const dynamics::DynamicsProfile& profile,
              dynamics::KinematicState* out,
              double stop_distance_m = std::numeric_limits<double>::infinity(),
-             const BrakingCurve& curve = BrakingCurve{});
+             const BrakingCurve& curve = BrakingCurve{},
+             dynamics::BrakeEnvelope brake = dynamics::BrakeEnvelope::kFull);
 
 // The speed command the trackers follow for candidate c with trajectory
 // `traj`: v_c, or for a stopping control the speed its profile reaches after
@@ -132,13 +155,15 @@ class SeparableRollout {
   void Reset(const dynamics::KinematicState& x0, double dt_s, int num_intervals,
              const dynamics::DynamicsProfile* profile, int max_keys = 0);
   void Rollout(double speed_mps, double steer_rad, dynamics::KinematicState* out,
-               double stop_distance_m = std::numeric_limits<double>::infinity());
+               double stop_distance_m = std::numeric_limits<double>::infinity(),
+               dynamics::BrakeEnvelope brake = dynamics::BrakeEnvelope::kFull);
   void set_braking(const BrakingCurve& curve) { curve_ = curve; }
   int num_speed_profiles() const { return static_cast<int>(speed_keys_.size()); }
   int num_steer_profiles() const { return static_cast<int>(steer_keys_.size()); }
   // v_0..v_K: the speeds of every Rollout toward this target speed (and stop).
   const double* SpeedProfile(double speed_mps,
-                             double stop_distance_m = std::numeric_limits<double>::infinity());
+                             double stop_distance_m = std::numeric_limits<double>::infinity(),
+                             dynamics::BrakeEnvelope brake = dynamics::BrakeEnvelope::kFull);
 
  private:
   const double* SteerProfile(double steer_rad, const double** tan_mid);  // phi_0..phi_K
@@ -148,6 +173,7 @@ class SeparableRollout {
   const dynamics::DynamicsProfile* p_ = nullptr;
   BrakingCurve curve_;
   std::vector<double> speed_keys_, stop_keys_, speed_rows_;   // rows of K + 1
+  std::vector<dynamics::BrakeEnvelope> brake_keys_;
   std::vector<double> steer_keys_, steer_rows_, tan_rows_;  // rows of K + 1
 };
 

@@ -412,7 +412,7 @@ int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {
     fates_[k] = !cand.feasible ? CandidateFate::kInfeasible : CandidateFate::kCollides;
     if (!cand.feasible || (checked_[k] && Collides(cand, num_samples))) continue;
     fates_[k] = CandidateFate::kValid;
-    const double* speeds = cs.rollouts().SpeedProfile(cand.speed_mps, cand.stop_distance_m);
+    const double* speeds = cs.rollouts().SpeedProfile(cand.speed_mps, cand.stop_distance_m, cand.brake);
     const SpeedBound* sb = nullptr;
     for (const SpeedBound& b : speed_bounds_) {
       if (b.speeds == speeds) sb = &b;

@@ -76,10 +76,11 @@ SpeedController::SpeedController(const VehicleParams& params, const DynamicsProf
 // a_des = a' + PID(v', v); F = m a_des + drag(v) + roll(v);
 // u_t = F / min(F_drive, P / v) when F >= 0, F / F_brake otherwise.
 double SpeedController::Update(double target, double speed, double dt_s, PidState& st,
-                               double accel_mps2) const {
+                               double accel_mps2, double max_decel_mps2) const {
   const double v = std::max(0.0, speed);
   if (target <= pid_.gains().integral_band && st.integral > 0.0) st.integral = 0.0;
-  const double a_des = pid_.Update(target, v, dt_s, std::isfinite(accel_mps2) ? accel_mps2 : 0.0, st);
+  double a_des = pid_.Update(target, v, dt_s, std::isfinite(accel_mps2) ? accel_mps2 : 0.0, st);
+  if (max_decel_mps2 >= 0.0) a_des = std::max(a_des, -max_decel_mps2);
   const double resist = 0.5 * PhysicsConfig{}.air_density_kgpm3 * p_.drag_area_m2 * v * v +
                         p_.rolling_resistance * p_.mass_kg * kGravityMps2 * std::min(1.0, v / 0.1);
   // Holding still: brake rather than fight rolling resistance.

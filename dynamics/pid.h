@@ -4,6 +4,7 @@
 // explicit PidState passed in and out (as Drake keeps it in a Context).
 #pragma once
 
+#include <limits>
 #include <string>
 
 #include "dynamics/profile.h"
@@ -67,8 +68,12 @@ class SpeedController {
   // acceleration at the target (feed-forward into a_des): a P loop alone
   // tracks a speed ramp of slope a with a lag of a / kp (1.25 m/s for a
   // 2.5 m/s^2 stop at kp = 2), which a planned stop cannot afford.
+  // max_decel_mps2 bounds the braking the loop demands (the plan's envelope:
+  // DynamicsProfile::ride_decel_mps2 in normal driving, +inf for the vehicle's
+  // whole envelope).
   double Update(double target_speed_mps, double speed_mps, double dt_s, PidState& state,
-                double accel_mps2 = 0.0) const;
+                double accel_mps2 = 0.0,
+                double max_decel_mps2 = std::numeric_limits<double>::infinity()) const;
 
  private:
   VehicleParams p_;

@@ -88,6 +88,11 @@ double DynamicsProfile::RideAccel(double v_mps) const {
   return std::min(A(v_mps, 1.0), std::max(0.0, drive_accel_max_mps2));
 }
 
+double DynamicsProfile::BrakeAccel(double v_mps, BrakeEnvelope e) const {
+  const double full = A(v_mps, -1.0);
+  return e == BrakeEnvelope::kRide ? std::max(full, -std::max(0.0, ride_decel_mps2)) : full;
+}
+
 // Phi(phi, u_s): steering rate (rad/s). The fitted steer_rate(|phi|) is the
 // rate available moving away from the centre (it falls towards the lock);
 // moving back towards the centre the actuator has its full rate steer_rate(0).
@@ -128,7 +133,7 @@ double KinematicLateralAccel(double v_mps, double steer_rad, double wheelbase_m)
 //     the horizon) passes through a state whose lateral acceleration exceeds
 //     mu_lat g (e.g. steering in before the speed has come down).
 bool DynamicsProfile::Feasible(const KinematicState& x, double target_speed_mps,
-                               double target_steer_rad, double horizon_s) const {
+                               double target_steer_rad, double horizon_s, BrakeEnvelope e) const {
   const double v1 = target_speed_mps, p1 = target_steer_rad;
   if (!(std::isfinite(v1) && std::isfinite(p1) && std::isfinite(x.speed_mps) &&
         std::isfinite(x.steer_rad) && std::isfinite(horizon_s)))
@@ -153,7 +158,7 @@ bool DynamicsProfile::Feasible(const KinematicState& x, double target_speed_mps,
   double v = x.speed_mps, phi = x.steer_rad;
   for (int i = 0; i < kSteps; ++i) {
     const double a_step = (v_t - v) / dt;
-    double a = a_step >= 0.0 ? std::min(a_step, RideAccel(v)) : std::max(a_step, A(v, -1.0));
+    double a = a_step >= 0.0 ? std::min(a_step, RideAccel(v)) : std::max(a_step, BrakeAccel(v, e));
     const double r_need = (phi_t - phi) / dt;
     double r = r_need >= 0.0 ? std::min(r_need, Phi(phi, 1.0)) : std::max(r_need, Phi(phi, -1.0));
     if (!std::isfinite(a)) a = 0.0;
@@ -178,14 +183,15 @@ void SeparableFeasibility::Reset(const DynamicsProfile* profile, const Kinematic
   n_speeds_ = n_steers_ = 0;
 }
 
-const SeparableFeasibility::Half& SeparableFeasibility::SpeedHalf(double v1) {
+const SeparableFeasibility::Half& SeparableFeasibility::SpeedHalf(double v1, BrakeEnvelope e) {
   for (size_t k = 0; k < n_speeds_; ++k) {
-    if (speeds_[k].key == v1) return speeds_[k];
+    if (speeds_[k].key == v1 && speeds_[k].envelope == e) return speeds_[k];
   }
   if (n_speeds_ == speeds_.size()) speeds_.emplace_back();
   Half& h = speeds_[n_speeds_++];
   const DynamicsProfile& p = *p_;
   h.key = v1;
+  h.envelope = e;
   h.ok = std::isfinite(v1) && v1 >= 0.0 && v1 <= p.max_speed_mps + kEps;
   h.target = v1 * v1;
   if (!h.ok || !(horizon_s_ > 0.0)) return h;
@@ -200,7 +206,7 @@ const SeparableFeasibility::Half& SeparableFeasibility::SpeedHalf(double v1) {
   for (int i = 0; i < kSteps; ++i) {
     const double a_step = (v_t - v) / dt;
     double a = a_step >= 0.0 ? std::min(a_step, up.Get(v, [&] { return p.RideAccel(v); }))
-                             : std::max(a_step, down.Get(v, [&] { return p.A(v, -1.0); }));
+                             : std::max(a_step, down.Get(v, [&] { return p.BrakeAccel(v, e); }));
     if (!std::isfinite(a)) a = 0.0;
     v = Clamp(v + a * dt, 0.0, p.max_speed_mps);
     h.steps[static_cast<size_t>(i)] = v * v;
@@ -237,9 +243,10 @@ const SeparableFeasibility::Half& SeparableFeasibility::SteerHalf(double p1) {
   return h;
 }
 
-bool SeparableFeasibility::Feasible(double target_speed_mps, double target_steer_rad) {
+bool SeparableFeasibility::Feasible(double target_speed_mps, double target_steer_rad,
+                                    BrakeEnvelope e) {
   if (!state_ok_) return false;
-  const Half& v = SpeedHalf(target_speed_mps);
+  const Half& v = SpeedHalf(target_speed_mps, e);
   if (!v.ok) return false;
   const Half& s = SteerHalf(target_steer_rad);
   if (!s.ok) return false;
@@ -289,13 +296,14 @@ KinematicState Evolve(const KinematicState& x, double u_t, double u_s, double dt
 // with those controls. This is the limit of the speed and steering PIDs at high
 // gain with the profile's output clamps.
 KinematicState EvolveToward(const KinematicState& x, double target_speed_mps,
-                            double target_steer_rad, double dt_s, const DynamicsProfile& p) {
+                            double target_steer_rad, double dt_s, const DynamicsProfile& p,
+                            BrakeEnvelope e) {
   if (!(dt_s > 0.0)) return x;
   const double v_t = Clamp(target_speed_mps, 0.0, p.max_speed_mps);
   const double phi_t = Clamp(target_steer_rad, -p.max_steer_rad, p.max_steer_rad);
   const double a_need = (v_t - x.speed_mps) / dt_s;
   const double a = a_need >= 0.0 ? std::min(a_need, p.RideAccel(x.speed_mps))
-                                 : std::max(a_need, p.A(x.speed_mps, -1.0));
+                                 : std::max(a_need, p.BrakeAccel(x.speed_mps, e));
   const double r_need = (phi_t - x.steer_rad) / dt_s;
   const double r = r_need >= 0.0 ? std::min(r_need, p.Phi(x.steer_rad, 1.0))
                                  : std::max(r_need, p.Phi(x.steer_rad, -1.0));

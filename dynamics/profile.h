@@ -37,6 +37,15 @@ struct KinematicState {
 // integral and the force model's mismatch could push it the other way).
 // Pinned by pid_test SpeedingUpStaysWithinTheComfortBound.
 inline constexpr double kRideAccelMps2 = 2.2;
+// Braking in normal driving: nuPlan's comfort bound of -4.05 m/s^2 less the
+// same 0.2 m/s^2 for the tracker. Pinned by pid_test
+// RideBrakingStaysWithinTheComfortBound.
+inline constexpr double kRideDecelMps2 = 3.85;
+
+// Which braking a closed-loop transition may use: the ride envelope (normal
+// driving, at most ride_decel_mps2) or the vehicle's whole envelope A(v, -1)
+// (an emergency stop: as hard as the tyres allow).
+enum class BrakeEnvelope : unsigned char { kRide, kFull };
 
 struct DynamicsProfile {
   std::string vehicle;          // "hatchback" | "sports" | "suv"
@@ -74,6 +83,9 @@ struct DynamicsProfile {
   // `autonovi run --ride` sets kRideAccelMps2. Not a fitted quantity: not
   // stored in profile files.
   double drive_accel_max_mps2 = std::numeric_limits<double>::infinity();
+  // The ride envelope's braking bound (BrakeEnvelope::kRide); +inf by default
+  // (kRide brakes as kFull), `--ride` sets kRideDecelMps2. Not stored either.
+  double ride_decel_mps2 = std::numeric_limits<double>::infinity();
 
   // mu * lateral_grip * g (m/s^2): the lateral acceleration limit used by
   // MaxSpeedForRadius, MaxSteerForSpeed and Feasible.
@@ -83,6 +95,9 @@ struct DynamicsProfile {
   double A(double v_mps, double u_t) const;
   // The closed loop's speeding-up acceleration, min(A(v, +1), drive_accel_max_mps2).
   double RideAccel(double v_mps) const;
+  // The closed loop's braking (<= 0): A(v, -1), or for kRide no harder than
+  // -ride_decel_mps2.
+  double BrakeAccel(double v_mps, BrakeEnvelope e) const;
   // Phi(phi, u_s): steering rate, u_s in [-1, 1] (sign gives direction).
   double Phi(double phi_rad, double u_s) const;
   // Lateral limit v = sqrt(mu r g) (paper eq. latslip).
@@ -93,8 +108,9 @@ struct DynamicsProfile {
   // S(u, X): false when holding target speed v' and steering phi' from state x
   // would exceed the lateral limit, or the acceleration needed over `horizon_s`
   // exceeds A's envelope.
+  // The closed-loop states brake within envelope e.
   bool Feasible(const KinematicState& x, double target_speed_mps, double target_steer_rad,
-                double horizon_s) const;
+                double horizon_s, BrakeEnvelope e = BrakeEnvelope::kFull) const;
 };
 
 // The last argument and value of a pure function of one double: the speed
@@ -125,16 +141,18 @@ class SeparableFeasibility {
   // max_keys: storage reserved for that many distinct speeds and steerings.
   void Reset(const DynamicsProfile* profile, const KinematicState& x, double horizon_s,
              int max_keys = 0);
-  bool Feasible(double target_speed_mps, double target_steer_rad);
+  bool Feasible(double target_speed_mps, double target_steer_rad,
+                BrakeEnvelope e = BrakeEnvelope::kFull);
 
  private:
   struct Half {
     double key = 0.0;
+    BrakeEnvelope envelope = BrakeEnvelope::kFull;  // speed halves only
     bool ok = false;                      // its own checks pass
     double target = 0.0;                  // v'^2, or |tan phi'|
     std::array<double, kSteps> steps{};   // the same along the 8 states
   };
-  const Half& SpeedHalf(double v1);
+  const Half& SpeedHalf(double v1, BrakeEnvelope e);
   const Half& SteerHalf(double p1);
   const DynamicsProfile* p_ = nullptr;
   KinematicState x_;
@@ -174,8 +192,10 @@ DynamicsProfile ProfileFor(const std::string& vehicle, double mu, const std::str
 KinematicState Evolve(const KinematicState& x, double u_t, double u_s, double dt_s,
                       const DynamicsProfile& p);
 // The closed-loop version used for candidate rollouts: the speed and steering
-// PIDs track (target_speed, target_steer) as fast as A and Phi allow.
+// PIDs track (target_speed, target_steer) as fast as A and Phi allow,
+// speeding up within RideAccel and braking within envelope e.
 KinematicState EvolveToward(const KinematicState& x, double target_speed_mps,
-                            double target_steer_rad, double dt_s, const DynamicsProfile& p);
+                            double target_steer_rad, double dt_s, const DynamicsProfile& p,
+                            BrakeEnvelope e = BrakeEnvelope::kFull);
 
 }  // namespace autonovi::dynamics

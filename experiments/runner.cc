@@ -333,7 +333,10 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
   bridge::Session& s = *cx.session;
   dynamics::DynamicsProfile profile =
       dynamics::ProfileFor(cx.vehicle.name, cx.sc.mu, DataDir() + "/dynamics/profiles");
-  if (cx.opt.ride) profile.drive_accel_max_mps2 = dynamics::kRideAccelMps2;
+  if (cx.opt.ride) {
+    profile.drive_accel_max_mps2 = dynamics::kRideAccelMps2;
+    profile.ride_decel_mps2 = dynamics::kRideDecelMps2;
+  }
   PlannerConfig pc;
   pc.box_ahead_of_com_m = cx.vehicle.box_center_ahead_of_com_m;
   if (cx.sc.ego.desired_speed_mps) pc.cruise_speed_mps = *cx.sc.ego.desired_speed_mps;
@@ -409,7 +412,8 @@ void RunAutonovi(RunContext& cx, double end_time_s) {
       bridge::ScopedStepPart timed(prof, bridge::StepPart::kControl);
       for (int i = 0; i < n_sub; ++i) {
         const double h = dt / n_sub;
-        u_t = speed_ctl.Update(plan.target_speed_mps, physics.speed_mps(), h, speed_pid, plan.target_accel_mps2);
+        u_t = speed_ctl.Update(plan.target_speed_mps, physics.speed_mps(), h, speed_pid, plan.target_accel_mps2,
+                               plan.max_decel_mps2);
         u_phi = steer_ctl.Update(plan.target_steer_rad, physics.state().steer_rad, h, steer_pid);
         physics.Step(u_t, u_phi, h);
       }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "controller/prediction.h"
@@ -170,6 +171,54 @@ TEST(SamplingGuide, TheGuideIsACandidateEvenWhenEverySpeedCollides) {
   EXPECT_TRUE(g.rolled_out);
   ASSERT_TRUE(g.hit.collides());
   EXPECT_EQ(g.hit.sample, latest);
+}
+
+// Braking envelopes (sampling.h): with the ride envelope on, the grid and
+// previous-solution candidates brake at no more than ride_decel_mps2; a car
+// standing 10 m ahead of the ego's front at 10 m/s is beyond that (about
+// 13 m to rest at 3.85 m/s^2) but within the hatchback's whole envelope, so
+// the ride guide search finds no free speed and a second guide, searched
+// within the whole envelope, brakes clear of it. With the envelope off
+// (ride_decel_mps2 = +inf) there is one guide only.
+TEST(SamplingBraking, AnObstacleOnlyHardBrakingAvoidsGetsAFullEnvelopeGuide) {
+  for (const bool ride : {true, false}) {
+    Scene s;
+    if (ride) s.profile.ride_decel_mps2 = dynamics::kRideDecelMps2;
+    const double front = 0.5 * s.profile.length_m;
+    s.neighbors = {MakeNeighbor("standing", NeighborType::kVehicle, Vec2(front + 10.0 + 2.25, 0.0), 0.0, 0.0)};
+    s.Sample();
+    std::vector<KinematicState> tr(31);
+    Rollout(s.in.ego, 0.0, 0.0, 0.1, 30, s.profile, tr.data(), std::numeric_limits<double>::infinity(),
+            BrakingCurve{}, dynamics::BrakeEnvelope::kFull);
+    ASSERT_FALSE(s.checker.Check(tr.data(), 31).collides()) << "the whole envelope stops short";
+    if (!ride) {
+      EXPECT_EQ(s.Count(CandidateSource::kGuide), 1);
+      continue;
+    }
+    Rollout(s.in.ego, 0.0, 0.0, 0.1, 30, s.profile, tr.data(), std::numeric_limits<double>::infinity(),
+            BrakingCurve{}, dynamics::BrakeEnvelope::kRide);
+    ASSERT_TRUE(s.checker.Check(tr.data(), 31).collides()) << "the ride envelope does not";
+    ASSERT_EQ(s.Count(CandidateSource::kGuide), 2);
+    EXPECT_EQ(s.out[0].brake, dynamics::BrakeEnvelope::kRide);
+    EXPECT_TRUE(s.out[0].hit.collides());
+    EXPECT_EQ(s.out[1].source, CandidateSource::kGuide);
+    EXPECT_EQ(s.out[1].brake, dynamics::BrakeEnvelope::kFull);
+    EXPECT_FALSE(s.out[1].hit.collides());
+    // Grid-sourced candidates in the whole envelope are the 18 swerves only
+    // (2 sides x 3 fractions x 3 speeds at 10 m/s, SamplingCount).
+    int full_grid = 0;
+    for (int c = 0; c < s.out.size(); ++c) {
+      const Candidate& cand = s.out[c];
+      const bool grid = cand.source == CandidateSource::kGrid || cand.source == CandidateSource::kPrevious;
+      if (grid && cand.brake == dynamics::BrakeEnvelope::kFull) ++full_grid;
+      if (cand.brake != dynamics::BrakeEnvelope::kRide || !cand.rolled_out) continue;
+      const KinematicState* t = s.out.traj(c);
+      for (int i = 1; i <= 30; ++i) {
+        EXPECT_GE((t[i].speed_mps - t[i - 1].speed_mps) / 0.1, -dynamics::kRideDecelMps2 - 1e-9) << c << " " << i;
+      }
+    }
+    EXPECT_EQ(full_grid, 18);
+  }
 }
 
 // SamplingConfig::candidate_count is the total C, guide, previous-solution

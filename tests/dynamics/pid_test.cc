@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -163,6 +164,39 @@ TEST_P(StepResponse, SpeedingUpStaysWithinTheComfortBound) {
     EXPECT_LE(a_max, 2.40);
     ASSERT_GT(t_ramp, 0.0);
     EXPECT_GE((v1 - 0.5 - v0) / t_ramp, 0.85 * kRideAccelMps2);
+  }
+}
+
+// The ride envelope's braking (kRideDecelMps2): with the plan's bound passed
+// to the speed loop, slowing from 20 to 0 m/s stays within nuPlan's -4.05
+// m/s^2 (raw) except in the last 0.5 m/s, where the hold-still brake takes
+// over, and uses the envelope (mean deceleration down to 1 m/s at least
+// 85 % of it); without the bound the same step brakes harder than the
+// comfort bound.
+TEST_P(StepResponse, RideBrakingStaysWithinTheComfortBound) {
+  const VehicleParams& vp = VehicleByName(GetParam());
+  const DynamicsProfile prof = ProfileFor(GetParam(), 1.0, kProfileDir);
+  const SpeedController speed(vp, prof);
+  for (const bool ride : {true, false}) {
+    PhysicsModel m(vp, 1.0);
+    m.Reset(KinematicState{0, 0, 0, 20.0, 0});
+    PidState st;
+    const double dt = 0.05, bound = ride ? kRideDecelMps2 : std::numeric_limits<double>::infinity();
+    double a_min = 0.0, t_slow = -1.0;
+    for (int i = 0; i * dt < 10.0; ++i) {
+      m.Step(speed.Update(0.0, m.speed_mps(), dt, st, 0.0, bound), 0.0, dt);
+      if (m.speed_mps() > 0.5) a_min = std::min(a_min, m.state().ax_mps2);
+      if (t_slow < 0.0 && m.speed_mps() <= 1.0) t_slow = (i + 1) * dt;
+    }
+    std::printf("%s brake 20->0 (%s): min accel %.3f m/s^2, %.2f s to 1 m/s\n", GetParam().c_str(),
+                ride ? "ride" : "full", a_min, t_slow);
+    ASSERT_GT(t_slow, 0.0);
+    if (ride) {
+      EXPECT_GE(a_min, -4.05);
+      EXPECT_GE(19.0 / t_slow, 0.85 * kRideDecelMps2);
+    } else {
+      EXPECT_LT(a_min, -4.05);
+    }
   }
 }
 
