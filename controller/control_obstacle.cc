@@ -275,7 +275,8 @@ void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
   CachePairs();
 }
 
-CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int num_samples) const {
+CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int num_samples,
+                                     int neighbor_end) const {
   CollisionHit hit;
   if (pred_ == nullptr || pred_->num_neighbors() == 0) return hit;
   num_samples = std::min(num_samples, pred_->num_samples());
@@ -289,7 +290,8 @@ CollisionHit CollisionChecker::Check(const dynamics::KinematicState* traj, int n
   const double* ec = sweep_.c.data();
   const double* es = sweep_.s.data();
   int limit = num_samples;  // only overlaps earlier than the best so far matter
-  for (int n = 0; n < pred_->num_neighbors(); ++n) {
+  const int n_end = std::min(pred_->num_neighbors(), neighbor_end);
+  for (int n = 0; n < n_end; ++n) {
     const CachedPair& cp = pairs_[static_cast<size_t>(n)];
     const Pair& pp = cp.pair;
     const double grow = cp.grow_m, r2 = cp.reach2;

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "controller/geometry.h"
@@ -183,8 +184,11 @@ class CollisionChecker {
   }
   // traj has num_samples states at the prediction's sample times (num_samples
   // <= prediction->num_samples()). Reports the earliest overlap over all
-  // neighbours (ties: lowest neighbour index).
-  CollisionHit Check(const dynamics::KinematicState* traj, int num_samples) const;
+  // neighbours (ties: lowest neighbour index). Only neighbours with an index
+  // below neighbor_end are tested (the planner's release probe leaves out the
+  // stop wall, which the world model appends last).
+  CollisionHit Check(const dynamics::KinematicState* traj, int num_samples,
+                     int neighbor_end = std::numeric_limits<int>::max()) const;
   // Exact test of one ego state against neighbour n at sample i.
   bool Overlaps(const dynamics::KinematicState& s, int n, int i) const;
 

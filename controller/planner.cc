@@ -31,6 +31,7 @@ Planner::Planner(const RoadMap& map, const dynamics::DynamicsProfile& profile,
   seq_.reserve(64);
   dest_seq_.reserve(64);
   traj_points_.reserve(static_cast<size_t>(k_ + 1));
+  probe_.resize(static_cast<size_t>(k_ + 1));
 }
 
 bool Planner::SetGoal(const WorldSnapshot& snapshot, const RouteGoal& goal,
@@ -91,7 +92,7 @@ void Planner::Plan(const WorldSnapshot& snapshot, const dynamics::KinematicState
   PrepareCost(ego, sit, stop, changing, target, weights);
   const int chosen = Select(ego, stop, params, changing, prune, &timer, out);
   // 8. Feedback: path clear for the rules, the command, a lane change started by the choice.
-  UpdatePathClear(snapshot, state, want_trace ? &out->trace.path : nullptr);
+  UpdatePathClear(snapshot, stop, params, state, want_trace ? &out->trace.path : nullptr);
   Commit(ego, chosen, state, out);
   StartLaneChange(sit, chosen, changing, params.allow_lane_change, state, out);
   if (want_trace) FillTrace(sit, state, out);
@@ -362,11 +363,46 @@ int Planner::Select(const dynamics::KinematicState& ego, const StopPoint* stop,
   return chosen;
 }
 
-void Planner::UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state,
-                              PathClearTrace* trace) const {
-  // Path clear for the rules' next step: the guide candidate at v' is free.
-  state.path_clear = candidates_[0].feasible && !candidates_[0].hit.collides() &&
-                     candidates_[0].speed_mps >= guide_.target_speed_mps - 1e-9;
+double Planner::ReleaseSpeed(const BehaviorParams& params) const {
+  double v = std::min({guide_.speed_limit_mps, guide_.curve_speed_mps, profile_.max_speed_mps,
+                       params.max_speed_mps, config_.cruise_speed_mps});
+  for (const StopPoint& p : stops_) {
+    if (p.release != StopRelease::kGap) v = std::min(v, p.speed_cap_mps);
+  }
+  return std::max(0.0, v);
+}
+
+bool Planner::PathFree(const StopPoint* stop, const BehaviorParams& params, double* speed_mps,
+                       int* hit) {
+  // Approaching a gap-released stop (not yet holding at it): the probe.
+  const bool gap_stop = stop != nullptr && stop->release == StopRelease::kGap && !stop->hold;
+  if (!gap_stop) {
+    // The guide candidate at v' (its search found v' itself free).
+    *speed_mps = guide_.target_speed_mps;
+    *hit = candidates_[0].hit.neighbor;
+    return candidates_[0].feasible && !candidates_[0].hit.collides() &&
+           candidates_[0].speed_mps >= guide_.target_speed_mps - 1e-9;
+  }
+  const double v = ReleaseSpeed(params);
+  *speed_mps = v;
+  // A question, not a control: no S (from rest, v' itself is out of reach
+  // within tau); the rollout speeds up as fast as the closed loop can.
+  candidates_.rollouts().Rollout(v, guide_.target_steer_rad, probe_.data(),
+                                 std::numeric_limits<double>::infinity(), dynamics::BrakeEnvelope::kRide);
+  // The stop's own wall is the last neighbour (world_model.h) and is left out.
+  int end = static_cast<int>(neighbors_.size());
+  if (end > 0 && neighbors_.back().id == kStopWallId) --end;
+  const CollisionHit h = checker_.Check(probe_.data(), k_ + 1, end);
+  *hit = h.neighbor;
+  return !h.collides();
+}
+
+void Planner::UpdatePathClear(const WorldSnapshot& snapshot, const StopPoint* stop,
+                              const BehaviorParams& params, PlannerState& state,
+                              PathClearTrace* trace) {
+  double probe_speed = 0.0;
+  int hit = -1;
+  state.path_clear = PathFree(stop, params, &probe_speed, &hit);
   const bool guide_free = state.path_clear;
   GapRefusal refusal;
   if (rules_.has_yield && state.path_clear) {
@@ -380,8 +416,9 @@ void Planner::UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state
                                    trace != nullptr ? &refusal : nullptr);  // the id copied for the trace only
   }
   if (trace != nullptr) {
-    *trace = PathClearTrace{state.path_clear, guide_free, rules_.has_yield && guide_free,
-                            guide_free && !state.path_clear, refusal};
+    *trace = PathClearTrace{state.path_clear, guide_free, probe_speed,
+                            hit >= 0 ? neighbors_[static_cast<size_t>(hit)].id : std::string(),
+                            rules_.has_yield && guide_free, guide_free && !state.path_clear, refusal};
   }
 }
 

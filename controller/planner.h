@@ -12,7 +12,24 @@
 //                  obstacles                          (world_model.h, prediction.h, control_obstacle.h)
 //   6. sampling    S-feasible candidate controls and rollouts q  (sampling.h)
 //   7. selection   validators, tiers, cost, argmin   (selection.h, cost.h)
-//   8. feedback    a chosen candidate over a lane boundary starts a lane change
+//   8. feedback    path clear for the rules' next update; a chosen candidate
+//                  over a lane boundary starts a lane change
+//
+// Path clear (the paper's yield: "limit the speed controls until the guiding
+// path is safe"): the guiding path is safe when it is free of every road user
+// over tau at the speed the ego will drive it, and for a yield request
+// (stop sign, yield, permissive green) every foe's gap is accepted
+// (GapAccepted). The path is the guide candidate at v', except while the ego
+// approaches a binding stop released by a gap (before it holds there): v' is
+// then that stop's braking curve and the guide runs into the stop's own wall,
+// so the path was never clear until the ego stood, and a yield the ego met
+// under the cap was only released after a full stop at the line. There the
+// guide is probed at the release speed (ReleaseSpeed: v' without that stop's
+// cap) and without the stop's wall. Holding at the line (v' = 0) the guide
+// at rest is free and the gap acceptance alone decides, as before: probed at
+// the release speed there, every road user within tau of the line, such as a
+// pedestrian waiting at the crossing beside the turn, kept the ego standing
+// (corpus 7340017/008-grid: 56 s at one junction instead of none).
 //
 // All stages share one planning grid (PlannerConfig::grid: tau, dt). If no
 // candidate is collision-free over tau, tau is shrunk (selection.h); if still
@@ -162,7 +179,9 @@ struct RouteTrace {
 // candidate free at v', and, at a yield, whether the gap was accepted.
 struct PathClearTrace {
   bool clear = false;
-  bool guide_free = false;
+  bool guide_free = false;    // the guiding path free at probe_speed_mps (Planner::PathFree)
+  double probe_speed_mps = 0.0;
+  std::string probe_hit;      // the road user the probe first met ("" when free)
   bool gap_checked = false;   // a yield request and the guide free
   bool gap_refused = false;
   GapRefusal refusal;         // when gap_refused
@@ -259,7 +278,15 @@ class Planner {
                    bool changing, LaneId target, const CostWeights& weights);
   int Select(const dynamics::KinematicState& ego, const StopPoint* stop, const BehaviorParams& params,
              bool changing, bool prune, StageTimer* timer, PlanResult* out);
-  void UpdatePathClear(const WorldSnapshot& snapshot, PlannerState& state, PathClearTrace* trace) const;
+  // The speed the ego drives once a gap-released stop releases: v' without
+  // that stop's cap (the lane's and the curve's limits, the behaviour's and
+  // the driver's caps, and every proposal not released by a gap).
+  double ReleaseSpeed(const BehaviorParams& params) const;
+  // Whether the guiding path is free for the rules' next update (stage 8).
+  // The hit's neighbour index goes to *hit (-1: none).
+  bool PathFree(const StopPoint* stop, const BehaviorParams& params, double* speed_mps, int* hit);
+  void UpdatePathClear(const WorldSnapshot& snapshot, const StopPoint* stop,
+                       const BehaviorParams& params, PlannerState& state, PathClearTrace* trace);
   // ThroughSpeed of connection c for this vehicle: a pure function of the map
   // and the profile, so the last connection's value is kept (the route's
   // connection changes once per junction; the yellow rule and the gap
@@ -291,6 +318,7 @@ class Planner {
   LaneReference lane_ref_;
   CostContext cost_cx_;
   std::vector<Vec2> traj_points_;
+  std::vector<dynamics::KinematicState> probe_;  // the release probe's rollout (K + 1)
   struct ThroughSpeedMemo {
     ConnectionId connection = kNone;
     double speed_mps = 0.0;

@@ -97,6 +97,7 @@ void PlanTraceWriter::Write(const RoadMap& map, double time_s, const dynamics::K
            {"arrival_s", pc.refusal.arrival_s}, {"needed_s", pc.refusal.needed_s}};
   }
   j["path_clear"] = {{"clear", pc.clear}, {"guide_free", pc.guide_free},
+                     {"probe_speed_mps", pc.probe_speed_mps}, {"probe_hit", pc.probe_hit},
                      {"gap_checked", pc.gap_checked}, {"gap_refused_by", std::move(gap)}};
   j["guide"] = {{"speed_mps", plan.guide_speed_mps}, {"steer_rad", plan.guide_steer_rad},
                 {"radius_m", Num(plan.guide_arc.radius_m)}, {"length_m", plan.guide_arc.length_m}};

@@ -227,6 +227,44 @@ TEST(Planner, StandingAtTheEndOfAWrongLaneDrivesOnThroughItsOwnLane) {
   EXPECT_EQ(far.state.route.replans, 0);
 }
 
+// A yield is released by the guiding path, probed at the speed the ego will
+// drive it (planner.h, "Path clear"), not at the stop's own braking curve:
+// there the guide runs into the stop's wall, so the path never came clear
+// while the stop bound and an ego that met the yield's cap 30 m before an
+// empty minor junction came to a full stop at the line (it crept the last
+// metres for seconds, as at a roundabout exit in the corpus).
+TEST(Planner, AnEmptyMinorJunctionIsCrossedWithoutStopping) {
+  Sim sim(testing::MakeFourWay(JunctionType::kPriority, 2, 100.0, 13.89, /*turnarounds=*/true));
+  const RoadMap& map = sim.map;
+  const LaneId s_in = map.FindLane("S_in_0");
+  sim.ego = MakeEgo(4.8, -40.0 - 0.5 * sim.profile.length_m, kPi / 2, 8.0);
+  sim.SyncEgo();
+  ASSERT_EQ(sim.snap.ego.lane, s_in);
+  ASSERT_TRUE(sim.planner->SetGoal(sim.snap, RouteGoal::AtEdge(map.FindEdge("N_out")), sim.state));
+  bool yielded = false;
+  double v_min = 1e9;
+  for (int i = 0; i < 150 && sim.ego.y_m < 15.0; ++i) {
+    sim.SyncEgo();
+    sim.snap.junction.reset();
+    if (sim.snap.ego.lane == s_in) {  // the junction ahead, as the bridge reports it
+      JunctionAhead j;
+      j.junction = map.FindJunction("C");
+      j.type = JunctionType::kPriority;
+      j.distance_m = map.lane_length(s_in) - (sim.snap.ego.lane_s_m + 0.5 * sim.profile.length_m);
+      j.approach_lane = s_in;
+      j.connection = map.FindConnection(s_in, map.FindLane("N_out_0"));
+      j.ego_has_priority = false;
+      sim.snap.junction = j;
+    }
+    sim.Step();
+    yielded = yielded || sim.last.rule == RuleReason::kYield;
+    v_min = std::min(v_min, sim.ego.speed_mps);
+  }
+  EXPECT_TRUE(yielded);  // the minor link's rule applied
+  EXPECT_GT(sim.ego.y_m, 15.0) << "not through the junction in 15 s";
+  EXPECT_GT(v_min, 4.0);
+}
+
 // Two lane changes to the turn's lane: the left turn leaves W_in from its
 // left lane (2) only, and the ego comes in on lane 0, 50 m before the
 // junction. Changing into lane 1 ends in another wrong lane, but one lane
