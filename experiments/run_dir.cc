@@ -35,9 +35,9 @@ const std::vector<RunDirFile>& RunDirFiles() {
       {"plan_overlay.csv", "experiments/runner.cc", "AutonoVi driver",
        "per planning update: guiding arc and chosen trajectory (for replay)"},
       {"plan_trace.jsonl", "experiments/plan_trace.cc", "--plan-trace runs",
-       "per planning update in the window: route, stops, the path-clear check (guide free, and at a yield "
-       "the foe that refused the gap: its arrival and the gap needed), guide, every candidate's fate and "
-       "cost, predictions"},
+       "per planning update in the window: route, stops, the path-clear check (guide free, the probe's "
+       "speed and the road user it met first, and at a yield the foe that refused the gap: its arrival "
+       "and the gap needed), guide, every candidate's fate and cost, predictions"},
       {"attempt-1-ssm-abort/", "experiments/runner.cc", "runs SUMO's SSM device aborted",
        "the aborted attempt's files, kept; the run directory holds its repeat without SSM"},
       {"trace.csv", "experiments/metrics.cc", "always",
