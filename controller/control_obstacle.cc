@@ -199,6 +199,7 @@ void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoSh
   lateral_extra_m_ = 0.0;
   scale_.assign(static_cast<size_t>(prediction != nullptr ? prediction->num_neighbors() : 0), 1.0);
   met_.assign(scale_.size(), 0);
+  standing_.assign(scale_.size(), 0);
   contact_d2_.assign(scale_.size(), -1.0);
   CachePairs();
 }
@@ -224,7 +225,8 @@ CollisionChecker::Pair CollisionChecker::PairFor(int n, double f) const {
   // the ego box of every pair (a smaller f or no gap shrinks it about its rear).
   const NeighborType type = n >= 0 ? pred_->type(n) : NeighborType::kVehicle;
   const bool vulnerable = type == NeighborType::kPedestrian || type == NeighborType::kCyclist;
-  const double vm = vulnerable ? f * config_.vulnerable_margin_m : 0.0;
+  const bool kerb = n >= 0 && static_cast<size_t>(n) < standing_.size() && standing_[static_cast<size_t>(n)] != 0;
+  const double vm = vulnerable ? f * (kerb ? config_.standing_pedestrian_margin_m : config_.vulnerable_margin_m) : 0.0;
   // No following gap to a virtual obstruction (a stop line is a line, not a car).
   const bool obstruction = type == NeighborType::kObstruction;
   // The following gap is kept from what the ego follows, not from a vehicle it
@@ -254,6 +256,7 @@ void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
     const PredictedPose& q0 = pred_->pose(n, 0);
     met_[static_cast<size_t>(n)] = pred_->type(n) == NeighborType::kVehicle && ec * q0.cos_h + es * q0.sin_h < 0.0 &&
                                    std::fabs(q0.speed_mps) < config_.met_standing_speed_mps;
+    standing_[static_cast<size_t>(n)] = pred_->on_footway(n) && std::fabs(q0.speed_mps) < config_.met_standing_speed_mps;
   }
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     double& f = scale_[static_cast<size_t>(n)];

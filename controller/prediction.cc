@@ -107,6 +107,15 @@ Aabb FootprintBounds(const PredictedPose* p, int n) {
 
 }  // namespace
 
+bool IsFootway(const RoadMap& map, LaneId lane) {
+  if (lane == kNone) return false;
+  const Lane& l = map.lane(lane);
+  if (map.edge(l.edge).function == EdgeFunction::kWalkingArea) return true;
+  if (map.edge(l.edge).function != EdgeFunction::kNormal) return false;  // a crossing is carriageway
+  return !l.allow.empty() && std::all_of(l.allow.begin(), l.allow.end(),
+                                         [](const std::string& c) { return c == "pedestrian"; });
+}
+
 void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>& neighbors,
                                  double dt_s, int num_intervals, const PredictionConfig& config) {
   if (!(dt_s > 0.0) || num_intervals < 1) {
@@ -128,6 +137,7 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
     d.width_m = nb.box.width_m;
     d.radius_m = 0.5 * std::hypot(nb.box.length_m, nb.box.width_m);
     d.type = nb.type;
+    d.footway = nb.type == NeighborType::kPedestrian && IsFootway(map, nb.lane);
     PredictedPose* out = poses_.data() + static_cast<size_t>(n * num_samples_);
     const PredictedLanes track = LaneToFollow(map, nb, config);
     d.on_lane = track.first != kNone;

@@ -95,6 +95,10 @@ struct PredictedLanes {
 };
 PredictedLanes LaneToFollow(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config);
 
+// A lane only pedestrians may use outside a junction (a sidewalk), or a
+// walking area. A crossing is not one: it lies on the carriageway.
+bool IsFootway(const RoadMap& map, LaneId lane);
+
 class NeighborPrediction {
  public:
   // Predicts every neighbour at t_i = i * dt_s for i = 0..num_intervals.
@@ -121,6 +125,9 @@ class NeighborPrediction {
   // Bounds of the footprints over the horizon.
   const Aabb& swept_bounds(int n) const { return dims_[static_cast<size_t>(n)].swept; }
   bool follows_lane(int n) const { return dims_[static_cast<size_t>(n)].on_lane; }
+  // A pedestrian on a footway (a sidewalk or a walking area: a lane no
+  // vehicle may use), off the carriageway; false for a virtual copy (no lane).
+  bool on_footway(int n) const { return dims_[static_cast<size_t>(n)].footway; }
   // Bounds of neighbour n's footprints per chunk of kChunkSamples samples,
   // num_chunks() of them.
   int num_chunks() const { return num_chunks_; }
@@ -135,6 +142,7 @@ class NeighborPrediction {
     double length_m = 0.0, width_m = 0.0, radius_m = 0.0;
     NeighborType type = NeighborType::kVehicle;
     bool on_lane = false;
+    bool footway = false;
     Aabb swept;
   };
   // Along `track` (its first lane, then the lane it continues into, or kNone).

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "controller/prediction.h"
+#include "controller/road_map.h"
+
 namespace autonovi {
 namespace {
 
@@ -101,6 +104,62 @@ TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
   EXPECT_TRUE(ck.Check(tr.data(), 31).collides());
 }
 
+
+// A pedestrian standing on a footway (a sidewalk: a lane only pedestrians
+// may use) keeps standing_pedestrian_margin_m, not vulnerable_margin_m: the
+// ego passes one waiting at the kerb 1.2 m from its box. Walking, on a lane
+// vehicles use, or off every lane (a virtual copy), the full margin applies.
+TEST(CollisionChecker, APedestrianStandingOnAFootwayKeepsTheMarginOfAStep) {
+  RoadMap map;
+  Edge walk;
+  walk.id = "walk";
+  const EdgeId we = map.AddEdge(walk);
+  Edge road;
+  road.id = "road";
+  const EdgeId re = map.AddEdge(road);
+  auto add_lane = [&](const std::string& id, EdgeId e, double y, bool footway) {
+    Lane l;
+    l.id = id;
+    l.edge = e;
+    l.center = Polyline({Vec2(0.0, y), Vec2(100.0, y)});
+    l.length_m = 100.0;
+    l.width_m = 2.0;
+    if (footway) l.allow = {"pedestrian"};
+    return map.AddLane(l);
+  };
+  const LaneId sidewalk = add_lane("walk_0", we, -2.0, true);
+  const LaneId carriageway = add_lane("road_0", re, 5.0, false);
+  map.Finalize();
+  ASSERT_TRUE(IsFootway(map, sidewalk));
+  ASSERT_FALSE(IsFootway(map, carriageway));
+  // The ego along y = 0 at 5 m/s; its box (1.8 m wide) ends at y = -0.9, the
+  // pedestrian's (0.5 m) starts at y = -2.1: 1.2 m apart, less than the
+  // margins around a walking pedestrian (0.25 + 0.3 + 1.6).
+  std::vector<dynamics::KinematicState> tr(31);
+  for (int i = 0; i <= 30; ++i) {
+    tr[i].x_m = 0.5 * i;
+    tr[i].speed_mps = 5.0;
+  }
+  auto collides = [&](LaneId lane, double speed_mps) {
+    std::vector<Neighbor> nbs(1);
+    nbs[0].id = "ped";
+    nbs[0].type = NeighborType::kPedestrian;
+    nbs[0].box = OrientedBox{Vec2(10.0, -2.35), 0.0, 0.5, 0.5};
+    nbs[0].lane = lane;
+    nbs[0].speed_mps = speed_mps;
+    nbs[0].velocity = Vec2(speed_mps, 0.0);
+    NeighborPrediction pred;
+    pred.Predict(map, nbs, 0.1, 30);
+    CollisionChecker ck;
+    ck.Prepare(&pred, EgoShape{4.0, 1.8, 0.0}, CollisionConfig{});
+    ck.StartFrom(tr[0]);
+    return ck.Check(tr.data(), 31).collides();
+  };
+  EXPECT_FALSE(collides(sidewalk, 0.0));
+  EXPECT_TRUE(collides(sidewalk, 1.2));   // walking along the kerb
+  EXPECT_TRUE(collides(kNone, 0.0));      // a virtual copy / off every lane
+  EXPECT_TRUE(collides(carriageway, 0.0));  // standing in a lane vehicles use
+}
 
 // The following gap (front_margin_m) is kept from what the ego follows, not
 // from a vehicle it meets. The ego creeps at 0.5 m/s heading 0.5 rad left of
