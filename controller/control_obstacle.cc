@@ -197,6 +197,7 @@ void CollisionChecker::Prepare(const NeighborPrediction* prediction, const EgoSh
   len_ = ego.length_m + 2.0 * config.safety_margin_m + config.front_margin_m;
   wid_ = ego.width_m + 2.0 * config.safety_margin_m;
   lateral_extra_m_ = 0.0;
+  met_lateral_extra_m_ = 0.0;
   scale_.assign(static_cast<size_t>(prediction != nullptr ? prediction->num_neighbors() : 0), 1.0);
   met_.assign(scale_.size(), 0);
   standing_.assign(scale_.size(), 0);
@@ -234,7 +235,8 @@ CollisionChecker::Pair CollisionChecker::PairFor(int n, double f) const {
   const bool met = n >= 0 && static_cast<size_t>(n) < met_.size() && met_[static_cast<size_t>(n)] != 0;
   const double m = f * config_.safety_margin_m, fm = obstruction || met ? 0.0 : f * config_.front_margin_m;
   const double n_len = n >= 0 ? pred_->length_m(n) : 0.0, n_wid = n >= 0 ? pred_->width_m(n) : 0.0;
-  return Pair{0.5 * (ego_.length_m + fm) + m, 0.5 * ego_.width_m + m + f * lateral_extra_m_, 0.5 * fm,
+  const double side = met ? met_lateral_extra_m_ : lateral_extra_m_;
+  return Pair{0.5 * (ego_.length_m + fm) + m, 0.5 * ego_.width_m + m + f * side, 0.5 * fm,
               0.5 * n_len + vm, 0.5 * n_wid + vm};
 }
 
@@ -249,8 +251,11 @@ bool CollisionChecker::OverlapAt(const dynamics::KinematicState& st, int n, int 
 
 void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
   const double max_extra = std::max(0.0, config_.max_lateral_extra_m);
-  lateral_extra_m_ = std::clamp(config_.lateral_margin_per_mps * std::fabs(x0.speed_mps),
-                                std::clamp(config_.min_lateral_extra_m, 0.0, max_extra), max_extra);
+  const double v0 = std::fabs(x0.speed_mps);
+  const double floor = std::clamp(config_.min_lateral_extra_m, 0.0, max_extra);
+  const double ramp = config_.lateral_floor_speed_mps > 0.0 ? std::min(1.0, v0 / config_.lateral_floor_speed_mps) : 1.0;
+  lateral_extra_m_ = std::clamp(config_.lateral_margin_per_mps * v0, floor, max_extra);
+  met_lateral_extra_m_ = std::clamp(config_.lateral_margin_per_mps * v0, floor * ramp, max_extra);
   const double ec = std::cos(x0.heading_rad), es = std::sin(x0.heading_rad);
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     const PredictedPose& q0 = pred_->pose(n, 0);

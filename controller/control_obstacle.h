@@ -156,6 +156,21 @@ struct CollisionConfig {
   // speeds the PIDs lag the rollout by about a decimetre, and squeezing past
   // a car stopped across the next lane at 0.3 m is no safe pass.
   double min_lateral_extra_m = 0.3;
+  // Towards a vehicle met standing (the following-gap rule below: standing,
+  // heading against the ego's), the floor ramps in with the ego's start
+  // speed, min_lateral_extra_m * min(1, v / lateral_floor_speed_mps), full
+  // from 10 mph, the town speed where the lag was measured. Such a car
+  // closes in on nobody, so the only error left is the ego's own tracking
+  // lag, which grows with its speed: standing there is none, at a creep it
+  // is centimetres. A driver clears a junction that a standing car and the
+  // ego both block by creeping past it closer than at town speed: with the
+  // floor at every speed the ego stood 0.5 m from a car met inside the
+  // junction, the car waited for the ego, and neither moved (test:
+  // control_obstacle_test AStandingEgoMayCreepPastAStandingCarItMeets).
+  // Anything else keeps the floor: a car standing across the ego's lane
+  // (CarEntering10mphRight pins the gap) and moving traffic met when moving
+  // off from a yield (City keeps 1 s to collision).
+  double lateral_floor_speed_mps = 4.47;
   int first_sample = 1;              // sample 0 is shared by all candidates; not tested
   double contact_tolerance_m = 1e-3;  // rounding only: "closer" means by more than this
   // "Standing" for the following-gap rule above: slower than a walking pace
@@ -239,6 +254,7 @@ class CollisionChecker {
   // the tolerance, squared (-1: no contact; StartFrom).
   std::vector<double> contact_d2_;
   double lateral_extra_m_ = 0.0;  // speed-dependent side margin (StartFrom)
+  double met_lateral_extra_m_ = 0.0;  // the same towards a vehicle met standing (floor ramped in)
   mutable EgoSweep sweep_;  // scratch (a checker is not shared between threads)
 };
 

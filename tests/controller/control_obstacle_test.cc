@@ -206,6 +206,44 @@ TEST(CollisionChecker, FollowingGapOnlyTowardsVehiclesTheEgoFollows) {
   EXPECT_TRUE(collides(kPi, 3.0) == collides(kPi, 0.0));  // the gap plays no part
 }
 
+// Towards a vehicle met standing the side-margin floor ramps in with the
+// start speed (lateral_floor_speed_mps). A car stands facing the ego 0.4 m
+// beside the ego's straight path, ahead of it: standing, the ego may creep
+// past it at 1 m/s (side margin 0.25 m + 0); from a creep at 1 m/s the margin
+// is 0.25 + 0.3 / 4.47 = 0.32 m and it still may; from 10 mph the full 0.55 m
+// rejects the pass. A car standing in the ego's own direction keeps the floor.
+TEST(CollisionChecker, AStandingEgoMayCreepPastAStandingCarItMeets) {
+  const RoadMap map;
+  const CollisionConfig cfg;  // the shipped margins
+  ASSERT_DOUBLE_EQ(cfg.safety_margin_m + cfg.min_lateral_extra_m, 0.55);
+  const double ego_w = 1.9, car_w = 1.8, gap = 0.4;
+  auto collides = [&](double v0, double car_heading, double front_margin_m = 1.0) {
+    std::vector<Neighbor> nbs(1);
+    nbs[0].id = "car";
+    nbs[0].type = NeighborType::kVehicle;
+    nbs[0].box = OrientedBox{Vec2(6.0, 0.5 * ego_w + gap + 0.5 * car_w), car_heading, 5.0, car_w};
+    NeighborPrediction pred;
+    pred.Predict(map, nbs, 0.1, 30);
+    std::vector<dynamics::KinematicState> tr(31);
+    for (int i = 0; i <= 30; ++i) {
+      tr[i].x_m = 0.1 * i;  // 3 m at 1 m/s: the ego's box (4 m) comes alongside
+      tr[i].speed_mps = i == 0 ? v0 : 1.0;
+    }
+    CollisionChecker ck;
+    CollisionConfig c = cfg;
+    c.front_margin_m = front_margin_m;
+    ck.Prepare(&pred, EgoShape{4.0, ego_w, 0.0}, c);
+    ck.StartFrom(tr[0]);
+    EXPECT_DOUBLE_EQ(ck.margin_scale(0), 1.0);  // free at the start
+    return ck.Check(tr.data(), 31).collides();
+  };
+  EXPECT_FALSE(collides(0.0, kPi));
+  EXPECT_FALSE(collides(1.0, kPi));
+  EXPECT_TRUE(collides(cfg.lateral_floor_speed_mps, kPi));
+  EXPECT_TRUE(collides(10.0, kPi));
+  EXPECT_TRUE(collides(0.0, 0.0, 0.0));  // not met: the floor applies standing too
+}
+
 // A bicycle already touching the ego (its box overlaps the ego's bare box at
 // the start) cannot be avoided by any candidate: holding still or driving
 // away from it is admissible, driving on into it is not.
