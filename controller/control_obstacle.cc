@@ -227,7 +227,7 @@ CollisionChecker::Pair CollisionChecker::PairFor(int n, double f) const {
   const NeighborType type = n >= 0 ? pred_->type(n) : NeighborType::kVehicle;
   const bool vulnerable = type == NeighborType::kPedestrian || type == NeighborType::kCyclist;
   const bool kerb = n >= 0 && static_cast<size_t>(n) < standing_.size() && standing_[static_cast<size_t>(n)] != 0;
-  const double vm = vulnerable ? f * (kerb ? config_.standing_pedestrian_margin_m : config_.vulnerable_margin_m) : 0.0;
+  const double vm = vulnerable ? f * (kerb ? config_.standing_vulnerable_margin_m : config_.vulnerable_margin_m) : 0.0;
   // No following gap to a virtual obstruction (a stop line is a line, not a car).
   const bool obstruction = type == NeighborType::kObstruction;
   // The following gap is kept from what the ego follows, not from a vehicle it
@@ -259,9 +259,11 @@ void CollisionChecker::StartFrom(const dynamics::KinematicState& x0) {
   const double ec = std::cos(x0.heading_rad), es = std::sin(x0.heading_rad);
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     const PredictedPose& q0 = pred_->pose(n, 0);
-    met_[static_cast<size_t>(n)] = pred_->type(n) == NeighborType::kVehicle && ec * q0.cos_h + es * q0.sin_h < 0.0 &&
-                                   std::fabs(q0.speed_mps) < config_.met_standing_speed_mps;
-    standing_[static_cast<size_t>(n)] = pred_->on_footway(n) && std::fabs(q0.speed_mps) < config_.met_standing_speed_mps;
+    const bool facing = ec * q0.cos_h + es * q0.sin_h < 0.0;
+    const bool still = std::fabs(q0.speed_mps) < config_.met_standing_speed_mps;
+    const NeighborType type = pred_->type(n);
+    met_[static_cast<size_t>(n)] = type == NeighborType::kVehicle && facing && still;
+    standing_[static_cast<size_t>(n)] = still && (pred_->on_footway(n) || (type == NeighborType::kCyclist && facing));
   }
   for (int n = 0; n < pred_->num_neighbors(); ++n) {
     double& f = scale_[static_cast<size_t>(n)];

@@ -123,7 +123,8 @@ inline void SmallAngleCosSin(double a, double* c, double* s) {
 // pedestrian or cyclist is inflated by vulnerable_margin_m on every side (the
 // clearance the ego must keep from them: issue 5 asks >= 1.5 m when passing a
 // cyclist, >= 2 m when stopping for a pedestrian), except a pedestrian
-// standing on a footway, who gets standing_pedestrian_margin_m (below).
+// standing on a footway or a cyclist met standing, who get
+// standing_vulnerable_margin_m (below).
 // A margin already violated at sample 0 (the ego stands closer than the
 // margins to a neighbour) would make every candidate collide; for that
 // neighbour the margins are scaled down by the largest factor in [0, 1] that
@@ -141,12 +142,19 @@ struct CollisionConfig {
   double vulnerable_margin_m = 1.6;  // added around pedestrians and cyclists
   // Around a pedestrian standing (slower than met_standing_speed_mps at the
   // start) on a footway (NeighborPrediction::on_footway): off the
-  // carriageway, waiting at a kerb or a crossing's end. vulnerable_margin_m
-  // is the room for where a walking pedestrian may be next; one standing
-  // still reaches only its first step, about 0.5 m (from rest at about
-  // 1 m/s^2, the first second of a walk), while the ego passes. Once it
-  // walks, the full margin and the hesitation copies apply again.
-  double standing_pedestrian_margin_m = 0.5;
+  // carriageway, waiting at a kerb or a crossing's end; and around a
+  // cyclist standing with its heading against the ego's (met, as for the
+  // following gap below: waiting inside a junction to turn across the
+  // ego's way, or at a light in the opposite lane). vulnerable_margin_m is
+  // the room for where a walking pedestrian or a riding cyclist may be
+  // next, and the passing clearance for overtaking a cyclist; one standing
+  // still reaches only its first step or pedal stroke, about 0.5 m (from
+  // rest at about 1 m/s^2, the first second), while the ego passes, and a
+  // cyclist met is not overtaken. Once it moves, or a cyclist stands in
+  // the ego's direction (to be overtaken), the full margin applies.
+  // Pinned by control_obstacle_test APedestrianStandingOnAFootwayKeepsTheMarginOfAStep
+  // and ACyclistMetStandingKeepsTheMarginOfAStep.
+  double standing_vulnerable_margin_m = 0.5;
   // Extra side margin growing with the ego's speed at the start (StartFrom):
   // clamp(lateral_margin_per_mps * v, min_lateral_extra_m, max_lateral_extra_m) on each side, so a
   // swerve past a car at highway speed keeps about a metre.
@@ -249,7 +257,7 @@ class CollisionChecker {
   double len_ = 0.0, wid_ = 0.0;  // inflated ego box (full margins)
   std::vector<double> scale_;  // per neighbour margin scale (StartFrom)
   std::vector<char> met_;      // per neighbour: a vehicle met, not followed (StartFrom)
-  std::vector<char> standing_;  // per neighbour: a pedestrian standing on a footway (StartFrom)
+  std::vector<char> standing_;  // per neighbour: a pedestrian standing on a footway, a cyclist met standing (StartFrom)
   // Per neighbour in contact at sample 0: the box centres' distance there, less
   // the tolerance, squared (-1: no contact; StartFrom).
   std::vector<double> contact_d2_;

@@ -106,7 +106,7 @@ TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
 
 
 // A pedestrian standing on a footway (a sidewalk: a lane only pedestrians
-// may use) keeps standing_pedestrian_margin_m, not vulnerable_margin_m: the
+// may use) keeps standing_vulnerable_margin_m, not vulnerable_margin_m: the
 // ego passes one waiting at the kerb 1.2 m from its box. Walking, on a lane
 // vehicles use, or off every lane (a virtual copy), the full margin applies.
 TEST(CollisionChecker, APedestrianStandingOnAFootwayKeepsTheMarginOfAStep) {
@@ -159,6 +159,36 @@ TEST(CollisionChecker, APedestrianStandingOnAFootwayKeepsTheMarginOfAStep) {
   EXPECT_TRUE(collides(sidewalk, 1.2));   // walking along the kerb
   EXPECT_TRUE(collides(kNone, 0.0));      // a virtual copy / off every lane
   EXPECT_TRUE(collides(carriageway, 0.0));  // standing in a lane vehicles use
+}
+
+// A cyclist standing with its heading against the ego's (met: waiting in a
+// junction to turn across the ego's way) keeps standing_vulnerable_margin_m:
+// the ego passes it 1.2 m from its box. Riding towards the ego, or standing
+// in the ego's direction (to be overtaken), the full margin applies.
+TEST(CollisionChecker, ACyclistMetStandingKeepsTheMarginOfAStep) {
+  const RoadMap map;
+  std::vector<dynamics::KinematicState> tr(31);
+  for (int i = 0; i <= 30; ++i) {
+    tr[i].x_m = 0.5 * i;
+    tr[i].speed_mps = 5.0;
+  }
+  auto collides = [&](double heading, double speed_mps) {
+    std::vector<Neighbor> nbs(1);
+    nbs[0].id = "bike";
+    nbs[0].type = NeighborType::kCyclist;
+    nbs[0].box = OrientedBox{Vec2(12.0, -0.9 - 1.2 - 0.325), heading, 1.6, 0.65};
+    nbs[0].speed_mps = speed_mps;
+    nbs[0].velocity = speed_mps * HeadingVector(heading);
+    NeighborPrediction pred;
+    pred.Predict(map, nbs, 0.1, 30);
+    CollisionChecker ck;
+    ck.Prepare(&pred, EgoShape{4.0, 1.8, 0.0}, CollisionConfig{});
+    ck.StartFrom(tr[0]);
+    return ck.Check(tr.data(), 31).collides();
+  };
+  EXPECT_FALSE(collides(kPi, 0.0));  // met, standing
+  EXPECT_TRUE(collides(kPi, 1.5));   // riding towards the ego
+  EXPECT_TRUE(collides(0.0, 0.0));   // standing in the ego's direction
 }
 
 // The following gap (front_margin_m) is kept from what the ego follows, not
