@@ -105,6 +105,22 @@ TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
 }
 
 
+// Whether the ego, driving straight along y = 0 at 5 m/s (box 4 x 1.8 m) for
+// 3 s, collides with the one neighbour `nb` under the shipped margins.
+bool CollidesPassingAtFiveMps(const RoadMap& map, const Neighbor& nb) {
+  std::vector<dynamics::KinematicState> tr(31);
+  for (int i = 0; i <= 30; ++i) {
+    tr[i].x_m = 0.5 * i;
+    tr[i].speed_mps = 5.0;
+  }
+  NeighborPrediction pred;
+  pred.Predict(map, {nb}, 0.1, 30);
+  CollisionChecker ck;
+  ck.Prepare(&pred, EgoShape{4.0, 1.8, 0.0}, CollisionConfig{});
+  ck.StartFrom(tr[0]);
+  return ck.Check(tr.data(), 31).collides();
+}
+
 // A pedestrian standing on a footway (a sidewalk: a lane only pedestrians
 // may use) keeps standing_vulnerable_margin_m, not vulnerable_margin_m: the
 // ego passes one waiting at the kerb 1.2 m from its box. Walking, on a lane
@@ -135,25 +151,15 @@ TEST(CollisionChecker, APedestrianStandingOnAFootwayKeepsTheMarginOfAStep) {
   // The ego along y = 0 at 5 m/s; its box (1.8 m wide) ends at y = -0.9, the
   // pedestrian's (0.5 m) starts at y = -2.1: 1.2 m apart, less than the
   // margins around a walking pedestrian (0.25 + 0.3 + 1.6).
-  std::vector<dynamics::KinematicState> tr(31);
-  for (int i = 0; i <= 30; ++i) {
-    tr[i].x_m = 0.5 * i;
-    tr[i].speed_mps = 5.0;
-  }
   auto collides = [&](LaneId lane, double speed_mps) {
-    std::vector<Neighbor> nbs(1);
-    nbs[0].id = "ped";
-    nbs[0].type = NeighborType::kPedestrian;
-    nbs[0].box = OrientedBox{Vec2(10.0, -2.35), 0.0, 0.5, 0.5};
-    nbs[0].lane = lane;
-    nbs[0].speed_mps = speed_mps;
-    nbs[0].velocity = Vec2(speed_mps, 0.0);
-    NeighborPrediction pred;
-    pred.Predict(map, nbs, 0.1, 30);
-    CollisionChecker ck;
-    ck.Prepare(&pred, EgoShape{4.0, 1.8, 0.0}, CollisionConfig{});
-    ck.StartFrom(tr[0]);
-    return ck.Check(tr.data(), 31).collides();
+    Neighbor nb;
+    nb.id = "ped";
+    nb.type = NeighborType::kPedestrian;
+    nb.box = OrientedBox{Vec2(10.0, -2.35), 0.0, 0.5, 0.5};
+    nb.lane = lane;
+    nb.speed_mps = speed_mps;
+    nb.velocity = Vec2(speed_mps, 0.0);
+    return CollidesPassingAtFiveMps(map, nb);
   };
   EXPECT_FALSE(collides(sidewalk, 0.0));
   EXPECT_TRUE(collides(sidewalk, 1.2));   // walking along the kerb
@@ -167,24 +173,14 @@ TEST(CollisionChecker, APedestrianStandingOnAFootwayKeepsTheMarginOfAStep) {
 // in the ego's direction (to be overtaken), the full margin applies.
 TEST(CollisionChecker, ACyclistMetStandingKeepsTheMarginOfAStep) {
   const RoadMap map;
-  std::vector<dynamics::KinematicState> tr(31);
-  for (int i = 0; i <= 30; ++i) {
-    tr[i].x_m = 0.5 * i;
-    tr[i].speed_mps = 5.0;
-  }
   auto collides = [&](double heading, double speed_mps) {
-    std::vector<Neighbor> nbs(1);
-    nbs[0].id = "bike";
-    nbs[0].type = NeighborType::kCyclist;
-    nbs[0].box = OrientedBox{Vec2(12.0, -0.9 - 1.2 - 0.325), heading, 1.6, 0.65};
-    nbs[0].speed_mps = speed_mps;
-    nbs[0].velocity = speed_mps * HeadingVector(heading);
-    NeighborPrediction pred;
-    pred.Predict(map, nbs, 0.1, 30);
-    CollisionChecker ck;
-    ck.Prepare(&pred, EgoShape{4.0, 1.8, 0.0}, CollisionConfig{});
-    ck.StartFrom(tr[0]);
-    return ck.Check(tr.data(), 31).collides();
+    Neighbor nb;
+    nb.id = "bike";
+    nb.type = NeighborType::kCyclist;
+    nb.box = OrientedBox{Vec2(12.0, -0.9 - 1.2 - 0.325), heading, 1.6, 0.65};
+    nb.speed_mps = speed_mps;
+    nb.velocity = speed_mps * HeadingVector(heading);
+    return CollidesPassingAtFiveMps(map, nb);
   };
   EXPECT_FALSE(collides(kPi, 0.0));  // met, standing
   EXPECT_TRUE(collides(kPi, 1.5));   // riding towards the ego
