@@ -38,19 +38,6 @@ CostWeights CostWeights::Scaled(const CostWeightScale& s) const {
   return w;
 }
 
-int LaneReference::Locate(const Vec2& p, int* hint, double* lateral_m) const {
-  const int n = static_cast<int>(points.size());
-  int j = std::clamp(*hint, 0, std::max(0, n - 2));
-  while (j + 2 < n && (p - points[static_cast<size_t>(j + 1)]).dot(tangents[static_cast<size_t>(j + 1)]) >= 0.0) ++j;
-  while (j > 0 && (p - points[static_cast<size_t>(j)]).dot(tangents[static_cast<size_t>(j)]) < 0.0) --j;
-  *hint = j;
-  const double lat = Cross(tangents[static_cast<size_t>(j)], p - points[static_cast<size_t>(j)]);
-  *lateral_m = lat;
-  if (lat > half_width_m[1] && lanes[2] != kNone) return 1;
-  if (lat < -half_width_m[1] && lanes[0] != kNone) return -1;
-  return 0;
-}
-
 void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, double s0_m,
                         double behind_m, double ahead_m, double step_m,
                         const std::string& vclass, LaneReference* out) {

@@ -48,6 +48,7 @@
 // allocation-free.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <vector>
@@ -117,6 +118,29 @@ struct LaneReference {
   // centre line; `hint` is the segment to start the local search from (updated).
   int Locate(const Vec2& p, int* hint, double* lateral_m) const;
 };
+
+// Inline: it runs for every sample of every candidate costed.
+[[gnu::always_inline]] inline int LaneReference::Locate(const Vec2& p, int* hint, double* lateral_m) const {
+  const int n = static_cast<int>(points.size());
+  const Vec2* pt = points.data();
+  const Vec2* tg = tangents.data();
+  // Signed distance of p ahead of point k along its tangent.
+  auto ahead = [&](int k) { return (p - pt[k]).dot(tg[k]); };
+  int j = std::clamp(*hint, 0, std::max(0, n - 2));
+  const int start = j;
+  while (j + 2 < n && ahead(j + 1) >= 0.0) ++j;
+  // After a forward step ahead(j) >= 0 holds, so the backward walk would not
+  // move: it runs only when the forward one did not (the same j either way).
+  if (j == start) {
+    while (j > 0 && ahead(j) < 0.0) --j;
+  }
+  *hint = j;
+  const double lat = Cross(tg[j], p - pt[j]);
+  *lateral_m = lat;
+  if (lat > half_width_m[1] && lanes[2] != kNone) return 1;
+  if (lat < -half_width_m[1] && lanes[0] != kNone) return -1;
+  return 0;
+}
 
 // Builds the reference over [s0 - behind_m, s0 + ahead_m] along `seq`.
 void BuildLaneReference(const RoadMap& map, const std::vector<LaneId>& seq, double s0_m,
