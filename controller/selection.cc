@@ -324,21 +324,19 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
   deferred_.clear();
   deferred_.reserve(static_cast<size_t>(nc));
   heap_.clear();
+  // Each candidate is in one of the two at a time: no growth within an update.
+  heap_.reserve(static_cast<size_t>(nc));
+  fresh_.reserve(static_cast<size_t>(nc));
   used_samples_ = num_samples;
   incumbent_ = std::numeric_limits<double>::infinity();
   const double horizon = (num_samples - 1) * in.grid.dt_s;
   CostContext& cx = *in.cost;
   cx.target_displacement = in.arc->PointAt(in.guide_speed_mps * horizon) - in.start;
-  // std heaps are max-heaps: "greater" puts the smallest (bound, index) on top.
-  auto later = [](const HeapEntry& a, const HeapEntry& b) {
-    return a.bound > b.bound || (a.bound == b.bound && a.c > b.c);
-  };
   const int standing = PushEntries(in, num_samples);
-  std::make_heap(heap_.begin(), heap_.end(), later);
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), later);
-    const HeapEntry e = heap_.back();
-    heap_.pop_back();
+  std::sort(fresh_.begin(), fresh_.end(), [](const HeapEntry& a, const HeapEntry& b) { return Later(b, a); });
+  next_fresh_ = 0;
+  while (next_fresh_ < fresh_.size() || !heap_.empty()) {
+    const HeapEntry e = PopEntry();
     const size_t k = static_cast<size_t>(e.c);
     if (e.stage == 2) {  // evaluated: the argmin if tier 0, else set aside
       if ((tier_known_[k] ? tier_[k] : Tier(in, config, e.c, num_samples)) == 0) {
@@ -356,7 +354,7 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
       continue;
     }
     heap_.push_back(HeapEntry{costs_[k].total, e.c, e.stage + 1});
-    std::push_heap(heap_.begin(), heap_.end(), later);
+    std::push_heap(heap_.begin(), heap_.end(), Later);  // "later" on top: the smallest
   }
   const int chosen = ArgminDeferred();
   if (chosen >= 0) {
@@ -365,6 +363,16 @@ int CandidateSelector::SelectPruned(const SelectionInput& in, const SelectionCon
     ShareStandingCheck(cs, standing);
   }
   return chosen;
+}
+
+CandidateSelector::HeapEntry CandidateSelector::PopEntry() {
+  if (heap_.empty() || (next_fresh_ < fresh_.size() && Later(heap_.front(), fresh_[next_fresh_]))) {
+    return fresh_[next_fresh_++];
+  }
+  std::pop_heap(heap_.begin(), heap_.end(), Later);
+  const HeapEntry e = heap_.back();
+  heap_.pop_back();
+  return e;
 }
 
 bool CandidateSelector::EvaluateFully(const SelectionInput& in, const SelectionConfig& config, int c,
@@ -404,6 +412,7 @@ int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {
   const CostContext& cx = *in.cost;
   int standing = -1;  // the first candidate whose rollout stands still
   same_as_standing_.clear();
+  fresh_.clear();
   speed_bounds_.clear();  // (speed profile, SpeedCostBound, stands still): once per profile
   for (int c = 0; c < cs.size(); ++c) {
     const Candidate& cand = cs[c];
@@ -415,7 +424,10 @@ int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {
     const double* speeds = cs.rollouts().SpeedProfile(cand.speed_mps, cand.stop_distance_m, cand.brake);
     const SpeedBound* sb = nullptr;
     for (const SpeedBound& b : speed_bounds_) {
-      if (b.speeds == speeds) sb = &b;
+      if (b.speeds == speeds) {  // each profile is entered once: the only match
+        sb = &b;
+        break;
+      }
     }
     if (sb == nullptr) {
       speed_bounds_.push_back(SpeedBound{speeds, SpeedCostBound(cx, speeds, num_samples),
@@ -433,7 +445,7 @@ int CandidateSelector::PushEntries(const SelectionInput& in, int num_samples) {
       if (standing < 0) standing = c;
     }
     stage_[k] = 0;
-    heap_.push_back(HeapEntry{sb->bound, c, 0});
+    fresh_.push_back(HeapEntry{sb->bound, c, 0});
   }
   return standing;
 }

@@ -164,6 +164,13 @@ class CandidateSelector {
     double bound;
     int c, stage;
   };
+  // Entry a comes after b: a larger (bound, index).
+  static bool Later(const HeapEntry& a, const HeapEntry& b) {
+    return a.bound > b.bound || (a.bound == b.bound && a.c > b.c);
+  }
+  // The entry with the smallest (bound, index) of fresh_[next_fresh_..] and
+  // heap_, removed (one of them is not empty).
+  HeapEntry PopEntry();
   void CheckAll(const SelectionInput& in, SelectionCounts* counts);
   int SelectPruned(const SelectionInput& in, const SelectionConfig& config, int num_samples,
                    SelectionCounts* counts);
@@ -189,6 +196,11 @@ class CandidateSelector {
   std::vector<int> tier_;
   std::vector<char> tier_known_;  // per candidate: tier_ is computed (SelectPruned)
   double incumbent_ = 0.0;  // smallest total of a tier-0 candidate evaluated (SelectPruned)
+  // The entries at stage 0, sorted once by (bound, index), and those of the
+  // later stages in a min-heap: popping the smaller head of the two gives the
+  // order of one heap of all entries (indices differ, so no two keys tie).
+  std::vector<HeapEntry> fresh_;
+  size_t next_fresh_ = 0;
   std::vector<HeapEntry> heap_;
   struct SpeedBound {
     const double* speeds;  // a speed profile of the candidate set's rollouts
