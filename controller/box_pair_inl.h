@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace autonovi {
 namespace box_detail {
 
@@ -46,6 +50,34 @@ struct PairFrames {
                   std::min(PointBox2(cx + wx, cy + wy, bx, by), PointBox2(cx - wx, cy - wy, bx, by)));
 }
 
+#if defined(__SSE2__)
+// CornerDist2 of two corner sets at once, one per SSE2 lane: every lane runs
+// the scalar operations in their order (IEEE per lane), fabs clears the sign
+// bit, and std::max(v, 0.0) = (0 > v ? 0 : v) = _mm_max_pd(0, v), std::min(a, b)
+// = (b < a ? b : a) = _mm_min_pd(b, a), so each lane equals CornerDist2 bit
+// for bit. Returns {lane 0, lane 1}.
+struct CornerPair {
+  double d0, d1;
+};
+[[gnu::always_inline]] inline CornerPair CornerDist2x2(__m128d px, __m128d py, __m128d ux, __m128d uy,
+                                                       __m128d wx, __m128d wy, __m128d bx, __m128d by) {
+  const __m128d sign = _mm_set1_pd(-0.0), zero = _mm_setzero_pd();
+  auto point_box2 = [&](__m128d x, __m128d y) {
+    const __m128d qx = _mm_max_pd(zero, _mm_sub_pd(_mm_andnot_pd(sign, x), bx));
+    const __m128d qy = _mm_max_pd(zero, _mm_sub_pd(_mm_andnot_pd(sign, y), by));
+    return _mm_add_pd(_mm_mul_pd(qx, qx), _mm_mul_pd(qy, qy));
+  };
+  const __m128d ax = _mm_add_pd(px, ux), ay = _mm_add_pd(py, uy);
+  const __m128d cx = _mm_sub_pd(px, ux), cy = _mm_sub_pd(py, uy);
+  const __m128d r0 = point_box2(_mm_add_pd(ax, wx), _mm_add_pd(ay, wy));
+  const __m128d r1 = point_box2(_mm_sub_pd(ax, wx), _mm_sub_pd(ay, wy));
+  const __m128d r2 = point_box2(_mm_add_pd(cx, wx), _mm_add_pd(cy, wy));
+  const __m128d r3 = point_box2(_mm_sub_pd(cx, wx), _mm_sub_pd(cy, wy));
+  const __m128d m = _mm_min_pd(_mm_min_pd(r3, r2), _mm_min_pd(r1, r0));
+  return CornerPair{_mm_cvtsd_f64(m), _mm_cvtsd_f64(_mm_unpackhi_pd(m, m))};
+}
+#endif
+
 }  // namespace box_detail
 
 inline bool BoxesOverlap(const BoxPair& b, double dx, double dy) {
@@ -60,11 +92,24 @@ inline bool BoxesOverlap(const BoxPair& b, double dx, double dy) {
   // may be taken as E + ... .
   const box_detail::PairFrames f(b, dx, dy);
   if (f.Overlap(b)) return 0.0;
+#if defined(__SSE2__)
+  // Lane 0 the ego corners (d_e below), lane 1 the neighbour corners (d_n).
+  const __m128d el_nl = _mm_set_pd(b.n_half_len, b.e_half_len);
+  const __m128d ew_nw = _mm_set_pd(b.n_half_wid, b.e_half_wid);
+  const __m128d cc = _mm_set1_pd(f.C), ss = _mm_set1_pd(f.S);
+  const box_detail::CornerPair d = box_detail::CornerDist2x2(
+      _mm_set_pd(f.Ex, f.Dx), _mm_set_pd(f.Ey, f.Dy), _mm_mul_pd(el_nl, cc),
+      _mm_mul_pd(_mm_set_pd(-b.n_half_len, b.e_half_len), ss),
+      _mm_mul_pd(_mm_set_pd(b.n_half_wid, -b.e_half_wid), ss), _mm_mul_pd(ew_nw, cc),
+      _mm_set_pd(b.e_half_len, b.n_half_len), _mm_set_pd(b.e_half_wid, b.n_half_wid));
+  return std::sqrt(std::min(d.d0, d.d1));
+#else
   const double d_e = box_detail::CornerDist2(f.Dx, f.Dy, b.e_half_len * f.C, b.e_half_len * f.S,
                                  -b.e_half_wid * f.S, b.e_half_wid * f.C, b.n_half_len, b.n_half_wid);
   const double d_n = box_detail::CornerDist2(f.Ex, f.Ey, b.n_half_len * f.C, -b.n_half_len * f.S,
                                  b.n_half_wid * f.S, b.n_half_wid * f.C, b.e_half_len, b.e_half_wid);
   return std::sqrt(std::min(d_e, d_n));
+#endif
 }
 
 }  // namespace autonovi
