@@ -1,6 +1,7 @@
 #include "controller/control_obstacle.h"
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -319,6 +320,48 @@ TEST(ControlObstacle, RectangleFastPathEqualsGenericMerge) {
       const Vec2 p(pt(rng), pt(rng));
       ASSERT_NEAR(DistanceToPolygon(fast, p), DistanceToPolygon(ref, p), 1e-9);
     }
+  }
+}
+
+}  // namespace
+}  // namespace autonovi
+
+namespace autonovi {
+namespace {
+
+// BoxDistance computes the two corner-set distances side by side (one SSE2
+// lane each where the target has SSE2); it must equal the scalar composition
+// of box_detail::CornerDist2 bit for bit, so that the proximity cost, and
+// with it every choice, is the same on every build. Random poses, boxes
+// aligned and perpendicular, and offsets of signed zero included.
+TEST(BoxPairDistance, EqualsTheScalarCornerDistancesBitForBit) {
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> ang(-kPi, kPi), len(0.1, 4.0), off(-12.0, 12.0);
+  std::uniform_int_distribution<int> kind(0, 5);
+  for (int trial = 0; trial < 200000; ++trial) {
+    double hn = ang(rng), he = ang(rng), dx = off(rng), dy = off(rng);
+    switch (kind(rng)) {
+      case 1: he = hn; break;                 // aligned
+      case 2: he = hn + 0.5 * kPi; break;     // perpendicular
+      case 3: dx = 0.0; break;
+      case 4: dy = -0.0; break;
+      default: break;
+    }
+    const BoxPair b{std::cos(hn), std::sin(hn), len(rng), len(rng),
+                    std::cos(he), std::sin(he), len(rng), len(rng)};
+    const box_detail::PairFrames f(b, dx, dy);
+    double ref = 0.0;
+    if (!f.Overlap(b)) {
+      const double d_e = box_detail::CornerDist2(f.Dx, f.Dy, b.e_half_len * f.C, b.e_half_len * f.S,
+                                                 -b.e_half_wid * f.S, b.e_half_wid * f.C,
+                                                 b.n_half_len, b.n_half_wid);
+      const double d_n = box_detail::CornerDist2(f.Ex, f.Ey, b.n_half_len * f.C, -b.n_half_len * f.S,
+                                                 b.n_half_wid * f.S, b.n_half_wid * f.C,
+                                                 b.e_half_len, b.e_half_wid);
+      ref = std::sqrt(std::min(d_e, d_n));
+    }
+    const double got = BoxDistance(b, dx, dy);
+    ASSERT_EQ(std::memcmp(&got, &ref, sizeof got), 0) << "trial " << trial << ": " << got << " vs " << ref;
   }
 }
 
