@@ -235,7 +235,7 @@ CollisionChecker::Pair CollisionChecker::PairFor(int n, double f) const {
   const bool met = n >= 0 && static_cast<size_t>(n) < met_.size() && met_[static_cast<size_t>(n)] != 0;
   const double m = f * config_.safety_margin_m, fm = obstruction || met ? 0.0 : f * config_.front_margin_m;
   const double n_len = n >= 0 ? pred_->length_m(n) : 0.0, n_wid = n >= 0 ? pred_->width_m(n) : 0.0;
-  const double side = met ? met_lateral_extra_m_ : lateral_extra_m_;
+  const double side = met || kerb ? met_lateral_extra_m_ : lateral_extra_m_;
   return Pair{0.5 * (ego_.length_m + fm) + m, 0.5 * ego_.width_m + m + f * side, 0.5 * fm,
               0.5 * n_len + vm, 0.5 * n_wid + vm};
 }

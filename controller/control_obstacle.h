@@ -141,8 +141,9 @@ struct CollisionConfig {
   double front_margin_m = 1.0;       // added ahead of the ego box
   double vulnerable_margin_m = 1.6;  // added around pedestrians and cyclists
   // Around a pedestrian standing (slower than met_standing_speed_mps at the
-  // start) on a footway (NeighborPrediction::on_footway): off the
-  // carriageway, waiting at a kerb or a crossing's end; and around a
+  // start) on a footway (OnFootway in prediction.h): off the carriageway,
+  // waiting at a kerb or at a crossing's end (on the crossing within a step
+  // of its end, where SUMO places one waiting to cross); and around a
   // cyclist standing with its heading against the ego's (met, as for the
   // following gap below: waiting inside a junction to turn across the
   // ego's way, or at a light in the opposite lane). vulnerable_margin_m is
@@ -152,8 +153,9 @@ struct CollisionConfig {
   // rest at about 1 m/s^2, the first second), while the ego passes, and a
   // cyclist met is not overtaken. Once it moves, or a cyclist stands in
   // the ego's direction (to be overtaken), the full margin applies.
-  // Pinned by control_obstacle_test APedestrianStandingOnAFootwayKeepsTheMarginOfAStep
-  // and ACyclistMetStandingKeepsTheMarginOfAStep.
+  // Pinned by control_obstacle_test APedestrianStandingOnAFootwayKeepsTheMarginOfAStep,
+  // APedestrianWaitingAtACrossingsEndKeepsTheMarginOfAStep and
+  // ACyclistMetStandingKeepsTheMarginOfAStep.
   double standing_vulnerable_margin_m = 0.5;
   // Extra side margin growing with the ego's speed at the start (StartFrom):
   // clamp(lateral_margin_per_mps * v, min_lateral_extra_m, max_lateral_extra_m) on each side, so a
@@ -165,16 +167,21 @@ struct CollisionConfig {
   // a car stopped across the next lane at 0.3 m is no safe pass.
   double min_lateral_extra_m = 0.3;
   // Towards a vehicle met standing (the following-gap rule below: standing,
-  // heading against the ego's), the floor ramps in with the ego's start
+  // heading against the ego's), and towards a pedestrian or cyclist that
+  // keeps standing_vulnerable_margin_m (its step is in that margin), the
+  // floor ramps in with the ego's start
   // speed, min_lateral_extra_m * min(1, v / lateral_floor_speed_mps), full
-  // from 10 mph, the town speed where the lag was measured. Such a car
+  // from 10 mph, the town speed where the lag was measured. Such a road user
   // closes in on nobody, so the only error left is the ego's own tracking
   // lag, which grows with its speed: standing there is none, at a creep it
   // is centimetres. A driver clears a junction that a standing car and the
   // ego both block by creeping past it closer than at town speed: with the
   // floor at every speed the ego stood 0.5 m from a car met inside the
   // junction, the car waited for the ego, and neither moved (test:
-  // control_obstacle_test AStandingEgoMayCreepPastAStandingCarItMeets).
+  // control_obstacle_test AStandingEgoMayCreepPastAStandingCarItMeets). A
+  // pedestrian waiting at the kerb on the inside of a turn stands about a
+  // metre from the turning lane's swept edge, which 0.25 + 0.3 + 0.5 m
+  // closed off from a standstill (AnEgoCreepsPastAPedestrianWaitingAtTheKerb).
   // Anything else keeps the floor: a car standing across the ego's lane
   // (CarEntering10mphRight pins the gap) and moving traffic met when moving
   // off from a yield (City keeps 1 s to collision).

@@ -116,6 +116,14 @@ bool IsFootway(const RoadMap& map, LaneId lane) {
                                          [](const std::string& c) { return c == "pedestrian"; });
 }
 
+bool OnFootway(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config) {
+  if (IsFootway(map, nb.lane)) return true;
+  if (nb.lane == kNone || map.edge(map.lane(nb.lane).edge).function != EdgeFunction::kCrossing)
+    return false;
+  const double reach = config.crossing_kerb_reach_m;
+  return nb.lane_s_m <= reach || nb.lane_s_m >= map.lane_length(nb.lane) - reach;
+}
+
 void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>& neighbors,
                                  double dt_s, int num_intervals, const PredictionConfig& config) {
   if (!(dt_s > 0.0) || num_intervals < 1) {
@@ -137,7 +145,7 @@ void NeighborPrediction::Predict(const RoadMap& map, const std::vector<Neighbor>
     d.width_m = nb.box.width_m;
     d.radius_m = 0.5 * std::hypot(nb.box.length_m, nb.box.width_m);
     d.type = nb.type;
-    d.footway = nb.type == NeighborType::kPedestrian && IsFootway(map, nb.lane);
+    d.footway = nb.type == NeighborType::kPedestrian && OnFootway(map, nb, config);
     PredictedPose* out = poses_.data() + static_cast<size_t>(n * num_samples_);
     const PredictedLanes track = LaneToFollow(map, nb, config);
     d.on_lane = track.first != kNone;

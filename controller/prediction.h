@@ -85,6 +85,9 @@ struct PredictionConfig {
   double lane_tolerance_m = 0.5;
   // Bound on the heading change of a free-moving neighbour over the horizon.
   double max_free_turn_rad = 1.5707963267948966;  // a right angle
+  // A pedestrian on a crossing within this of either end stands at the kerb
+  // (OnFootway): one step, as CollisionConfig::standing_vulnerable_margin_m.
+  double crossing_kerb_reach_m = 0.5;
 };
 
 // The lane a neighbour is predicted along (kNone: free) and, when its centre
@@ -98,6 +101,12 @@ PredictedLanes LaneToFollow(const RoadMap& map, const Neighbor& nb, const Predic
 // A lane only pedestrians may use outside a junction (a sidewalk), or a
 // walking area. A crossing is not one: it lies on the carriageway.
 bool IsFootway(const RoadMap& map, LaneId lane);
+
+// Whether pedestrian `nb` is off the carriageway: on a footway (IsFootway),
+// or on a crossing within config.crossing_kerb_reach_m of either end of it
+// (its centre's lane_s_m), where one waiting to cross stands. SUMO reports a
+// pedestrian that waits at a crossing on the crossing itself, at its start.
+bool OnFootway(const RoadMap& map, const Neighbor& nb, const PredictionConfig& config);
 
 class NeighborPrediction {
  public:

@@ -108,11 +108,11 @@ TEST(CollisionChecker, ReportsFirstOverlapAndCullsFarNeighbours) {
 
 // Whether the ego, driving straight along y = 0 at 5 m/s (box 4 x 1.8 m) for
 // 3 s, collides with the one neighbour `nb` under the shipped margins.
-bool CollidesPassingAtFiveMps(const RoadMap& map, const Neighbor& nb) {
+bool CollidesPassingAt(const RoadMap& map, const Neighbor& nb, double speed_mps) {
   std::vector<dynamics::KinematicState> tr(31);
   for (int i = 0; i <= 30; ++i) {
-    tr[i].x_m = 0.5 * i;
-    tr[i].speed_mps = 5.0;
+    tr[i].x_m = 0.1 * speed_mps * i;
+    tr[i].speed_mps = speed_mps;
   }
   NeighborPrediction pred;
   pred.Predict(map, {nb}, 0.1, 30);
@@ -120,6 +120,10 @@ bool CollidesPassingAtFiveMps(const RoadMap& map, const Neighbor& nb) {
   ck.Prepare(&pred, EgoShape{4.0, 1.8, 0.0}, CollisionConfig{});
   ck.StartFrom(tr[0]);
   return ck.Check(tr.data(), 31).collides();
+}
+
+bool CollidesPassingAtFiveMps(const RoadMap& map, const Neighbor& nb) {
+  return CollidesPassingAt(map, nb, 5.0);
 }
 
 // A pedestrian standing on a footway (a sidewalk: a lane only pedestrians
@@ -166,6 +170,82 @@ TEST(CollisionChecker, APedestrianStandingOnAFootwayKeepsTheMarginOfAStep) {
   EXPECT_TRUE(collides(sidewalk, 1.2));   // walking along the kerb
   EXPECT_TRUE(collides(kNone, 0.0));      // a virtual copy / off every lane
   EXPECT_TRUE(collides(carriageway, 0.0));  // standing in a lane vehicles use
+}
+
+// A pedestrian standing on a crossing within a step (0.5 m) of its end
+// waits at the kerb to cross: SUMO reports it on the crossing, at its start.
+// It keeps standing_vulnerable_margin_m like one on the footway beside it;
+// the ego passes it 1.2 m from its box. Standing farther in (on the
+// carriageway), or walking off the kerb, the full margin applies.
+TEST(CollisionChecker, APedestrianWaitingAtACrossingsEndKeepsTheMarginOfAStep) {
+  RoadMap map;
+  Edge crossing;
+  crossing.id = ":C_c0";
+  crossing.function = EdgeFunction::kCrossing;
+  const EdgeId ce = map.AddEdge(crossing);
+  // Across the ego's way at x = 10, from y = -2.4 (the kerb on the ego's
+  // right) or from y = -6 (the kerb 3.6 m farther out).
+  auto add_crossing = [&](const std::string& id, double y0) {
+    Lane l;
+    l.id = id;
+    l.edge = ce;
+    l.center = Polyline({Vec2(10.0, y0), Vec2(10.0, 8.0)});
+    l.length_m = 8.0 - y0;
+    l.width_m = 4.0;
+    l.allow = {"pedestrian"};
+    return map.AddLane(l);
+  };
+  const LaneId near_kerb = add_crossing(":C_c0_0", -2.4);
+  const LaneId far_kerb = add_crossing(":C_c0_1", -6.0);
+  map.Finalize();
+  auto collides = [&](LaneId lane, double speed_mps) {
+    Neighbor nb;
+    nb.id = "ped";
+    nb.type = NeighborType::kPedestrian;
+    nb.box = OrientedBox{Vec2(10.0, -2.35), kPi / 2, 0.5, 0.5};
+    nb.lane = lane;
+    nb.lane_s_m = map.Project(lane, nb.box.center).s_m;
+    nb.speed_mps = speed_mps;
+    nb.velocity = speed_mps * HeadingVector(kPi / 2);
+    return CollidesPassingAtFiveMps(map, nb);
+  };
+  EXPECT_FALSE(collides(near_kerb, 0.0));  // waiting at the crossing's end
+  EXPECT_TRUE(collides(far_kerb, 0.0));    // standing 3.65 m out on the crossing
+  EXPECT_TRUE(collides(near_kerb, 1.2));   // walking off the kerb
+}
+
+// The side-margin floor ramps in with the ego's speed towards a pedestrian
+// waiting at the kerb, as towards a car met standing: the ego, driving at
+// 2 m/s along y = 0, passes one standing on the footway 1.0 m from its box
+// (margins 0.25 + 0.3 * 2 / 4.47 + 0.5 = 0.88 m), and not at 5 m/s, with the
+// whole floor (1.05 m). Walking along the kerb it keeps the full margins.
+TEST(CollisionChecker, AnEgoCreepsPastAPedestrianWaitingAtTheKerb) {
+  RoadMap map;
+  Edge walk;
+  walk.id = "walk";
+  const EdgeId we = map.AddEdge(walk);
+  Lane l;
+  l.id = "walk_0";
+  l.edge = we;
+  l.center = Polyline({Vec2(0.0, -2.0), Vec2(100.0, -2.0)});
+  l.length_m = 100.0;
+  l.width_m = 2.0;
+  l.allow = {"pedestrian"};
+  const LaneId sidewalk = map.AddLane(l);
+  map.Finalize();
+  auto collides = [&](double ego_speed_mps, double ped_speed_mps) {
+    Neighbor nb;
+    nb.id = "ped";
+    nb.type = NeighborType::kPedestrian;
+    nb.box = OrientedBox{Vec2(7.0, -0.9 - 1.0 - 0.25), 0.0, 0.5, 0.5};
+    nb.lane = sidewalk;
+    nb.speed_mps = ped_speed_mps;
+    nb.velocity = Vec2(ped_speed_mps, 0.0);
+    return CollidesPassingAt(map, nb, ego_speed_mps);
+  };
+  EXPECT_FALSE(collides(2.0, 0.0));  // a creep past one waiting
+  EXPECT_TRUE(collides(5.0, 0.0));   // at town speed the whole floor
+  EXPECT_TRUE(collides(2.0, 1.2));   // walking: the full margin
 }
 
 // A cyclist standing with its heading against the ego's (met: waiting in a
