@@ -126,6 +126,19 @@ bool CollidesPassingAtFiveMps(const RoadMap& map, const Neighbor& nb) {
   return CollidesPassingAt(map, nb, 5.0);
 }
 
+// A 100 m lane of `e` along +x at height y, 2 m wide; a footway (pedestrians
+// only) or open to every class.
+LaneId AddStraightLane(RoadMap& map, const std::string& id, EdgeId e, double y, bool footway) {
+  Lane l;
+  l.id = id;
+  l.edge = e;
+  l.center = Polyline({Vec2(0.0, y), Vec2(100.0, y)});
+  l.length_m = 100.0;
+  l.width_m = 2.0;
+  if (footway) l.allow = {"pedestrian"};
+  return map.AddLane(l);
+}
+
 // A pedestrian standing on a footway (a sidewalk: a lane only pedestrians
 // may use) keeps standing_vulnerable_margin_m, not vulnerable_margin_m: the
 // ego passes one waiting at the kerb 1.2 m from its box. Walking, on a lane
@@ -138,18 +151,8 @@ TEST(CollisionChecker, APedestrianStandingOnAFootwayKeepsTheMarginOfAStep) {
   Edge road;
   road.id = "road";
   const EdgeId re = map.AddEdge(road);
-  auto add_lane = [&](const std::string& id, EdgeId e, double y, bool footway) {
-    Lane l;
-    l.id = id;
-    l.edge = e;
-    l.center = Polyline({Vec2(0.0, y), Vec2(100.0, y)});
-    l.length_m = 100.0;
-    l.width_m = 2.0;
-    if (footway) l.allow = {"pedestrian"};
-    return map.AddLane(l);
-  };
-  const LaneId sidewalk = add_lane("walk_0", we, -2.0, true);
-  const LaneId carriageway = add_lane("road_0", re, 5.0, false);
+  const LaneId sidewalk = AddStraightLane(map, "walk_0", we, -2.0, true);
+  const LaneId carriageway = AddStraightLane(map, "road_0", re, 5.0, false);
   map.Finalize();
   ASSERT_TRUE(IsFootway(map, sidewalk));
   ASSERT_FALSE(IsFootway(map, carriageway));
@@ -224,14 +227,7 @@ TEST(CollisionChecker, AnEgoCreepsPastAPedestrianWaitingAtTheKerb) {
   Edge walk;
   walk.id = "walk";
   const EdgeId we = map.AddEdge(walk);
-  Lane l;
-  l.id = "walk_0";
-  l.edge = we;
-  l.center = Polyline({Vec2(0.0, -2.0), Vec2(100.0, -2.0)});
-  l.length_m = 100.0;
-  l.width_m = 2.0;
-  l.allow = {"pedestrian"};
-  const LaneId sidewalk = map.AddLane(l);
+  const LaneId sidewalk = AddStraightLane(map, "walk_0", we, -2.0, true);
   map.Finalize();
   auto collides = [&](double ego_speed_mps, double ped_speed_mps) {
     Neighbor nb;
