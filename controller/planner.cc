@@ -344,6 +344,8 @@ int Planner::Select(const dynamics::KinematicState& ego, const StopPoint* stop,
   in.allow_lane_change = params.allow_lane_change;
   in.changing_lanes = changing;
   in.stop = stop;
+  for (size_t k = 0; k < 3; ++k)
+    in.room_to_return_m[k] = LeastRoomToLeaveWrongLane(config_.rules, lane_ref_.changes_to_source[k]);
   in.grid = config_.grid;
   in.prune = prune;
   in.clock = config_.stage_clock;

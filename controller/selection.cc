@@ -34,6 +34,20 @@ bool EndsNearerASourceLane(const SelectionInput& in, const dynamics::KinematicSt
          (!ref.wrong_lane[k] || ref.changes_to_source[k] < ref.changes_to_source[1]);
 }
 
+// The ego is on a lane the route goes on from, and sample num_samples - 1
+// lies in a wrong lane of the maneuver's edge nearer p_m than the least road
+// from which that lane can still be left again (kLeavesRoute).
+bool LeavesRoute(const SelectionInput& in, const dynamics::KinematicState* traj, int num_samples) {
+  const LaneReference& ref = *in.lanes;
+  if (!ref.has_maneuver || ref.wrong_lane[1]) return false;
+  const dynamics::KinematicState& s = traj[num_samples - 1];
+  const Vec2 p(s.x_m, s.y_m);
+  int hint = ref.ego_index;
+  double lat = 0.0;
+  const size_t k = static_cast<size_t>(ref.Locate(p, &hint, &lat) + 1);
+  return ref.wrong_lane[k] && (p - ref.maneuver_point).norm() < in.room_to_return_m[k];
+}
+
 // The front at sample num_samples - 1 is on the stop's lane beyond its point.
 bool PassesStop(const SelectionInput& in, const SelectionConfig& config,
                 const dynamics::KinematicState* traj, int num_samples) {
@@ -82,6 +96,7 @@ const char* ToString(CandidateFate f) {
     case CandidateFate::kFollowerGap: return "follower_gap";
     case CandidateFate::kStaysInWrongLane: return "stays_in_wrong_lane";
     case CandidateFate::kPassesStop: return "passes_stop";
+    case CandidateFate::kLeavesRoute: return "leaves_route";
     case CandidateFate::kValid: return "valid";
     case CandidateFate::kChosen: return "chosen";
   }
@@ -213,6 +228,9 @@ int CandidateSelector::Tier(const SelectionInput& in, const SelectionConfig& con
       tier += passes ? 2 : 1;
       fate = passes ? CandidateFate::kPassesStop : CandidateFate::kStaysInWrongLane;
     }
+  } else if (LeavesRoute(in, tr, num_samples)) {
+    tier += 1;
+    fate = CandidateFate::kLeavesRoute;
   }
   if (CutsInFront(in, config, tr, num_samples) ||
       (in.changing_lanes && TooCloseToMovingTraffic(in, config, tr, num_samples))) {

@@ -41,6 +41,16 @@
 //      (kStaysInWrongLane), one passing it last (kPassesStop). c_mdist alone
 //      cannot rank them from a standstill: a merge leaves the wrong lane only
 //      late in the horizon and pays c_vel, c_prog and comfort for moving.
+//      On a lane the route can go on from, the same rank keeps the way back
+//      open (kLeavesRoute, second): a candidate ending in a wrong lane of the
+//      maneuver's edge closer to the maneuver point p_m than the least road a
+//      lane change back needs (SelectionInput::room_to_return_m, from
+//      traffic_rules.h LeastRoomToLeaveWrongLane) has lost the maneuver, and
+//      the ego would stand at the wrong-lane stop or re-route. c_mdist prices
+//      a wrong lane at w_mdist / ||p_i - p_m|| per sample, which a swerve
+//      round a pedestrian 10 m before a turn outbids (city, sports, seed 5
+//      swerved out of its left-turn lane at a red light and drove 1150 m
+//      instead of 572 m); only the order keeps the route whatever the prices.
 // The trace records each candidate's fate (the reason it was rejected or
 // ranked down). There is no second choice after the argmin.
 //
@@ -71,6 +81,7 @@
 // horizons, not a re-run.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -112,6 +123,7 @@ enum class CandidateFate : std::uint8_t {
   kFollowerGap,        // tier: cuts in front of a follower / too close while changing lanes
   kStaysInWrongLane,   // tier: does not leave the wrong lane (stays short of its stop)
   kPassesStop,         // tier: drives past the wrong-lane stop point
+  kLeavesRoute,        // tier: ends in a wrong lane with no room left to change back
   kValid,              // collision-free, tier 0: costed
   kChosen,
 };
@@ -132,6 +144,9 @@ struct SelectionInput {
   bool allow_lane_change = true;    // behaviour state
   bool changing_lanes = false;      // a lane change under way: clearance for every candidate
   const StopPoint* stop = nullptr;  // the binding stop point (nullptr: none)
+  // Per lateral index of LaneReference: the least distance to p_m from which
+  // a wrong lane can still be left for a source lane (kLeavesRoute).
+  std::array<double, 3> room_to_return_m{{0.0, 0.0, 0.0}};
   PlanningGrid grid;
   bool prune = true;                // branch and bound (no trace)
   StageClock clock = StageClock::kWall;  // of the checking pass without pruning

@@ -249,9 +249,65 @@ TEST(Selection, NothingFreeShrinksTheHorizonThenGivesUp) {
   EXPECT_EQ(sel.Select(s.Input(false), cfg, &counts), -1);
 }
 
+// The way back stays open: a lane change under way into the left lane, which
+// is a wrong lane of the next maneuver (its source lane is in_0, the ego's),
+// is carried on while the maneuver point p_m is far, and ranked after staying
+// once the candidate would end nearer p_m than the least road a lane change
+// back needs (8 m here, LeastRoomToLeaveWrongLane's floor).
+TEST(Selection, ALaneChangeThatLosesTheManeuverRanksAfterKeepingTheRoute) {
+  Scene s;
+  s.Build();
+  // Steering into the middle of the left lane by the horizon's end.
+  Candidate c;
+  c.speed_mps = 14.0;
+  c.steer_rad = 0.01;
+  c.feasible = true;
+  c.rolled_out = true;
+  const int left = s.candidates.Add(c);
+  const int k = s.grid.intervals();
+  Rollout(s.ego, 14.0, 0.01, s.grid.dt_s, k, s.profile, s.candidates.traj(left));
+  const dynamics::KinematicState& end = s.candidates.traj(left)[k];
+  int hint = s.lanes.ego_index;
+  double lat = 0.0;
+  ASSERT_EQ(s.lanes.Locate(Vec2(end.x_m, end.y_m), &hint, &lat), 1);
+  s.lanes.intended = 1;
+  s.lanes.has_maneuver = true;
+  s.lanes.wrong_lane = {false, false, true};
+  s.lanes.changes_to_source = {0, 0, 1};
+  // Prices that do not depend on p_m (c_mdist off) and make the change the
+  // cheaper candidate: only the order can tell the two cases apart.
+  s.cost.weights.mdist = 0.0;
+  s.cost.weights.lane = 8.0;
+  SelectionConfig cfg;
+  auto choose = [&](double maneuver_x, bool prune, CandidateSelector* sel, double room = 8.0) {
+    s.lanes.maneuver_point = Vec2(maneuver_x, 1.6);
+    SelectionInput in = s.Input(prune);
+    in.room_to_return_m = {0.0, 0.0, room};
+    SelectionCounts counts;
+    return sel->Select(in, cfg, &counts);
+  };
+  // p_m 60 m beyond the candidate's end: the change goes on.
+  CandidateSelector far;
+  EXPECT_EQ(choose(end.x_m + 60.0, false, &far), left);
+  // p_m 5 m beyond it: staying in the source lane is chosen.
+  CandidateSelector near;
+  const int chosen = choose(end.x_m + 5.0, false, &near);
+  ASSERT_GE(chosen, 0);
+  EXPECT_NE(chosen, left);
+  EXPECT_EQ(near.fates()[static_cast<size_t>(left)], CandidateFate::kLeavesRoute);
+  EXPECT_LT(near.costs()[static_cast<size_t>(left)].total, near.costs()[static_cast<size_t>(chosen)].total)
+      << "the order, not the prices, keeps the route";
+  CandidateSelector pruned;
+  EXPECT_EQ(choose(end.x_m + 5.0, true, &pruned), chosen);
+  // Were 5 m enough to change back, the change would go on there too.
+  CandidateSelector roomy;
+  EXPECT_EQ(choose(end.x_m + 5.0, false, &roomy, 4.0), left);
+}
+
 TEST(Selection, FateNames) {
   EXPECT_STREQ(ToString(CandidateFate::kFollowerGap), "follower_gap");
   EXPECT_STREQ(ToString(CandidateFate::kChosen), "chosen");
+  EXPECT_STREQ(ToString(CandidateFate::kLeavesRoute), "leaves_route");
 }
 
 }  // namespace
