@@ -11,7 +11,8 @@
 //     sports car's, and the curvature binds (all below the 20 m/s limit). The
 //     three runs are child processes of the autonovi binary (one libsumo
 //     simulation per process), run two at a time.
-//   * city: all goals reached, no red-light or stop-sign violation, no collision,
+//   * city: all goals reached without a re-route, no red-light or stop-sign
+//     violation, no collision,
 //     and it yields on permissive turns (stands for the traffic, then moves
 //     off without cutting in front of it).
 //   * bicycle:free with the ride envelope (RunOptions::ride): the smoothed
@@ -126,6 +127,9 @@ TEST_P(City, ReachesAllGoalsObeyingSignalsAndStopSigns) {
   const fs::path dir = RunDir("city", GetParam());
   const RunOutcome out = RunVariant("city", GetParam(), dir);
   EXPECT_TRUE(out.completed) << "not all goals reached, see " << dir;
+  // Every turn of the planned route is reachable in its own lanes: a re-route
+  // means a lane change lost a maneuver (selection.h, kLeavesRoute).
+  EXPECT_EQ(out.replans, 0) << "left its route and re-routed, see " << dir;
   EXPECT_EQ(out.metrics.red_light_violations, 0);
   EXPECT_EQ(out.metrics.stop_sign_violations, 0);
   EXPECT_EQ(out.metrics.collisions, 0);
