@@ -73,6 +73,12 @@ void PrintHeadline(const CorpusHeadline& h, const std::vector<std::string>& driv
              h.autonovi_completed_where_sumo, h.sumo_completed,
              h.travel_time_ratio ? fmt::format("{:.3f}", *h.travel_time_ratio) : "n/a", h.both_completed,
              h.deadlock_known ? std::to_string(h.deadlocks) : "n/a", md);
+  if (h.sumo_clean > 0) {
+    fmt::print("corpus: SUMO-clean cases: AutonoVi completes {}/{}; travel-time ratio {} over {} cases\n",
+               h.autonovi_completed_where_clean, h.sumo_clean,
+               h.travel_time_ratio_clean ? fmt::format("{:.3f}", *h.travel_time_ratio_clean) : "n/a",
+               h.both_completed_clean);
+  }
 }
 
 int Generate(const CorpusArgs& a) {

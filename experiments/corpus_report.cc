@@ -180,7 +180,7 @@ CorpusHeadline ComputeHeadline(const std::vector<CorpusRun>& runs) {
       t.completed += *r.completed ? 1 : 0;
     }
   }
-  std::vector<double> ratios;
+  std::vector<double> ratios, clean_ratios;
   for (const auto& [name, drivers] : by_case) {
     const auto av = drivers.find("autonovi");
     const auto su = drivers.find("sumo");
@@ -191,10 +191,23 @@ CorpusHeadline ComputeHeadline(const std::vector<CorpusRun>& runs) {
       ++h.sumo_completed;
       if (a.completed.value_or(false)) ++h.autonovi_completed_where_sumo;
     }
-    if (a.completed.value_or(false) && s.completed.value_or(false) && a.travel_time_s && s.travel_time_s &&
-        *a.travel_time_s > 0.0 && *s.travel_time_s > 0.0) {
+    const bool both_timed = a.completed.value_or(false) && s.completed.value_or(false) && a.travel_time_s &&
+                            s.travel_time_s && *a.travel_time_s > 0.0 && *s.travel_time_s > 0.0;
+    if (both_timed) {
       ++h.both_completed;
       ratios.push_back(*a.travel_time_s / *s.travel_time_s);
+    }
+    if (s.completed.value_or(false) && s.collisions == 0 && !a.Failed()) {
+      ++h.sumo_clean;
+      if (a.completed.value_or(false)) {
+        ++h.autonovi_completed_where_clean;
+      } else {
+        h.clean_not_completed.push_back(name);
+      }
+      if (both_timed) {
+        ++h.both_completed_clean;
+        clean_ratios.push_back(*a.travel_time_s / *s.travel_time_s);
+      }
     }
     if (const auto d = IsDeadlock(a, s)) {
       ++h.deadlock_known;
@@ -205,6 +218,7 @@ CorpusHeadline ComputeHeadline(const std::vector<CorpusRun>& runs) {
     }
   }
   h.travel_time_ratio = GeometricMean(ratios);
+  h.travel_time_ratio_clean = GeometricMean(clean_ratios);
   return h;
 }
 
@@ -300,6 +314,13 @@ CorpusHeadline WriteCorpusReport(const std::string& out_dir, const std::vector<C
                        h.autonovi_completed_where_sumo, h.sumo_completed);
       f << fmt::format("- Travel time AutonoVi / SUMO driver, geometric mean over the {} cases both complete: {}.\n",
                        h.both_completed, h.travel_time_ratio ? fmt::format("{:.3f}", *h.travel_time_ratio) : "n/a");
+      f << fmt::format(
+          "- SUMO-clean cases (SUMO's driver completes them with no collision): AutonoVi completes {} of {}; "
+          "travel-time ratio over the {} both complete: {}.{}\n",
+          h.autonovi_completed_where_clean, h.sumo_clean, h.both_completed_clean,
+          h.travel_time_ratio_clean ? fmt::format("{:.3f}", *h.travel_time_ratio_clean) : "n/a",
+          h.clean_not_completed.empty() ? std::string()
+                                        : fmt::format(" Not completed: {}.", fmt::join(h.clean_not_completed, ", ")));
       f << fmt::format(
           "- Deadlocks (AutonoVi stands more than {:.0f} s while SUMO's driver moves on): {}{}.\n",
           kDeadlockStandstillS, h.deadlock_known > 0 ? std::to_string(h.deadlocks) : "n/a",

@@ -101,6 +101,14 @@ struct CorpusHeadline {
   int autonovi_completed_where_sumo = 0;  // ... of which AutonoVi completes too
   int both_completed = 0;
   std::optional<double> travel_time_ratio;  // geometric mean AutonoVi / SUMO
+  // The same over the SUMO-clean cases: SUMO's driver completes them with no
+  // collision at all (the reference a planner is held to: a case SUMO's own
+  // driver cannot finish cleanly asks nothing of it).
+  int sumo_clean = 0;                          // (AutonoVi run present)
+  int autonovi_completed_where_clean = 0;
+  int both_completed_clean = 0;
+  std::optional<double> travel_time_ratio_clean;
+  std::vector<std::string> clean_not_completed;  // SUMO-clean cases AutonoVi does not complete
   int deadlocks = 0, deadlock_known = 0;
   std::vector<std::string> deadlock_cases;
 };

@@ -250,6 +250,36 @@ TEST(Headline, CountsOnHandMadeRows) {
   EXPECT_EQ(h.deadlocks, 1);
   EXPECT_EQ(h.deadlock_known, 4);
   EXPECT_THAT(h.deadlock_cases, ::testing::ElementsAre("c"));
+  // Every SUMO run above is collision-free: the SUMO-clean figures are the same.
+  EXPECT_EQ(h.sumo_clean, 3);
+  EXPECT_EQ(h.autonovi_completed_where_clean, 2);
+  EXPECT_THAT(h.clean_not_completed, ::testing::ElementsAre("c"));
+  ASSERT_TRUE(h.travel_time_ratio_clean.has_value());
+  EXPECT_NEAR(*h.travel_time_ratio_clean, 1.0, 1e-12);
+}
+
+// SUMO-clean: a case where SUMO's driver collides (at fault or not) leaves
+// the SUMO-clean figures, though it stays in the "SUMO's driver completes" ones.
+TEST(Headline, SumoCleanLeavesOutCasesWhereSumosDriverCollides) {
+  const std::vector<CorpusRun> rows = {
+      // a: both complete, AutonoVi 1.2x.
+      Row("a", "autonovi", true, 120, 0.0), Row("a", "sumo", true, 100, 0.0),
+      // b: SUMO's driver completes after a collision; AutonoVi 3x.
+      Row("b", "autonovi", true, 300, 0.0), Row("b", "sumo", true, 100, 0.0, 1),
+      // c: SUMO's driver completes with a collision; AutonoVi does not complete.
+      Row("c", "autonovi", false, 400, 0.0), Row("c", "sumo", true, 100, 0.0, 1),
+  };
+  const CorpusHeadline h = ComputeHeadline(rows);
+  EXPECT_EQ(h.sumo_completed, 3);
+  EXPECT_EQ(h.autonovi_completed_where_sumo, 2);
+  ASSERT_TRUE(h.travel_time_ratio.has_value());
+  EXPECT_NEAR(*h.travel_time_ratio, std::sqrt(1.2 * 3.0), 1e-12);
+  EXPECT_EQ(h.sumo_clean, 1);
+  EXPECT_EQ(h.autonovi_completed_where_clean, 1);
+  EXPECT_EQ(h.both_completed_clean, 1);
+  EXPECT_TRUE(h.clean_not_completed.empty());
+  ASSERT_TRUE(h.travel_time_ratio_clean.has_value());
+  EXPECT_NEAR(*h.travel_time_ratio_clean, 1.2, 1e-12);
 }
 
 TEST(Headline, RunWithoutVerdictHasPassedNotAvailable) {
